@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+project(rodflow VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(RODFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RODFLOW_TESTS "Build the GoogleTest suite" ON)
+
+add_compile_options(-Wall -Wextra)
+if(RODFLOW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GSL REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(Threads REQUIRED)
+
+# Shipped data and campaign manifests are found through the source directory (RODFLOW_DATA overrides).
+set(RODFLOW_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+configure_file(cmake/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/rodflow/version.h" @ONLY)
+
+add_subdirectory(src)
+add_subdirectory(minimal_dem)
+add_subdirectory(tools)
+if(RODFLOW_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,10 @@
+# minimal_dem: the reference DEM engine (depends on geometry and schema only).
+file(GLOB dem_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+if(dem_sources)
+  add_library(minimal_dem STATIC ${dem_sources})
+  target_include_directories(minimal_dem PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+  target_link_libraries(minimal_dem PUBLIC rodflow_geometry rodflow_schema OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)
+else()
+  add_library(minimal_dem INTERFACE)
+  target_link_libraries(minimal_dem INTERFACE rodflow_geometry rodflow_schema)
+endif()

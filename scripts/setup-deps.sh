@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs the Debian packages rodflow needs, and only those that are missing.
+# Idempotent and silent when everything is present. Needs root (or sudo) only when installing.
+set -euo pipefail
+packages=(g++ cmake make pkg-config zlib1g-dev libhdf5-dev libeigen3-dev libgsl-dev libceres-dev
+          libgtest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev gnuplot-nox
+          liggghts openmpi-bin)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "rodflow: installing missing Debian packages: ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq >&2
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

@@ -1,0 +1,88 @@
+// H5MD 1.1 based trajectory files (DESIGN.md §4): writer and streaming reader.
+//
+// Layout:
+//   /h5md                         version [1,1]; author/, creator/ (rodflow, version)
+//   /h5md/modules/rodflow         version [major, minor] of this schema; frames_committed
+//   /particles/clumps/box         dimension 3, boundary [3]; origin; edges/{step,time,value (T,3,3)}
+//   /particles/clumps/<element>   {step (T), time (T), value (T,N,k)} for position, velocity,
+//                                 orientation (w,x,y,z), angular_velocity, image (periodic only)
+//   /particles/clumps/{id, species, mass, inertia}   time-independent
+//   /templates/<k>                attributes + offsets, radii
+//   /walls/<name>                 kind, description, geometry; {position, velocity, force}/{step,time,value}
+//   /observables/<name>           {step, time, value (T)}
+//   /parameters/scene             numbers and strings as attributes, toml text
+//   /parameters/provenance        source, inputs (path, sha256, bytes), command line, version, notes
+// Time-dependent values are chunked one frame per chunk, shuffled and gzip-compressed.
+//
+// Crash safety: each append writes every dataset of the frame, then bumps frames_committed and
+// flushes the file. A writer killed at any point leaves a file whose committed frames read back;
+// readers take frames = frames_committed.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+
+#include "rodflow/schema/trajectory.h"
+
+namespace rodflow::schema {
+
+struct WriteOptions {
+  int gzip_level = 1;  // 0 disables compression
+};
+
+class TrajectoryWriter {
+ public:
+  // Creates (or truncates) path and writes the header.
+  TrajectoryWriter(const std::filesystem::path& path, const TrajectoryHeader& header, WriteOptions options = {});
+  // Opens an existing trajectory to go on appending after its first keep_frames frames (used
+  // by restarts); later frames, if any, are overwritten. Checks the header is compatible.
+  static TrajectoryWriter reopen(const std::filesystem::path& path, std::size_t keep_frames);
+  ~TrajectoryWriter();
+  TrajectoryWriter(TrajectoryWriter&&) noexcept;
+  TrajectoryWriter& operator=(TrajectoryWriter&&) noexcept;
+
+  // Validates, writes and flushes one frame.
+  void append(const Frame& frame);
+  std::size_t frames() const;
+  const TrajectoryHeader& header() const;
+  // Flushes and closes; called by the destructor too.
+  void close();
+
+ private:
+  struct Impl;
+  explicit TrajectoryWriter(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+struct SchemaVersion {
+  int major = 0;
+  int minor = 0;
+};
+
+class TrajectoryReader {
+ public:
+  // Opens and checks the file: H5MD root, rodflow module, schema major version.
+  explicit TrajectoryReader(const std::filesystem::path& path);
+  ~TrajectoryReader();
+  TrajectoryReader(TrajectoryReader&&) noexcept;
+  TrajectoryReader& operator=(TrajectoryReader&&) noexcept;
+
+  const TrajectoryHeader& header() const;
+  SchemaVersion version() const;
+  std::size_t frames() const;
+  const std::vector<double>& times() const;
+  const std::vector<std::int64_t>& steps() const;
+  // Reads frame i (0-based) into frame (buffers are reused).
+  void read(std::size_t i, Frame& frame) const;
+  Frame read(std::size_t i) const;
+  // Streams frames [first, last) one at a time.
+  void for_each(std::size_t first, std::size_t last, const std::function<void(const Frame&)>& visit) const;
+  const std::filesystem::path& path() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rodflow::schema

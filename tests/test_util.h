@@ -1,0 +1,56 @@
+// Shared test helpers: named tolerances, one relative-error comparison, temporary directories,
+// and the location of the shipped datasets and the rodflow binary.
+#pragma once
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+
+namespace rodflow::test {
+
+// |a - b| <= tol * max(1, |b|)
+inline ::testing::AssertionResult near_relative(double a, double b, double tol) {
+  const double err = std::abs(a - b) / std::max(1.0, std::abs(b));
+  if (err <= tol) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << a << " vs " << b << ": relative error " << err << " > " << tol;
+}
+
+inline std::filesystem::path data_dir() { return RODFLOW_TEST_DATA; }
+inline std::filesystem::path rodflow_binary() { return RODFLOW_BINARY; }
+
+// A fresh directory under the system temp dir, removed at scope exit.
+class TempDir {
+ public:
+  TempDir() {
+    std::random_device rd;
+    path_ = std::filesystem::temp_directory_path() / ("rodflow-test-" + std::to_string(rd()) + std::to_string(rd()));
+    std::filesystem::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// Runs the rodflow binary with arguments; returns its exit code; stdout+stderr in *output.
+inline int run_rodflow(const std::string& args, std::string* output = nullptr) {
+  std::string cmd = "'" + rodflow_binary().string() + "' " + args + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return -1;
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+  const int status = pclose(pipe);
+  if (output) *output = out;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace rodflow::test

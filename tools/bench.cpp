@@ -1,0 +1,13 @@
+// rodflow bench: benchmarks (speed, accuracy against run time). Never run as tests: tests
+// check correctness only. Each child is in tools/bench_<name>.cpp.
+#include "commands.h"
+
+namespace rodflow::tools {
+
+void register_bench(CLI::App& root) {
+  CLI::App* bench = root.add_subcommand("bench", "Benchmarks: import (more to come: dem, analyze, accuracy)");
+  bench->require_subcommand(1);
+  // children: register_bench_import(*bench); ... added as each exists
+}
+
+}  // namespace rodflow::tools

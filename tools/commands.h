@@ -1,0 +1,24 @@
+// The rodflow command line: one file per subcommand, each adding itself to the root app.
+// A subcommand's callback does the work; errors are thrown as rodflow::Error and turned into
+// one line on stderr and an exit code by main.cpp (2 usage, 1 data/runtime).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace rodflow::tools {
+
+void register_clump(CLI::App& root);
+void register_inspect(CLI::App& root);
+void register_import(CLI::App& root);
+void register_bench(CLI::App& root);
+// Later subcommands (each in its own file, registered in main.cpp once it exists):
+// register_scene, register_simulate (minimal_dem), register_analyze, register_fit,
+// register_report, register_reproduce, register_deck.
+
+// Children of `rodflow bench` (tools/bench_<name>.cpp), registered in bench.cpp.
+void register_bench_import(CLI::App& bench);
+
+// The command line as typed, for provenance.
+const std::string& command_line();
+
+}  // namespace rodflow::tools
