@@ -26,7 +26,9 @@ class TempDir {
  public:
   TempDir() {
     std::random_device rd;
-    path_ = std::filesystem::temp_directory_path() / ("rodflow-test-" + std::to_string(rd()) + std::to_string(rd()));
+    std::string name = "rodflow-test-";
+    name.append(std::to_string(rd())).append(std::to_string(rd()));
+    path_ = std::filesystem::temp_directory_path() / name;
     std::filesystem::create_directories(path_);
   }
   ~TempDir() {
@@ -42,7 +44,8 @@ class TempDir {
 
 // Runs the rodflow binary with arguments; returns its exit code; stdout+stderr in *output.
 inline int run_rodflow(const std::string& args, std::string* output = nullptr) {
-  std::string cmd = "'" + rodflow_binary().string() + "' " + args + " 2>&1";
+  std::string cmd = "'";  // appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on chained +
+  cmd.append(rodflow_binary().string()).append("' ").append(args).append(" 2>&1");
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return -1;
   std::string out;
