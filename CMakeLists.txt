@@ -12,6 +12,12 @@ option(RODFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(RODFLOW_TESTS "Build the GoogleTest suite" ON)
 
 add_compile_options(-Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+   AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports a false -Wrestrict inside std::string's operator+ at -O2 (GCC bug 105651,
+  # fixed in GCC 13); it points into libstdc++, not at our code.
+  add_compile_options(-Wno-restrict)
+endif()
 if(RODFLOW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -9,6 +9,9 @@ foreach(src ${test_sources})
   target_link_libraries(${name} PRIVATE rodflow_core minimal_dem GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${name} PRIVATE RODFLOW_TEST_DATA="${PROJECT_SOURCE_DIR}/datasets"
                                              RODFLOW_BINARY="$<TARGET_FILE:rodflow>")
-  add_dependencies(${name} rodflow)
+  file(READ ${src} test_text)
+  if(test_text MATCHES "run_rodflow")  # tests that run the command line need the binary built
+    add_dependencies(${name} rodflow)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
