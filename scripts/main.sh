@@ -7,6 +7,6 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${RODFLOW_BUILD_DIR:-$root/build}"
 out="$root/reports/main"
 mkdir -p "$out"
-"$build/tools/rodflow" import liggghts "$root/datasets/liggghts/cs_clump_R2/dump.cs_clump.txt.gz" \
+"$build/tools/rodflow" import liggghts "$root/datasets/liggghts/cs_clump_R2/dump.cs_clump.txt.gz" --dt 2e-5 \
   -o "$out/cs_clump_R2.h5"
 "$build/tools/rodflow" inspect "$out/cs_clump_R2.h5"

@@ -19,11 +19,12 @@ rodflow_module(geometry DEPS rodflow_common)
 rodflow_module(schema DEPS rodflow_geometry Eigen3::Eigen)
 target_include_directories(rodflow_schema PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rodflow_schema PUBLIC ${HDF5_LIBRARIES})
-rodflow_module(io DEPS rodflow_schema ZLIB::ZLIB tomlplusplus::tomlplusplus)
+rodflow_module(scene DEPS rodflow_geometry tomlplusplus::tomlplusplus)
+rodflow_module(io DEPS rodflow_schema rodflow_scene ZLIB::ZLIB tomlplusplus::tomlplusplus)
 rodflow_module(analysis DEPS rodflow_schema GSL::gsl Eigen3::Eigen)
-rodflow_module(fit DEPS rodflow_common GSL::gsl Ceres::ceres Eigen3::Eigen)
-rodflow_module(report DEPS rodflow_fit)
+rodflow_module(fit DEPS rodflow_common rodflow_schema GSL::gsl Ceres::ceres Eigen3::Eigen)
+rodflow_module(report DEPS rodflow_common rodflow_analysis nlohmann_json::nlohmann_json)
 
 add_library(rodflow_core INTERFACE)
-target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_schema rodflow_io
+target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io
                       rodflow_analysis rodflow_fit rodflow_report)

@@ -7,7 +7,9 @@ namespace rodflow::tools {
 void register_bench(CLI::App& root) {
   CLI::App* bench = root.add_subcommand("bench", "Benchmarks: import (more to come: dem, analyze, accuracy)");
   bench->require_subcommand(1);
-  // children: register_bench_import(*bench); ... added as each exists
+  register_bench_import(*bench);
+  register_bench_dem(*bench);
+  register_bench_analyze(*bench);
 }
 
 }  // namespace rodflow::tools

@@ -11,12 +11,20 @@ void register_clump(CLI::App& root);
 void register_inspect(CLI::App& root);
 void register_import(CLI::App& root);
 void register_bench(CLI::App& root);
+void register_analyze(CLI::App& root);   // tools/analyze.cpp
+void register_scene(CLI::App& root);     // tools/scene.cpp
+void register_simulate(CLI::App& root);  // tools/simulate.cpp (minimal_dem)
+void register_deck(CLI::App& root);      // tools/deck.cpp
+void register_fit(CLI::App& root);       // tools/fit.cpp
+void register_report(CLI::App& root);    // tools/report.cpp
 // Later subcommands (each in its own file, registered in main.cpp once it exists):
 // register_scene, register_simulate (minimal_dem), register_analyze, register_fit,
 // register_report, register_reproduce, register_deck.
 
 // Children of `rodflow bench` (tools/bench_<name>.cpp), registered in bench.cpp.
 void register_bench_import(CLI::App& bench);
+void register_bench_dem(CLI::App& bench);  // tools/bench_dem.cpp
+void register_bench_analyze(CLI::App& bench);  // tools/bench_analyze.cpp
 
 // The command line as typed, for provenance.
 const std::string& command_line();

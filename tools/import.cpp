@@ -1,5 +1,118 @@
-// placeholder replaced by the importer work
+// rodflow import liggghts: LIGGGHTS/LAMMPS dump files -> a rodflow trajectory (io/liggghts_import.h).
+// Prints a one-line summary (or JSON); warnings go to stderr; bad input exits 1.
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
+#include "rodflow/common/error.h"
+#include "rodflow/io/liggghts_import.h"
+
 namespace rodflow::tools {
-void register_import(CLI::App& root) { root.add_subcommand("import", "Import dumps of other codes into the rodflow schema")->require_subcommand(1); }
+namespace {
+
+nlohmann::ordered_json summary_json(const io::ImportSummary& s, const std::string& output) {
+  nlohmann::ordered_json j;
+  j["output"] = output;
+  j["frames"] = s.frames;
+  j["frames_parsed"] = s.frames_parsed;
+  j["bodies"] = s.bodies;
+  j["aspect_ratio"] = s.aspect_ratio;
+  j["spheres_per_clump"] = s.spheres_per_clump;
+  j["membership"] = s.membership;
+  j["mass"] = s.template_mass;
+  j["mass_column"] = s.mass_column ? nlohmann::ordered_json(*s.mass_column) : nlohmann::ordered_json(nullptr);
+  j["walls"] = s.walls;
+  j["worst_rigidity_deviation"] = s.worst_rigidity;
+  j["rigidity_tolerance"] = s.rigidity_tolerance;
+  j["worst_omega_disagreement"] = s.worst_omega_disagreement;
+  j["step_first"] = s.first_step;
+  j["step_last"] = s.last_step;
+  j["duplicates"] = s.duplicates;
+  j["dropped"] = s.dropped;
+  j["text_bytes"] = s.text_bytes;
+  j["file_bytes"] = s.file_bytes;
+  j["seconds"] = s.seconds;
+  j["mb_per_s"] = s.megabytes_per_second();
+  j["notes"] = s.notes;
+  return j;
 }
+
+}  // namespace
+
+void register_import(CLI::App& root) {
+  CLI::App* import = root.add_subcommand("import", "Import dumps of other codes into the rodflow schema");
+  import->require_subcommand(1);
+
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string output;
+    double dt = 0.0;
+    std::string scene;
+    int spheres_per_clump = 0;
+    std::vector<int> grain_types{1};
+    std::vector<int> wall_types;
+    double rigidity_tolerance = io::ClumpOptions{}.rigidity_tolerance;
+    int gzip = 1;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = import->add_subcommand("liggghts", "Import LIGGGHTS/LAMMPS `dump custom` text files (plain or .gz)");
+  cmd->add_option("dumps", opt->inputs, "dump files (one or many frames each; ordered by timestep)")->required();
+  cmd->add_option("-o,--output", opt->output, "output trajectory (.h5)")->required();
+  cmd->add_option("--dt", opt->dt, "time step: time = step * dt (default: the scene's [run] dt, else time = step)");
+  cmd->add_option("--scene", opt->scene, "scene TOML: [scene] aspect_ratio, spheres_per_clump and [run] dt are used")->check(CLI::ExistingFile);
+  cmd->add_option("--spheres-per-clump", opt->spheres_per_clump,
+                  "without a mol column: N consecutive atom ids per clump (default: the scene's template, else 1)");
+  cmd->add_option("--grain-types", opt->grain_types, "atom types of grains (default 1); others are walls")->delimiter(',');
+  cmd->add_option("--wall-types", opt->wall_types, "atom types of walls (default: every non-grain type)")->delimiter(',');
+  cmd->add_option("--rigidity-tolerance", opt->rigidity_tolerance, "max sphere-spacing deviation from the template, d");
+  cmd->add_option("--gzip", opt->gzip, "HDF5 gzip level (0 = off)")->check(CLI::Range(0, 9));
+  cmd->add_flag("--json", opt->json, "print the summary as JSON");
+  cmd->callback([opt] {
+    io::ImportOptions o;
+    for (const auto& p : opt->inputs) o.inputs.emplace_back(p);
+    o.output = opt->output;
+    if (opt->dt != 0.0) o.dt = opt->dt;
+    if (!opt->scene.empty()) o.scene = opt->scene;
+    o.clumps.spheres_per_clump = opt->spheres_per_clump;
+    o.clumps.grain_types = opt->grain_types;
+    o.clumps.wall_types = opt->wall_types;
+    o.clumps.rigidity_tolerance = opt->rigidity_tolerance;
+    o.write.gzip_level = opt->gzip;
+    o.command_line = command_line();
+    const bool terminal = isatty(fileno(stderr));
+    auto progress_shown = std::make_shared<bool>(false);
+    o.warn = [terminal, progress_shown](const std::string& m) {
+      if (terminal && *progress_shown) std::fputs("\r\033[K", stderr);  // clear the progress line
+      std::fprintf(stderr, "rodflow: %s\n", m.c_str());
+    };
+    if (terminal)
+      o.progress = [progress_shown](std::size_t frames, std::uint64_t bytes) {
+        if (frames % 10 != 0) return;
+        std::fprintf(stderr, "\r%zu frames, %.1f MB", frames, bytes / 1e6);
+        *progress_shown = true;
+      };
+    std::string why;
+    if (!o.IsValid(&why)) throw UsageError(why);
+    auto clear_progress = [&] {
+      if (*progress_shown) std::fputs("\r\033[K", stderr);
+    };
+    io::ImportSummary s;
+    try {
+      s = io::import_liggghts(o);
+    } catch (...) {
+      clear_progress();  // the error line must start a clean line
+      throw;
+    }
+    clear_progress();
+    if (opt->json)
+      std::cout << summary_json(s, opt->output).dump(2) << "\n";
+    else
+      std::cout << s.one_line() << " -> " << opt->output << "\n";
+  });
+}
+
+}  // namespace rodflow::tools

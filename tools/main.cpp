@@ -28,6 +28,12 @@ int main(int argc, char** argv) {
   tools::register_inspect(app);
   tools::register_import(app);
   tools::register_bench(app);
+  tools::register_analyze(app);
+  tools::register_scene(app);
+  tools::register_simulate(app);
+  tools::register_deck(app);
+  tools::register_fit(app);
+  tools::register_report(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

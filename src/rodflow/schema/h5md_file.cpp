@@ -355,6 +355,25 @@ struct Series {
 
 const char* kClumps = "/particles/clumps";
 
+// The attributes of /parameters/provenance (overwritten when they exist).
+void write_provenance(const Ctx& c, hid_t prov, const Provenance& p) {
+  write_attr_string(c, prov, "source", p.source);
+  write_attr_string(c, prov, "command_line", p.command_line);
+  write_attr_string(c, prov, "code_version", p.code_version);
+  write_attr_string(c, prov, "created", p.created);
+  write_attr_strings(c, prov, "notes", p.notes);
+  std::vector<std::string> paths, hashes;
+  std::vector<std::uint64_t> bytes;
+  for (const auto& in : p.inputs) {
+    paths.push_back(in.path);
+    hashes.push_back(in.sha256);
+    bytes.push_back(in.bytes);
+  }
+  write_attr_strings(c, prov, "input_paths", paths);
+  write_attr_strings(c, prov, "input_sha256", hashes);
+  write_attr(c, prov, "input_bytes", bytes);
+}
+
 void write_header(const Ctx& c, hid_t file, const TrajectoryHeader& h) {
   {
     Handle g = create_group(c, file, "/h5md");
@@ -421,21 +440,7 @@ void write_header(const Ctx& c, hid_t file, const TrajectoryHeader& h) {
   write_attr_strings(c, scene.get(), "string_keys", string_keys);
 
   Handle prov = create_group(c, file, "/parameters/provenance");
-  write_attr_string(c, prov.get(), "source", h.provenance.source);
-  write_attr_string(c, prov.get(), "command_line", h.provenance.command_line);
-  write_attr_string(c, prov.get(), "code_version", h.provenance.code_version);
-  write_attr_string(c, prov.get(), "created", h.provenance.created);
-  write_attr_strings(c, prov.get(), "notes", h.provenance.notes);
-  std::vector<std::string> paths, hashes;
-  std::vector<std::uint64_t> bytes;
-  for (const auto& in : h.provenance.inputs) {
-    paths.push_back(in.path);
-    hashes.push_back(in.sha256);
-    bytes.push_back(in.bytes);
-  }
-  write_attr_strings(c, prov.get(), "input_paths", paths);
-  write_attr_strings(c, prov.get(), "input_sha256", hashes);
-  write_attr(c, prov.get(), "input_bytes", bytes);
+  write_provenance(c, prov.get(), h.provenance);
 }
 
 Series create_series(const Ctx& c, hid_t file, const TrajectoryHeader& h, int gzip) {
@@ -680,6 +685,15 @@ void TrajectoryWriter::append(const Frame& f) {
 }
 
 std::size_t TrajectoryWriter::frames() const { return impl_ ? impl_->frames : 0; }
+
+void TrajectoryWriter::update_provenance(const Provenance& provenance) {
+  if (!impl_ || !impl_->file.valid()) throw DataError("trajectory writer is closed");
+  auto& m = *impl_;
+  Handle prov = open_group(m.ctx, m.file.get(), "/parameters/provenance");
+  write_provenance(m.ctx, prov.get(), provenance);
+  m.header.provenance = provenance;
+  check(H5Fflush(m.file.get(), H5F_SCOPE_GLOBAL), m.ctx.file, "flush failed");
+}
 const TrajectoryHeader& TrajectoryWriter::header() const { return impl_->header; }
 
 void TrajectoryWriter::close() {

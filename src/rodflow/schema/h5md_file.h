@@ -46,6 +46,9 @@ class TrajectoryWriter {
   void append(const Frame& frame);
   std::size_t frames() const;
   const TrajectoryHeader& header() const;
+  // Rewrites /parameters/provenance (for what is known only after the last frame, such as an
+  // importer's checks and input hashes) and flushes.
+  void update_provenance(const Provenance& provenance);
   // Flushes and closes; called by the destructor too.
   void close();
 

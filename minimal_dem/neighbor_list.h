@@ -1,0 +1,85 @@
+// Cell lists + Verlet lists of sphere pairs with a skin (Allen & Tildesley, Computer Simulation
+// of Liquids, 2nd ed., Sec. 5.3), and the tangential contact history stored per pair in a flat
+// array that is carried over when the list is rebuilt (keyed by the pair of sphere indices).
+//
+// The list is a half list (i < j) in CSR form, each row sorted by j, plus its transpose (for
+// every sphere, the pairs in which it is the j), so that forces can be computed per pair and
+// summed per sphere in a fixed order: results do not depend on the thread count.
+// Pairs of spheres with the same group (spheres of one clump) and pairs of two wall spheres
+// (negative groups) are never listed: contacts inside one clump do not exist.
+#pragma once
+#include <array>
+#include <vector>
+
+#include "minimal_dem/vec3.h"
+
+namespace rodflow::dem {
+
+// The simulation box: periodic axes wrap into [lo, hi); other axes are open.
+struct Domain {
+  Vec3 lo, hi;
+  std::array<bool, 3> periodic{false, false, false};
+  double length(int a) const { return hi[a] - lo[a]; }
+  // Minimum image of a separation.
+  Vec3 min_image(Vec3 d) const {
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a]) d[a] -= length(a) * std::nearbyint(d[a] / length(a));
+    return d;
+  }
+  // Wraps x into the box on periodic axes; adds the crossings to image when given.
+  Vec3 wrap(Vec3 x, std::array<int, 3>* image = nullptr) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic[a]) continue;
+      const double k = std::floor((x[a] - lo[a]) / length(a));
+      if (k != 0) {
+        x[a] -= k * length(a);
+        if (x[a] >= hi[a]) x[a] = lo[a];  // round-off at the upper edge
+        if (image) (*image)[a] += static_cast<int>(k);
+      }
+    }
+    return x;
+  }
+};
+
+class NeighborList {
+ public:
+  // Builds the list for spheres at x (wrapped) with radii and groups; carries the history of
+  // pairs present before. Throws DataError when a periodic axis is shorter than 3 cells.
+  void build(const Domain& domain, const std::vector<Vec3>& x, const std::vector<double>& radius,
+             const std::vector<int>& group, double skin);
+  // True when some sphere moved more than skin/2 since the last build (minimum image).
+  bool needs_rebuild(const Domain& domain, const std::vector<Vec3>& x) const;
+
+  std::size_t pairs() const { return col_.size(); }
+  std::size_t builds() const { return builds_; }
+  const std::vector<int>& row_start() const { return row_start_; }  // n + 1
+  const std::vector<int>& col() const { return col_; }              // j of each pair
+  const std::vector<int>& tr_start() const { return tr_start_; }    // n + 1
+  const std::vector<int>& tr_pair() const { return tr_pair_; }      // pairs where the sphere is j
+  std::vector<Vec3>& history() { return history_; }
+  const std::vector<Vec3>& history() const { return history_; }
+
+  // Raw state for checkpoints: the pairs and their history (positions at build are restored
+  // by a rebuild-free restore of the same arrays).
+  struct State {
+    std::vector<int> row_start, col;
+    std::vector<Vec3> history, x_at_build;
+    double skin = 0;
+  };
+  State state() const { return {row_start_, col_, history_, x_build_, skin_}; }
+  void restore(const State& s);
+
+ private:
+  void transpose();
+  double skin_ = 0.3;
+  std::size_t builds_ = 0;
+  std::vector<int> row_start_, col_, tr_start_, tr_pair_;
+  std::vector<Vec3> history_;
+  std::vector<Vec3> x_build_;
+  // scratch (kept to avoid allocation)
+  std::vector<int> cell_of_, cell_start_, cell_items_, counts_;
+  std::vector<int> old_row_start_, old_col_;
+  std::vector<Vec3> old_history_;
+};
+
+}  // namespace rodflow::dem

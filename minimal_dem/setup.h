@@ -1,0 +1,26 @@
+// From a scene file (rodflow::scene::Scene, DESIGN.md §8) to the engine's Setup: templates,
+// bodies, walls and the contact law. Custom scenes map one to one; the bumpy lattice of the
+// paper's walls (fixed d = 1 spheres on a triangular lattice of spacing 1.5d, Sec. II) is built
+// here for the presets.
+#pragma once
+#include <vector>
+
+#include "minimal_dem/system.h"
+#include "rodflow/scene/scene.h"
+
+namespace rodflow::dem {
+
+// Triangular lattice of spacing a in the plane z = z0 over [0, lx) x [0, ly): rows along x,
+// row spacing a sqrt(3)/2, every other row shifted by a/2. lx must be a whole number of a.
+// periodic_y: ly must be an even number of rows and the rows start at half a row spacing;
+// otherwise the rows are centred in [0, ly] (as the shipped LIGGGHTS decks).
+std::vector<Vec3> bump_lattice(double lx, double ly, double z0, bool periodic_y, double spacing = 1.5);
+
+// The contact law, gravity, dt and skin of a (resolved) scene.
+void apply_common(const scene::Scene& scene, Setup& setup);
+
+// A custom scene: [box], [[wall]] planes (named "wall1", ...), [[body]]s. Throws UsageError
+// for another kind.
+Setup custom_setup(const scene::Scene& scene);
+
+}  // namespace rodflow::dem

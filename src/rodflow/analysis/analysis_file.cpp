@@ -1,0 +1,416 @@
+#include "rodflow/analysis/analysis_file.h"
+
+#include <hdf5.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "rodflow/analysis/hdf5_table.h"
+#include "rodflow/common/atomic_output.h"
+#include "rodflow/common/error.h"
+
+namespace rodflow::analysis {
+
+namespace {
+
+using Column = std::pair<std::string, const std::vector<double>*>;
+
+std::vector<double> as_double(const std::vector<int>& v) { return {v.begin(), v.end()}; }
+
+struct ProfileColumns {
+  std::vector<Column> doubles;
+  std::vector<std::pair<std::string, const std::vector<int>*>> ints;
+};
+
+ProfileColumns profile_columns(const Profiles& p) {
+  return {{{"z", &p.z}, {"z_mean", &p.z_mean}, {"n", &p.n}, {"v", &p.v}, {"v_err", &p.v_err}, {"dvdz", &p.dvdz},
+           {"dvdz_err", &p.dvdz_err}, {"gdot", &p.gdot}, {"gdot_err", &p.gdot_err}, {"omega_y", &p.omega_y},
+           {"omega_paper", &p.omega_paper}, {"omega_err", &p.omega_err}, {"S", &p.S}, {"S_err", &p.S_err},
+           {"S_planar", &p.S_planar}, {"S_planar_err", &p.S_planar_err}, {"S_director3d", &p.S_director3d},
+           {"S_director3d_err", &p.S_director3d_err}, {"S_qtensor", &p.S_qtensor}, {"S_qtensor_err", &p.S_qtensor_err},
+           {"theta_bar", &p.theta_bar}, {"theta_bar_err", &p.theta_bar_err}, {"phi", &p.phi}, {"phi_err", &p.phi_err},
+           {"strain", &p.strain}, {"dvdz_inslice", &p.dvdz_inslice}, {"dvdz_inslice_err", &p.dvdz_inslice_err},
+           {"dvdz_central", &p.dvdz_central}, {"dvdz_central_err", &p.dvdz_central_err},
+           {"dvdz_spline", &p.dvdz_spline}, {"dvdz_spline_err", &p.dvdz_spline_err}, {"dvdz_creep", &p.dvdz_creep},
+           {"v_rescaled", &p.v_rescaled}, {"talbot_rate", &p.talbot_rate}},
+          {{"kinematic_ok", &p.kinematic_ok}, {"orientation_ok", &p.orientation_ok}, {"zone", &p.zone}}};
+}
+
+std::vector<Column> orientation_columns(const OrientationResult& o) {
+  return {{"theta_centre", &o.theta_centres}, {"pdf", &o.pdf}, {"pdf_err", &o.pdf_err},
+          {"omega_theta", &o.omega_theta}, {"omega_theta_err", &o.omega_theta_err}, {"jeffery", &o.jeffery},
+          {"counts", &o.counts}};
+}
+
+std::vector<Column> transient_columns(const Transient& t) {
+  return {{"time", &t.time}, {"gamma_g", &t.gamma_g}, {"gamma_min", &t.gamma_min}, {"S", &t.S},
+          {"S_planar", &t.S_planar}, {"S_director3d", &t.S_director3d}, {"S_qtensor", &t.S_qtensor},
+          {"height", &t.height}};
+}
+
+std::vector<Column> transverse_columns(const TransverseProfile& t) {
+  return {{"y", &t.y}, {"n", &t.n}, {"v", &t.v}, {"omega_y", &t.omega_y}, {"v_rescaled", &t.v_rescaled},
+          {"omega_rescaled", &t.omega_rescaled}};
+}
+
+std::vector<std::pair<std::string, double>> zone_values(const ZoneResult& z) {
+  return {{"shear_lo", z.shear_lo}, {"shear_hi", z.shear_hi}, {"creep_lo", z.creep_lo}, {"creep_hi", z.creep_hi},
+          {"creep_lambda", z.creep_lambda}, {"creep_lambda_err", z.creep_lambda_err}, {"creep_vc", z.creep_vc},
+          {"creep_zc", z.creep_zc}, {"creep_rms_log", z.creep_rms_log}, {"slip_velocity", z.slip_velocity},
+          {"drive_velocity", z.drive_velocity}, {"localized", z.localized ? 1.0 : 0.0}};
+}
+
+std::vector<std::pair<std::string, double>> global_values(const GlobalResult& g) {
+  return {{"S", g.S}, {"S_err", g.S_err}, {"S_planar", g.S_planar}, {"S_planar_err", g.S_planar_err},
+          {"S_director3d", g.S_director3d}, {"S_director3d_err", g.S_director3d_err}, {"S_qtensor", g.S_qtensor},
+          {"S_qtensor_err", g.S_qtensor_err}, {"theta_bar", g.theta_bar}, {"theta_bar_err", g.theta_bar_err},
+          {"s2d", g.s2d}, {"k", g.k}, {"k_err", g.k_err}, {"k_chi2_dof", g.k_chi2_dof},
+          {"aspect_ratio", g.aspect_ratio}, {"jeffery_orbit_average", g.jeffery_orbit_average},
+          {"talbot_rate", g.talbot_rate}, {"kinematic_slices", static_cast<double>(g.kinematic_slices)},
+          {"orientation_slices", static_cast<double>(g.orientation_slices)},
+          {"window_frames", static_cast<double>(g.window_frames)}, {"bodies", static_cast<double>(g.bodies)}};
+}
+
+std::string number(double v) {
+  if (std::isnan(v)) return "nan";
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+std::string table_csv(const std::vector<Column>& cols) {
+  std::ostringstream s;
+  std::size_t rows = 0;
+  for (std::size_t c = 0; c < cols.size(); ++c) {
+    s << (c ? "," : "") << cols[c].first;
+    rows = std::max(rows, cols[c].second->size());
+  }
+  s << "\n";
+  for (std::size_t r = 0; r < rows; ++r) {
+    for (std::size_t c = 0; c < cols.size(); ++c)
+      s << (c ? "," : "") << (r < cols[c].second->size() ? number((*cols[c].second)[r]) : "");
+    s << "\n";
+  }
+  return s.str();
+}
+
+std::string key_value_csv(const std::vector<std::pair<std::string, double>>& kv) {
+  std::ostringstream s;
+  s << "key,value\n";
+  for (const auto& [k, v] : kv) s << k << "," << number(v) << "\n";
+  return s.str();
+}
+
+}  // namespace
+
+void write_analysis_file(const std::filesystem::path& path, const CaseResult& r, const schema::TrajectoryHeader& header,
+                         const AnalysisProvenance& prov) {
+  AtomicOutput out(path);
+  {
+    Hdf5Writer w(out.temporary_path());
+    const ProfileColumns pc = profile_columns(r.profiles);
+    for (const auto& [name, v] : pc.doubles) w.dataset("/profiles/" + name, *v);
+    for (const auto& [name, v] : pc.ints) w.dataset("/profiles/" + name, *v);
+    w.attribute("/profiles", "slice_thickness", r.options.slice);
+    w.attribute("/profiles", "derivative", to_string(r.options.derivative));
+    w.attribute("/profiles", "order_parameter", to_string(r.options.order));
+    w.attribute("/profiles", "units", "lengths in d, times in sqrt(d/g), angles in degrees; z above the bottom wall's sphere centres");
+    const OrientationResult& o = r.orientation;
+    w.dataset("/orientation/theta_edges", o.theta_edges);
+    for (const auto& [name, v] : orientation_columns(o))
+      w.dataset("/orientation/" + (name == "theta_centre" ? std::string("theta_centres") : name), *v);
+    for (const auto& [k, v] : global_values(r.global)) w.attribute("/global", k, v);
+    w.attribute("/global", "order_parameter", to_string(r.options.order));
+    w.attribute("/global", "derivative", to_string(r.options.derivative));
+    for (const auto& [name, v] : transient_columns(r.transient)) w.dataset("/transient/" + name, *v);
+    for (const auto& [k, v] : zone_values(r.zones)) w.scalar("/zones/" + k, v);
+    w.group("/transverse");
+    for (const auto& t : r.transverse)
+      for (const auto& [name, v] : transverse_columns(t)) w.dataset("/transverse/" + t.zone + "/" + name, *v);
+    // Parameters: the scene, the options, what was inferred, provenance.
+    w.group("/parameters/scene");
+    for (const auto& [k, v] : header.scene.numbers) w.attribute("/parameters/scene", k, v);
+    for (const auto& [k, v] : header.scene.strings) w.attribute("/parameters/scene", k, v);
+    if (!header.scene.toml.empty()) w.attribute("/parameters/scene", "toml", header.scene.toml);
+    const AnalysisOptions& op = r.options;
+    const std::string a = "/parameters/analysis";
+    w.attribute(a, "slice", op.slice);
+    w.attribute(a, "bulk", op.bulk);
+    w.attribute(a, "shear_start_option", op.shear_start);
+    w.attribute(a, "window_start_option", op.window_start);
+    w.attribute(a, "auto_window_strain", op.auto_window_strain);
+    w.attribute(a, "strain_kinematic", op.strain_kinematic);
+    w.attribute(a, "strain_orientation", op.strain_orientation);
+    w.attribute(a, "order_parameter", to_string(op.order));
+    w.attribute(a, "derivative", to_string(op.derivative));
+    w.attribute(a, "theta_bins", static_cast<double>(op.theta_bins));
+    w.attribute(a, "transverse_bin", op.transverse_bin);
+    w.attribute(a, "min_bodies", op.min_bodies);
+    w.attribute(a, "min_blocks", static_cast<double>(op.min_blocks));
+    w.attribute(a, "zone_tol_log", op.zones.tol_log);
+    w.attribute(a, "zone_linear_ratio", op.zones.linear_ratio);
+    w.attribute(a, "zone_min_points", static_cast<double>(op.zones.min_points));
+    const CaseSetup& s = r.setup;
+    const std::string st = "/parameters/setup";
+    w.attribute(st, "shear_start", s.shear_start);
+    w.attribute(st, "shear_start_source", s.shear_start_source);
+    w.attribute(st, "window_start", s.window_start);
+    w.attribute(st, "window_source", s.window_source);
+    w.attribute(st, "t_end", s.t_end);
+    w.attribute(st, "sidewalls", s.sidewalls ? 1.0 : 0.0);
+    w.attribute(st, "lx", s.lx);
+    w.attribute(st, "ly", s.ly);
+    w.attribute(st, "drive", s.bottom_drive ? "bottom" : "top");
+    w.attribute(st, "drive_velocity", s.drive_velocity);
+    w.attribute(st, "drive_velocity_source", s.drive_velocity_source);
+    w.attribute(st, "aspect_ratio", s.aspect_ratio);
+    w.attribute(st, "kind", s.kind);
+    w.attribute(st, "blocks_capped", static_cast<double>(s.blocks_capped));
+    std::string notices;
+    for (const auto& n : s.notices) notices += (notices.empty() ? "" : "\n") + n;
+    w.attribute(st, "notices", notices);
+    const std::string pv = "/parameters/provenance";
+    w.attribute(pv, "trajectory", prov.trajectory);
+    w.attribute(pv, "trajectory_source", header.provenance.source);
+    w.attribute(pv, "command_line", prov.command_line);
+    w.attribute(pv, "code_version", prov.code_version);
+    w.attribute(pv, "created", prov.created);
+    w.close();
+  }
+  out.commit();
+}
+
+namespace {
+
+// The names of the attributes of one object, split by type (numbers and strings), read with the
+// HDF5 C API (Hdf5Reader reads attributes by name only).
+struct AttributeNames {
+  std::vector<std::string> numbers, strings;
+};
+
+herr_t collect_attribute_name(hid_t loc, const char* name, const H5A_info_t*, void* data) {
+  auto* out = static_cast<AttributeNames*>(data);
+  const hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
+  if (a < 0) return 0;
+  const hid_t t = H5Aget_type(a);
+  const H5T_class_t cls = H5Tget_class(t);
+  if (cls == H5T_STRING) out->strings.emplace_back(name);
+  else if (cls == H5T_FLOAT || cls == H5T_INTEGER) out->numbers.emplace_back(name);
+  H5Tclose(t);
+  H5Aclose(a);
+  return 0;
+}
+
+AttributeNames attribute_names(const std::string& file, const std::string& object) {
+  AttributeNames names;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw DataError(file + ": cannot open as HDF5");
+  const hid_t g = H5Oopen(f, object.c_str(), H5P_DEFAULT);
+  if (g >= 0) {
+    hsize_t idx = 0;
+    H5Aiterate2(g, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attribute_name, &names);
+    H5Oclose(g);
+  }
+  H5Fclose(f);
+  if (g < 0) throw DataError(file + ": missing group " + object);
+  return names;
+}
+
+herr_t collect_group_name(hid_t loc, const char* name, const H5L_info_t*, void* data) {
+  H5O_info_t info;
+  if (H5Oget_info_by_name(loc, name, &info, H5P_DEFAULT) >= 0 && info.type == H5O_TYPE_GROUP)
+    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
+  return 0;
+}
+
+std::vector<std::string> child_groups(const std::string& file, const std::string& object) {
+  std::vector<std::string> names;
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) throw DataError(file + ": cannot open as HDF5");
+  const hid_t g = H5Gopen2(f, object.c_str(), H5P_DEFAULT);
+  if (g >= 0) {
+    hsize_t idx = 0;
+    H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_group_name, &names);
+    H5Gclose(g);
+  }
+  H5Fclose(f);
+  return names;
+}
+
+std::vector<int> as_int(const std::vector<double>& v) {
+  std::vector<int> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = static_cast<int>(std::lround(v[i]));
+  return out;
+}
+
+std::size_t as_size(double v) { return v > 0 ? static_cast<std::size_t>(std::llround(v)) : 0; }
+
+}  // namespace
+
+AnalysisFile read_analysis_file(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  if (!std::filesystem::is_regular_file(path)) throw DataError(file + ": no such file");
+  const Hdf5Reader f(path);
+  if (!f.exists("/profiles") || !f.exists("/global"))
+    throw DataError(file + ": not a rodflow analysis file (no /profiles or /global; trajectories need `rodflow analyze` first)");
+  AnalysisFile out;
+  out.path = path;
+  CaseResult& r = out.result;
+
+  // Profiles: every column profile_columns() writes.
+  ProfileColumns pc = profile_columns(r.profiles);
+  for (auto& [name, v] : pc.doubles) *const_cast<std::vector<double>*>(v) = f.dataset("/profiles/" + name);
+  for (auto& [name, v] : pc.ints) *const_cast<std::vector<int>*>(v) = as_int(f.dataset("/profiles/" + name));
+  const std::size_t slices = r.profiles.z.size();
+  for (const auto& [name, v] : pc.doubles)
+    if (v->size() != slices) throw DataError(file + ": /profiles/" + name + " has " + std::to_string(v->size()) +
+                                             " values, /profiles/z has " + std::to_string(slices));
+  for (const auto& [name, v] : pc.ints)
+    if (v->size() != slices) throw DataError(file + ": /profiles/" + name + " has " + std::to_string(v->size()) +
+                                             " values, /profiles/z has " + std::to_string(slices));
+  r.zones.zone = r.profiles.zone;
+  r.zones.dvdz_creep = r.profiles.dvdz_creep;
+  r.zones.v_rescaled = r.profiles.v_rescaled;
+
+  // Orientation.
+  OrientationResult& o = r.orientation;
+  o.theta_edges = f.dataset("/orientation/theta_edges");
+  for (const auto& [name, v] : orientation_columns(o))
+    *const_cast<std::vector<double>*>(v) =
+        f.dataset("/orientation/" + (name == "theta_centre" ? std::string("theta_centres") : name));
+
+  for (const auto& [name, v] : orientation_columns(o))
+    if (v->size() != o.theta_centres.size())
+      throw DataError(file + ": /orientation/" + name + " has " + std::to_string(v->size()) +
+                      " values, /orientation/theta_centres has " + std::to_string(o.theta_centres.size()));
+  if (!o.theta_edges.empty() && o.theta_edges.size() != o.theta_centres.size() + 1)
+    throw DataError(file + ": /orientation/theta_edges has " + std::to_string(o.theta_edges.size()) +
+                    " values for " + std::to_string(o.theta_centres.size()) + " bins");
+
+  // Global attributes.
+  GlobalResult& g = r.global;
+  const std::vector<std::pair<std::string, double*>> globals = {
+      {"S", &g.S}, {"S_err", &g.S_err}, {"S_planar", &g.S_planar}, {"S_planar_err", &g.S_planar_err},
+      {"S_director3d", &g.S_director3d}, {"S_director3d_err", &g.S_director3d_err}, {"S_qtensor", &g.S_qtensor},
+      {"S_qtensor_err", &g.S_qtensor_err}, {"theta_bar", &g.theta_bar}, {"theta_bar_err", &g.theta_bar_err},
+      {"s2d", &g.s2d}, {"k", &g.k}, {"k_err", &g.k_err}, {"k_chi2_dof", &g.k_chi2_dof},
+      {"aspect_ratio", &g.aspect_ratio}, {"jeffery_orbit_average", &g.jeffery_orbit_average},
+      {"talbot_rate", &g.talbot_rate}};
+  for (const auto& [name, p] : globals) *p = f.attribute("/global", name);
+  g.kinematic_slices = as_size(f.attribute("/global", "kinematic_slices"));
+  g.orientation_slices = as_size(f.attribute("/global", "orientation_slices"));
+  g.window_frames = as_size(f.attribute("/global", "window_frames"));
+  g.bodies = as_size(f.attribute("/global", "bodies"));
+
+  // Transient.
+  for (const auto& [name, v] : transient_columns(r.transient))
+    *const_cast<std::vector<double>*>(v) = f.dataset("/transient/" + name);
+
+  for (const auto& [name, v] : transient_columns(r.transient))
+    if (v->size() != r.transient.time.size())
+      throw DataError(file + ": /transient/" + name + " and /transient/time differ in length");
+
+  // Zones (scalars).
+  ZoneResult& z = r.zones;
+  const std::vector<std::pair<std::string, double*>> zones = {
+      {"shear_lo", &z.shear_lo}, {"shear_hi", &z.shear_hi}, {"creep_lo", &z.creep_lo}, {"creep_hi", &z.creep_hi},
+      {"creep_lambda", &z.creep_lambda}, {"creep_lambda_err", &z.creep_lambda_err}, {"creep_vc", &z.creep_vc},
+      {"creep_zc", &z.creep_zc}, {"creep_rms_log", &z.creep_rms_log}, {"slip_velocity", &z.slip_velocity},
+      {"drive_velocity", &z.drive_velocity}};
+  for (const auto& [name, p] : zones) *p = f.scalar("/zones/" + name);
+  z.localized = f.scalar("/zones/localized") != 0.0;
+
+  // Transverse profiles, one group per zone.
+  if (!f.exists("/transverse")) throw DataError(file + ": missing group /transverse");
+  for (const std::string& zone : child_groups(file, "/transverse")) {
+    TransverseProfile t;
+    t.zone = zone;
+    for (const auto& [name, v] : transverse_columns(t))
+      *const_cast<std::vector<double>*>(v) = f.dataset("/transverse/" + zone + "/" + name);
+    for (const auto& [name, v] : transverse_columns(t))
+      if (v->size() != t.y.size())
+        throw DataError(file + ": /transverse/" + zone + "/" + name + " and y differ in length");
+    r.transverse.push_back(std::move(t));
+  }
+
+  // Options and setup.
+  AnalysisOptions& op = r.options;
+  const std::string a = "/parameters/analysis";
+  op.slice = f.attribute(a, "slice");
+  op.bulk = f.attribute(a, "bulk");
+  op.shear_start = f.attribute(a, "shear_start_option");
+  op.window_start = f.attribute(a, "window_start_option");
+  op.auto_window_strain = f.attribute(a, "auto_window_strain");
+  op.strain_kinematic = f.attribute(a, "strain_kinematic");
+  op.strain_orientation = f.attribute(a, "strain_orientation");
+  try {
+    op.order = order_definition_from_string(f.string_attribute(a, "order_parameter"));
+    op.derivative = derivative_method_from_string(f.string_attribute(a, "derivative"));
+  } catch (const UsageError& e) {
+    throw DataError(file + ": " + a + ": " + e.what());
+  }
+  op.theta_bins = as_size(f.attribute(a, "theta_bins"));
+  op.transverse_bin = f.attribute(a, "transverse_bin");
+  op.min_bodies = f.attribute(a, "min_bodies");
+  op.min_blocks = as_size(f.attribute(a, "min_blocks"));
+  op.zones.tol_log = f.attribute(a, "zone_tol_log");
+  op.zones.linear_ratio = f.attribute(a, "zone_linear_ratio");
+  op.zones.min_points = as_size(f.attribute(a, "zone_min_points"));
+
+  CaseSetup& s = r.setup;
+  const std::string st = "/parameters/setup";
+  s.shear_start = f.attribute(st, "shear_start");
+  s.shear_start_source = f.string_attribute(st, "shear_start_source");
+  s.window_start = f.attribute(st, "window_start");
+  s.window_source = f.string_attribute(st, "window_source");
+  s.t_end = f.attribute(st, "t_end");
+  s.sidewalls = f.attribute(st, "sidewalls") != 0.0;
+  s.lx = f.attribute(st, "lx");
+  s.ly = f.attribute(st, "ly");
+  s.bottom_drive = f.string_attribute(st, "drive") != "top";
+  s.drive_velocity = f.attribute(st, "drive_velocity");
+  s.drive_velocity_source = f.string_attribute(st, "drive_velocity_source");
+  s.aspect_ratio = f.attribute(st, "aspect_ratio");
+  s.kind = f.string_attribute(st, "kind");
+  s.blocks_capped = as_size(f.attribute(st, "blocks_capped"));
+  std::istringstream notices(f.string_attribute(st, "notices"));
+  for (std::string line; std::getline(notices, line);)
+    if (!line.empty()) s.notices.push_back(line);
+
+  // The scene, as stored.
+  const AttributeNames scene = attribute_names(file, "/parameters/scene");
+  for (const auto& k : scene.numbers) out.scene.numbers[k] = f.attribute("/parameters/scene", k);
+  for (const auto& k : scene.strings) {
+    if (k == "toml") out.scene.toml = f.string_attribute("/parameters/scene", k);
+    else out.scene.strings[k] = f.string_attribute("/parameters/scene", k);
+  }
+
+  const std::string pv = "/parameters/provenance";
+  out.provenance.trajectory = f.string_attribute(pv, "trajectory");
+  out.trajectory_source = f.string_attribute(pv, "trajectory_source");
+  out.provenance.command_line = f.string_attribute(pv, "command_line");
+  out.provenance.code_version = f.string_attribute(pv, "code_version");
+  out.provenance.created = f.string_attribute(pv, "created");
+  return out;
+}
+
+void write_analysis_csv(const std::filesystem::path& dir, const CaseResult& r) {
+  std::filesystem::create_directories(dir);
+  const ProfileColumns pc = profile_columns(r.profiles);
+  std::vector<Column> cols = pc.doubles;
+  std::vector<std::vector<double>> ints;
+  ints.reserve(pc.ints.size());
+  for (const auto& [name, v] : pc.ints) {
+    ints.push_back(as_double(*v));
+    cols.emplace_back(name, &ints.back());
+  }
+  write_text_atomically(dir / "profiles.csv", table_csv(cols));
+  write_text_atomically(dir / "orientation.csv", table_csv(orientation_columns(r.orientation)));
+  write_text_atomically(dir / "transient.csv", table_csv(transient_columns(r.transient)));
+  write_text_atomically(dir / "zones.csv", key_value_csv(zone_values(r.zones)));
+  write_text_atomically(dir / "global.csv", key_value_csv(global_values(r.global)));
+  for (const auto& t : r.transverse) write_text_atomically(dir / ("transverse_" + t.zone + ".csv"), table_csv(transverse_columns(t)));
+}
+
+}  // namespace rodflow::analysis

@@ -1,0 +1,67 @@
+// The case analysis file (DESIGN.md §8 "Analysis file"; its dataset names are an interface read
+// by `rodflow fit` and the reports) and the same tables as CSV.
+//
+//   /profiles/{z, z_mean, n, v, v_err, dvdz, dvdz_err, gdot, gdot_err, omega_y, omega_paper,
+//              omega_err, S, S_err, S_planar(_err), S_director3d(_err), S_qtensor(_err),
+//              theta_bar, theta_bar_err, phi, phi_err, strain, kinematic_ok, orientation_ok, zone,
+//              dvdz_inslice(_err), dvdz_central(_err), dvdz_spline(_err), dvdz_creep, v_rescaled,
+//              talbot_rate}
+//   /orientation/{theta_edges, theta_centres, pdf, pdf_err, omega_theta, omega_theta_err,
+//                 jeffery, counts}
+//   /global  attributes S, S_err, S_planar(_err), S_director3d(_err), S_qtensor(_err), theta_bar,
+//            theta_bar_err, s2d, k, k_err, k_chi2_dof, aspect_ratio, jeffery_orbit_average,
+//            talbot_rate, kinematic_slices, orientation_slices, window_frames, bodies,
+//            order_parameter, derivative
+//   /transient/{time, gamma_g, gamma_min, S, S_planar, S_director3d, S_qtensor, height}
+//   /zones/{shear_lo, shear_hi, creep_lo, creep_hi, creep_lambda, creep_lambda_err, creep_vc,
+//           creep_zc, creep_rms_log, slip_velocity, drive_velocity, localized}  (scalar datasets)
+//   /transverse/<shear|creep>/{y, n, v, omega_y, v_rescaled, omega_rescaled}
+//   /parameters/scene (the trajectory's scene), /parameters/analysis (options),
+//   /parameters/setup (what was inferred), /parameters/provenance.
+// Angles in degrees, lengths in d, times in sqrt(d/g). Written atomically (common/atomic_output.h).
+// CSV: profiles.csv, orientation.csv, transient.csv, zones.csv, global.csv,
+// transverse_<zone>.csv, each with a header line.
+//
+// read_analysis_file() reads every dataset and attribute above back (for `rodflow report`, which
+// tabulates and plots them: paper Figs. 2-5): the CaseResult (zones.zone, dvdz_creep, v_rescaled
+// from /profiles; setup.notices split at newlines; the options and setup fields stored in
+// /parameters), the scene's attributes and the provenance. A file without /profiles and /global
+// is "not a rodflow analysis file"; a missing dataset or attribute is a DataError naming the file
+// and the object.
+#pragma once
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "rodflow/analysis/case_analysis.h"
+#include "rodflow/schema/trajectory.h"
+
+namespace rodflow::analysis {
+
+struct AnalysisProvenance {
+  std::string trajectory;       // path of the analysed trajectory
+  std::string command_line;
+  std::string code_version;
+  std::string created;          // ISO 8601 UTC
+};
+
+void write_analysis_file(const std::filesystem::path& path, const CaseResult& result,
+                         const schema::TrajectoryHeader& header, const AnalysisProvenance& provenance);
+
+// An analysis file as read back.
+struct AnalysisFile {
+  std::filesystem::path path;
+  CaseResult result;
+  schema::SceneParameters scene;  // /parameters/scene: numbers, strings, and the TOML text
+  AnalysisProvenance provenance;
+  std::string trajectory_source;  // /parameters/provenance trajectory_source
+};
+
+// Throws DataError naming the file (no such file, not HDF5, not an analysis file, missing object).
+AnalysisFile read_analysis_file(const std::filesystem::path& path);
+
+// Writes the CSV tables into dir (created when missing), each file atomically.
+void write_analysis_csv(const std::filesystem::path& dir, const CaseResult& result);
+
+}  // namespace rodflow::analysis

@@ -1,0 +1,448 @@
+#include "rodflow/io/dump_reader.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include "rodflow/common/error.h"
+
+namespace rodflow::io {
+namespace {
+
+// What one ATOMS column is stored as.
+enum class Slot : std::uint8_t {
+  kSkip, kId, kType, kMol,
+  kX, kY, kZ, kIx, kIy, kIz,
+  kVx, kVy, kVz, kOx, kOy, kOz, kFx, kFy, kFz,
+  kRadius, kMass,
+};
+
+bool is_blank(char c) { return c == ' ' || c == '\t'; }
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+
+std::vector<std::string_view> split(std::string_view s) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < s.size()) {
+    while (i < s.size() && is_blank(s[i])) ++i;
+    const std::size_t j = i;
+    while (i < s.size() && !is_blank(s[i])) ++i;
+    if (i > j) out.push_back(s.substr(j, i - j));
+  }
+  return out;
+}
+
+// Clinger's fast path: a decimal with at most 18 digits whose mantissa m <= 2^53 and whose
+// power of ten |e| <= 22 is m * 10^e or m / 10^-e with both operands exact doubles, so one
+// correctly rounded operation gives the correctly rounded value (the same as from_chars).
+// Every %g field of a dump takes this path; anything else returns false.
+bool parse_decimal_fast(const char* s, const char* q, double& value) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  bool negative = false;
+  if (s < q && (*s == '-' || *s == '+')) negative = *s++ == '-';
+  std::uint64_t mantissa = 0;
+  int digits = 0, exponent = 0;
+  for (; s < q && static_cast<unsigned>(*s - '0') < 10; ++s, ++digits) mantissa = 10 * mantissa + (*s - '0');
+  if (s < q && *s == '.')
+    for (++s; s < q && static_cast<unsigned>(*s - '0') < 10; ++s, ++digits, --exponent)
+      mantissa = 10 * mantissa + (*s - '0');
+  if (digits == 0 || digits > 18) return false;
+  if (s < q && (*s == 'e' || *s == 'E')) {
+    ++s;
+    bool negative_exponent = false;
+    if (s < q && (*s == '-' || *s == '+')) negative_exponent = *s++ == '-';
+    int e = 0, e_digits = 0;
+    for (; s < q && static_cast<unsigned>(*s - '0') < 10 && e_digits < 4; ++s, ++e_digits) e = 10 * e + (*s - '0');
+    if (e_digits == 0) return false;
+    exponent += negative_exponent ? -e : e;
+  }
+  if (s != q || mantissa > (std::uint64_t{1} << 53) || exponent < -22 || exponent > 22) return false;
+  const double m = static_cast<double>(mantissa);
+  value = exponent < 0 ? m / kPow10[-exponent] : m * kPow10[exponent];
+  if (negative) value = -value;
+  return true;
+}
+
+// Parses a whole field as a double; false when it is not a number. Subnormal or overflowing
+// values (from_chars reports them as out of range) go through strtod.
+bool parse_double(const char* p, const char* q, double& value) {
+  if (parse_decimal_fast(p, q, value)) return true;
+  const auto r = std::from_chars(p, q, value);
+  if (r.ec == std::errc() && r.ptr == q) return true;
+  if (r.ec == std::errc::result_out_of_range && r.ptr == q) {
+    value = std::strtod(std::string(p, q).c_str(), nullptr);
+    return true;
+  }
+  return false;
+}
+
+template <typename Int>
+bool parse_int(const char* p, const char* q, Int& value) {
+  const auto r = std::from_chars(p, q, value);
+  return r.ec == std::errc() && r.ptr == q;
+}
+
+}  // namespace
+
+// The column layout of an ATOMS header: where each label goes.
+struct DumpReader::Columns {
+  std::string header;  // the labels as written, to reuse the layout across frames
+  std::vector<Slot> slots;
+  std::vector<std::string> labels;
+  std::array<bool, 3> scaled{false, false, false};
+  std::array<bool, 3> unwrapped{false, false, false};
+};
+
+namespace {
+
+struct Labels {
+  std::vector<std::string_view> names;
+  int find(std::string_view name) const {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+}  // namespace
+
+DumpReader::DumpReader(const std::filesystem::path& path, WarningSink warn)
+    : lines_(path), warn_(std::move(warn)), columns_(std::make_unique<Columns>()) {}
+
+DumpReader::~DumpReader() = default;
+
+std::uint64_t DumpReader::bytes() const { return lines_.bytes(); }
+const std::string& DumpReader::path() const { return lines_.path(); }
+
+void DumpReader::fail(const std::string& what) const {
+  throw DataError(lines_.path() + ":" + std::to_string(lines_.line_number()) + ": " + what);
+}
+
+bool DumpReader::read_line(std::string_view& line) {
+  if (pending_) {
+    pending_ = false;
+    line = pending_line_;
+    return true;
+  }
+  return lines_.next(line);
+}
+
+void DumpReader::truncated(const DumpFrame* frame, const std::string& what) {
+  ++dropped_;
+  const std::string which = frame ? "the last frame (timestep " + std::to_string(frame->step) + ", line " +
+                                        std::to_string(frame->line) + ")"
+                                  : std::string("the last frame");
+  if (warn_)
+    warn_(lines_.path() + ":" + std::to_string(lines_.line_number()) + ": warning: " + which + " is truncated (" + what +
+          "): dropped");
+}
+
+namespace {
+
+// Fills the column layout from the labels after "ITEM: ATOMS". Returns an empty string when
+// fine, else what is missing.
+std::string layout_columns(const Labels& l, std::vector<Slot>& slots, std::array<bool, 3>& scaled,
+                           std::array<bool, 3>& unwrapped) {
+  slots.assign(l.names.size(), Slot::kSkip);
+  auto take = [&](std::string_view name, Slot s) {
+    const int i = l.find(name);
+    if (i >= 0 && slots[i] == Slot::kSkip) slots[i] = s;
+    return i >= 0;
+  };
+  if (!take("id", Slot::kId)) return "missing column 'id'";
+  if (!take("type", Slot::kType)) return "missing column 'type'";
+  if (!take("mol", Slot::kMol)) take("id_multisphere", Slot::kMol);
+  const char* axes[3] = {"x", "y", "z"};
+  const Slot pos[3] = {Slot::kX, Slot::kY, Slot::kZ};
+  for (int a = 0; a < 3; ++a) {
+    const std::string base = axes[a];
+    // Unwrapped coordinates first (no image flags needed), then wrapped; unscaled first.
+    if (take(base + "u", pos[a])) {
+      unwrapped[a] = true, scaled[a] = false;
+    } else if (take(base + "su", pos[a])) {
+      unwrapped[a] = true, scaled[a] = true;
+    } else if (take(base, pos[a])) {
+      unwrapped[a] = false, scaled[a] = false;
+    } else if (take(base + "s", pos[a])) {
+      unwrapped[a] = false, scaled[a] = true;
+    } else {
+      return "missing column '" + base + "' (or " + base + "u, " + base + "s, " + base + "su)";
+    }
+  }
+  take("ix", Slot::kIx), take("iy", Slot::kIy), take("iz", Slot::kIz);
+  auto triple = [&](const char* a, const char* b, const char* c, Slot sa) -> std::string {
+    const bool ha = l.find(a) >= 0, hb = l.find(b) >= 0, hc = l.find(c) >= 0;
+    if (!ha && !hb && !hc) return "";
+    if (!ha || !hb || !hc)
+      return std::string("missing column '") + (!ha ? a : !hb ? b : c) + "' (the other components are present)";
+    take(a, sa), take(b, static_cast<Slot>(static_cast<int>(sa) + 1)), take(c, static_cast<Slot>(static_cast<int>(sa) + 2));
+    return "";
+  };
+  for (const std::string& why : {triple("vx", "vy", "vz", Slot::kVx), triple("omegax", "omegay", "omegaz", Slot::kOx),
+                                 triple("fx", "fy", "fz", Slot::kFx)})
+    if (!why.empty()) return why;
+  take("radius", Slot::kRadius);
+  take("mass", Slot::kMass);
+  return "";
+}
+
+bool has_slot(const std::vector<Slot>& slots, Slot s) {
+  for (Slot x : slots)
+    if (x == s) return true;
+  return false;
+}
+
+void size_frame(DumpFrame& f, std::size_t n) {
+  f.id.resize(n);
+  f.type.resize(n);
+  f.mol.resize(f.has_mol ? n : 0);
+  f.x.resize(3 * n);
+  f.image.assign(3 * n, 0);
+  f.v.resize(f.has_velocity ? 3 * n : 0);
+  f.omega.resize(f.has_omega ? 3 * n : 0);
+  f.f.resize(f.has_force ? 3 * n : 0);
+  f.radius.resize(f.has_radius ? n : 0);
+  f.mass.resize(f.has_mass ? n : 0);
+}
+
+}  // namespace
+
+// Reads the items up to and including "ITEM: ATOMS". Returns false at a clean end of file or
+// a truncated header (warned).
+bool DumpReader::read_header(DumpFrame& frame) {
+  std::string_view line;
+  bool seen_timestep = false, seen_box = false;
+  std::int64_t natoms = -1;
+  // A header line always has a newline after it: without one the file was cut short.
+  auto need_line = [&](const char* what) {
+    if (read_line(line) && lines_.ended_with_newline()) return true;
+    truncated(&frame, std::string("end of file inside ") + what);
+    return false;
+  };
+  for (;;) {
+    if (!read_line(line)) {
+      if (seen_timestep) truncated(&frame, "end of file before ITEM: ATOMS");
+      return false;
+    }
+    if (!lines_.ended_with_newline() && !trim(line).empty()) {
+      truncated(seen_timestep ? &frame : nullptr, "end of file inside the frame header");
+      return false;
+    }
+    if (trim(line).empty()) continue;
+    if (!starts_with(line, "ITEM:")) {
+      if (!seen_timestep && frames_ > 0)
+        fail("atom count disagrees with the rows: more rows than NUMBER OF ATOMS (" + std::to_string(last_atoms_) +
+             ") in the frame of timestep " + std::to_string(last_step_) + " (line " + std::to_string(last_line_) + ")");
+      if (!seen_timestep)
+        fail("not a LAMMPS dump: expected 'ITEM: TIMESTEP', found '" + std::string(line.substr(0, 60)) + "'");
+      fail("unexpected line '" + std::string(line.substr(0, 60)) + "' outside an ITEM block");
+    }
+    const std::string_view item = trim(line.substr(5));
+    if (item == "TIMESTEP") {
+      if (seen_timestep) fail("ITEM: TIMESTEP before the ITEM: ATOMS block of the frame at line " + std::to_string(frame.line));
+      seen_timestep = true;
+      frame.line = lines_.line_number();
+      frame.file = lines_.path();
+      if (!need_line("ITEM: TIMESTEP")) return false;
+      const std::string_view t = trim(line);
+      if (!parse_int(t.data(), t.data() + t.size(), frame.step))
+        fail("timestep '" + std::string(t.substr(0, 40)) + "' is not an integer");
+      continue;
+    }
+    const bool known = starts_with(item, "NUMBER OF ATOMS") || starts_with(item, "BOX BOUNDS") || starts_with(item, "ATOMS");
+    if (!seen_timestep && known) fail("expected 'ITEM: TIMESTEP' before 'ITEM: " + std::string(item) + "'");
+    if (starts_with(item, "NUMBER OF ATOMS")) {
+      if (!need_line("ITEM: NUMBER OF ATOMS")) return false;
+      const std::string_view t = trim(line);
+      if (!parse_int(t.data(), t.data() + t.size(), natoms) || natoms < 0)
+        fail("number of atoms '" + std::string(t.substr(0, 40)) + "' is not a non-negative integer");
+    } else if (starts_with(item, "BOX BOUNDS")) {
+      const auto flags = split(item.substr(10));
+      for (auto fl : flags)
+        if (fl == "xy" || fl == "xz" || fl == "yz")
+          fail("triclinic box (BOX BOUNDS xy xz yz) is not supported: rodflow needs an orthogonal box");
+      for (int a = 0; a < 3; ++a) frame.boundary_flags[a] = a < static_cast<int>(flags.size()) ? std::string(flags[a]) : "ff";
+      for (int a = 0; a < 3; ++a) {
+        if (!need_line("ITEM: BOX BOUNDS")) return false;
+        const auto lohi = split(line);
+        if (lohi.size() != 2 || !parse_double(lohi[0].data(), lohi[0].data() + lohi[0].size(), frame.lo[a]) ||
+            !parse_double(lohi[1].data(), lohi[1].data() + lohi[1].size(), frame.hi[a]) || !std::isfinite(frame.lo[a]) ||
+            !std::isfinite(frame.hi[a]) || !(frame.hi[a] > frame.lo[a]))
+          fail("box bounds line '" + std::string(line.substr(0, 60)) + "' is not two finite numbers lo < hi");
+      }
+      seen_box = true;
+    } else if (starts_with(item, "ATOMS")) {
+      if (natoms < 0) fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
+      if (!seen_box) fail("ITEM: ATOMS before ITEM: BOX BOUNDS");
+      frame.atoms_line = lines_.line_number();
+      const std::string_view labels = trim(item.substr(5));
+      Columns& c = *columns_;
+      if (labels != c.header) {
+        Labels l{split(labels)};
+        const std::string why = layout_columns(l, c.slots, c.scaled, c.unwrapped);
+        if (!why.empty()) {
+          c.header.clear();
+          fail(why);
+        }
+        c.header = std::string(labels);
+        c.labels.assign(l.names.begin(), l.names.end());
+      }
+      frame.unwrapped = c.unwrapped;
+      frame.has_mol = has_slot(c.slots, Slot::kMol);
+      frame.has_image = {has_slot(c.slots, Slot::kIx), has_slot(c.slots, Slot::kIy), has_slot(c.slots, Slot::kIz)};
+      frame.has_velocity = has_slot(c.slots, Slot::kVx);
+      frame.has_omega = has_slot(c.slots, Slot::kOx);
+      frame.has_force = has_slot(c.slots, Slot::kFx);
+      frame.has_radius = has_slot(c.slots, Slot::kRadius);
+      frame.has_mass = has_slot(c.slots, Slot::kMass);
+      size_frame(frame, static_cast<std::size_t>(natoms));
+      return true;
+    } else {
+      // An ITEM block this reader does not know: skip its lines up to the next ITEM.
+      while (read_line(line)) {
+        if (starts_with(line, "ITEM:")) {
+          pending_ = true;
+          pending_line_ = line;
+          break;
+        }
+      }
+    }
+  }
+}
+
+// Reads n rows. Returns false when the file ends first (truncated frame, warned).
+bool DumpReader::read_rows(DumpFrame& frame, std::size_t n) {
+  const Columns& c = *columns_;
+  const std::size_t ncol = c.slots.size();
+  const Slot* slots = c.slots.data();
+  std::array<double, 3> scale{}, offset{};
+  for (int a = 0; a < 3; ++a) {
+    scale[a] = c.scaled[a] ? frame.hi[a] - frame.lo[a] : 1.0;
+    offset[a] = c.scaled[a] ? frame.lo[a] : 0.0;
+  }
+  std::string_view line;
+  for (std::size_t row = 0; row < n; ++row) {
+    if (!read_line(line)) {
+      truncated(&frame, std::to_string(row) + " of " + std::to_string(n) + " rows");
+      return false;
+    }
+    if (starts_with(line, "ITEM:"))
+      fail("atom count disagrees with the rows: NUMBER OF ATOMS is " + std::to_string(n) + " but the ATOMS block has " +
+           std::to_string(row) + " rows");
+    const char* p = line.data();
+    const char* e = p + line.size();
+    for (std::size_t col = 0; col < ncol; ++col) {
+      while (p < e && is_blank(*p)) ++p;
+      if (p == e) {
+        if (!lines_.ended_with_newline()) {
+          truncated(&frame, "the last row is cut short");
+          return false;
+        }
+        fail("row has " + std::to_string(col) + " fields, the ATOMS header names " + std::to_string(ncol));
+      }
+      const char* q = p;
+      while (q < e && !is_blank(*q)) ++q;
+      const Slot s = slots[col];
+      bool ok = true;
+      double value = 0.0;
+      switch (s) {
+        case Slot::kSkip:
+          break;
+        case Slot::kId:
+          ok = parse_int(p, q, frame.id[row]);
+          break;
+        case Slot::kType:
+          ok = parse_int(p, q, frame.type[row]);
+          break;
+        case Slot::kMol:
+          ok = parse_int(p, q, frame.mol[row]);
+          break;
+        case Slot::kIx:
+        case Slot::kIy:
+        case Slot::kIz:
+          ok = parse_int(p, q, frame.image[3 * row + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
+          break;
+        default: {
+          ok = parse_double(p, q, value);
+          if (ok && !std::isfinite(value))
+            fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") is " + std::string(p, q) +
+                 ": not a finite number");
+          const int k = static_cast<int>(s);
+          if (s <= Slot::kZ) {
+            const int a = k - static_cast<int>(Slot::kX);
+            frame.x[3 * row + a] = offset[a] + scale[a] * value;
+          } else if (s <= Slot::kVz) {
+            frame.v[3 * row + (k - static_cast<int>(Slot::kVx))] = value;
+          } else if (s <= Slot::kOz) {
+            frame.omega[3 * row + (k - static_cast<int>(Slot::kOx))] = value;
+          } else if (s <= Slot::kFz) {
+            frame.f[3 * row + (k - static_cast<int>(Slot::kFx))] = value;
+          } else if (s == Slot::kRadius) {
+            frame.radius[row] = value;
+          } else {
+            frame.mass[row] = value;
+          }
+        }
+      }
+      if (!ok) {
+        if (q == e && !lines_.ended_with_newline()) {
+          truncated(&frame, "the last row is cut short");
+          return false;
+        }
+        fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") '" + std::string(p, q).substr(0, 40) +
+             "' is not a number of the expected kind");
+      }
+      p = q;
+    }
+    while (p < e && is_blank(*p)) ++p;
+    if (p != e) fail("row has more fields than the " + std::to_string(ncol) + " the ATOMS header names");
+  }
+  return true;
+}
+
+bool DumpReader::next(DumpFrame& frame) {
+  if (!read_header(frame)) {
+    if (frames_ == 0 && dropped_ == 0 && lines_.bytes() == 0) throw DataError(lines_.path() + ":1: empty file");
+    if (frames_ == 0 && dropped_ == 0)
+      fail("no frame: the file holds no 'ITEM: TIMESTEP'");
+    return false;
+  }
+  if (!read_rows(frame, frame.id.size())) return false;
+  ++frames_;
+  last_atoms_ = frame.atoms();
+  last_step_ = frame.step;
+  last_line_ = frame.line;
+  return true;
+}
+
+std::int64_t read_first_timestep(const std::filesystem::path& path) {
+  LineReader lines(path, 64 * 1024);
+  std::string_view line;
+  while (lines.next(line)) {
+    if (trim(line) != "ITEM: TIMESTEP") {
+      if (!starts_with(line, "ITEM:") && !trim(line).empty() && lines.line_number() == 1)
+        throw DataError(lines.path() + ":1: not a LAMMPS dump: expected 'ITEM: TIMESTEP', found '" +
+                        std::string(line.substr(0, 60)) + "'");
+      continue;
+    }
+    std::int64_t step = 0;
+    if (!lines.next(line)) break;
+    const std::string_view t = trim(line);
+    if (!parse_int(t.data(), t.data() + t.size(), step))
+      throw DataError(lines.path() + ":" + std::to_string(lines.line_number()) + ": timestep '" +
+                      std::string(t.substr(0, 40)) + "' is not an integer");
+    return step;
+  }
+  if (lines.bytes() == 0) throw DataError(lines.path() + ":1: empty file");
+  throw DataError(lines.path() + ":" + std::to_string(lines.line_number()) + ": no complete 'ITEM: TIMESTEP' in the file");
+}
+
+}  // namespace rodflow::io

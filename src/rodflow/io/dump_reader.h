@@ -1,0 +1,105 @@
+// DumpReader: a streaming parser of LAMMPS/LIGGGHTS `dump custom` text files (plain or gzip),
+// one frame at a time. A frame is
+//   ITEM: TIMESTEP / ITEM: NUMBER OF ATOMS / ITEM: BOX BOUNDS <flags> (3 lines lo hi) /
+//   ITEM: ATOMS <labels> followed by one row per atom.
+// Columns are found by label, in any order (as LAMMPS's reader_native does): id, type,
+// mol | id_multisphere, x|xu|xs|xsu (and y.., z..), ix iy iz, vx vy vz, omegax omegay omegaz,
+// fx fy fz, radius, mass; other columns are skipped. Scaled coordinates are converted with the
+// box; unwrapped ones (xu, xsu) are flagged so that image flags are not applied twice. Rows may
+// come in any order. ITEM blocks it does not know (UNITS, TIME, anything else) are skipped.
+// Triclinic boxes (BOX BOUNDS xy xz yz) are refused.
+//
+// Errors: DataError with one line "FILE:LINE: what is wrong" (missing column, non-numeric or
+// non-finite field, wrong field count, rows disagreeing with NUMBER OF ATOMS, not a dump).
+// A frame cut off by the end of the file is dropped with a warning (truncated last frame).
+#pragma once
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rodflow/io/line_reader.h"
+
+namespace rodflow::io {
+
+// Receives warnings (one line each, no trailing newline).
+using WarningSink = std::function<void(const std::string&)>;
+
+// One frame as a structure of arrays, row order as in the file. Vectors of 3 are x,y,z-interleaved.
+struct DumpFrame {
+  std::string file;
+  std::int64_t line = 0;        // line of "ITEM: TIMESTEP"
+  std::int64_t atoms_line = 0;  // line of "ITEM: ATOMS ..."; row i is on line atoms_line + 1 + i
+  std::int64_t step = 0;
+  std::array<double, 3> lo{}, hi{};
+  std::array<std::string, 3> boundary_flags{"ff", "ff", "ff"};  // e.g. "pp", "ff", "fm"
+
+  bool has_mol = false;
+  std::array<bool, 3> has_image{false, false, false};
+  std::array<bool, 3> unwrapped{false, false, false};  // xu / xsu: coordinates already unwrapped
+  bool has_velocity = false;
+  bool has_omega = false;
+  bool has_force = false;
+  bool has_radius = false;
+  bool has_mass = false;
+
+  std::vector<std::int64_t> id;
+  std::vector<std::int32_t> type;
+  std::vector<std::int64_t> mol;      // when has_mol
+  std::vector<double> x;              // 3 per atom (scaled coordinates already converted)
+  std::vector<std::int32_t> image;    // 3 per atom, 0 where the column is absent
+  std::vector<double> v, omega, f;    // 3 per atom when present
+  std::vector<double> radius, mass;   // when present
+
+  std::size_t atoms() const { return id.size(); }
+  bool periodic(int axis) const { return boundary_flags[axis] == "pp"; }
+  double length(int axis) const { return hi[axis] - lo[axis]; }
+  std::int64_t row_line(std::size_t row) const { return atoms_line + 1 + static_cast<std::int64_t>(row); }
+  // "FILE:LINE" of a row, for messages.
+  std::string where(std::size_t row) const { return file + ":" + std::to_string(row_line(row)); }
+};
+
+class DumpReader {
+ public:
+  DumpReader(const std::filesystem::path& path, WarningSink warn);
+  ~DumpReader();
+  DumpReader(const DumpReader&) = delete;
+  DumpReader& operator=(const DumpReader&) = delete;
+
+  // Reads the next complete frame into frame (buffers reused). Returns false at end of file
+  // (a truncated last frame is dropped with a warning). Throws DataError on bad input.
+  bool next(DumpFrame& frame);
+  // Decompressed bytes consumed so far.
+  std::uint64_t bytes() const;
+  std::size_t frames_read() const { return frames_; }
+  std::size_t frames_dropped() const { return dropped_; }
+  const std::string& path() const;
+
+ private:
+  struct Columns;
+  bool read_line(std::string_view& line);
+  bool read_header(DumpFrame& frame);
+  bool read_rows(DumpFrame& frame, std::size_t n);
+  void truncated(const DumpFrame* frame, const std::string& what);  // frame: null before its TIMESTEP
+  [[noreturn]] void fail(const std::string& what) const;
+
+  LineReader lines_;
+  WarningSink warn_;
+  std::unique_ptr<Columns> columns_;
+  bool pending_ = false;  // the current line of lines_ has not been consumed yet
+  std::string_view pending_line_;
+  std::size_t frames_ = 0;
+  std::size_t dropped_ = 0;
+  std::size_t last_atoms_ = 0;  // of the last complete frame, for messages
+  std::int64_t last_step_ = 0;
+  std::int64_t last_line_ = 0;
+};
+
+// The timestep of the first frame of a dump file (reads only its first lines). Throws
+// DataError for an unreadable or empty file or one that does not start like a dump.
+std::int64_t read_first_timestep(const std::filesystem::path& path);
+
+}  // namespace rodflow::io

@@ -1,0 +1,63 @@
+// LIGGGHTS 3.8 input decks for a rodflow scene (the scale-out route: the same scene file runs
+// on a cluster with `mpirun -np N liggghts`, and its dumps come back through `rodflow import`).
+//
+// The deck reproduces minimal_dem's physics with LIGGGHTS-PUBLIC 3.8 syntax (tested with the
+// Debian package liggghts 3.8.0+repack1):
+//   - clumps: fix particletemplate/multisphere (the template's sphere offsets, exact union
+//     geometry; LIGGGHTS re-estimates mass and inertia by Monte Carlo) + fix multisphere; R = 1
+//     spheres use particletemplate/sphere + nve/sphere and carry no clump bookkeeping;
+//     polydispersity +-p: 5 templates scaled by 1-p .. 1+p with equal weights;
+//   - contact law: pair gran hooke/stiffness, tangential history, no tangential damping,
+//     kt = kt_over_kn kn, friction per type pair (mu_p between grains and with the bumps, mu_w
+//     with the sidewalls); gamman per type pair so that every kind of contact has the scene's
+//     restitution at its LIGGGHTS effective mass (grain-grain M/2, grain with a frozen bump or a
+//     flat wall M, grain with a top-wall bump the reduced mass), i.e. the translational
+//     effective mass of the scene's default; the contact-point option has no LIGGGHTS
+//     equivalent and is refused;
+//   - walls: bumpy walls of d = 1 spheres (geometry/bump_lattice.h), the bottom frozen and, in
+//     CS, moved at V by fix move; the top wall of mass M_tilde M_g (M_g measured in LIGGGHTS
+//     after insertion) placed 1.2 d above the settled pile and moving rigidly in z only
+//     (aveforce + setforce + nve in CS; aveforce + move linear V 0 NULL in SS); flat frictional
+//     sidewalls (wall/gran primitive yplane, model keywords after `primitive`); gravity, tilted
+//     by psi in SSH (vertical during deposition, psi_prep_deg for prep_time, then psi_deg);
+//     without gravity (SS option) the grains deposit under gravity and only the top wall keeps
+//     its weight once the drive starts;
+//   - insertion: insert/pack with random (or, aligned, template) orientation in a region tall
+//     enough for a packing fraction of 0.18, topped up in 8 passes 0.02 apart because LIGGGHTS's
+//     default subdomain-border check refuses grains near rank borders (the
+//     `no` setting loses atoms on several ranks);
+//   - output: `dump custom` every output_interval of the driven stage, one file per frame,
+//     dump.<name>.<step>.txt, with the columns the importer needs (id type mol x y z ix iy iz
+//     v omega f radius mass), defined after fix multisphere.
+// Custom (verification) scenes are refused: they have explicit bodies that LIGGGHTS inserts
+// differently.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rodflow/scene/scene.h"
+
+namespace rodflow::io {
+
+struct DeckOptions {
+  std::string name = "rodflow";  // in.<name>, dump.<name>.*.txt
+  int ranks = 2;                 // for the command line written in the README
+};
+
+struct Deck {
+  std::vector<std::pair<std::string, std::string>> files;  // file name -> content
+  std::string run_command;  // run from the deck's folder
+  std::string main_input;   // in.<name>
+  std::string dump_pattern; // dump.<name>.*.txt
+};
+
+// Throws UsageError for scenes LIGGGHTS cannot run as written (custom scenes, the contact-point
+// effective mass) and for a bad name.
+Deck make_liggghts_deck(const scene::Scene& scene, const DeckOptions& options);
+
+// Writes every file of the deck into dir (created), each atomically.
+void write_deck(const Deck& deck, const std::filesystem::path& dir);
+
+}  // namespace rodflow::io

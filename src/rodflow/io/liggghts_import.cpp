@@ -1,0 +1,390 @@
+#include "rodflow/io/liggghts_import.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <future>
+#include <iomanip>
+#include <memory>
+#include <numeric>
+#include <sstream>
+
+#include "rodflow/common/atomic_output.h"
+#include "rodflow/common/clock.h"
+#include "rodflow/common/error.h"
+#include "rodflow/common/sha256.h"
+#include "rodflow/geometry/clump_template.h"
+#include "rodflow/io/async_appender.h"
+#include "rodflow/io/scene_hints.h"
+#include "rodflow/version.h"
+
+namespace rodflow::io {
+namespace fs = std::filesystem;
+namespace {
+
+std::string fmt(double x, int precision = 6) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << x;
+  return s.str();
+}
+
+// The frames of several dump files in turn, one file open at a time.
+class FrameSource {
+ public:
+  FrameSource(std::vector<fs::path> files, WarningSink warn) : files_(std::move(files)), warn_(std::move(warn)) {}
+
+  bool next(DumpFrame& frame) {
+    for (;;) {
+      if (!reader_) {
+        if (index_ == files_.size()) return false;
+        reader_ = std::make_unique<DumpReader>(files_[index_++], warn_);
+      }
+      if (reader_->next(frame)) return true;
+      close_current();
+    }
+  }
+  std::uint64_t bytes() const { return bytes_done_ + (reader_ ? reader_->bytes() : 0); }
+  std::size_t dropped() const { return dropped_ + (reader_ ? reader_->frames_dropped() : 0); }
+
+ private:
+  void close_current() {
+    bytes_done_ += reader_->bytes();
+    dropped_ += reader_->frames_dropped();
+    reader_.reset();
+  }
+
+  std::vector<fs::path> files_;
+  WarningSink warn_;
+  std::size_t index_ = 0;
+  std::unique_ptr<DumpReader> reader_;
+  std::uint64_t bytes_done_ = 0;
+  std::size_t dropped_ = 0;
+};
+
+std::vector<schema::InputFile> hash_inputs(const std::vector<fs::path>& inputs) {
+  std::vector<schema::InputFile> out;
+  for (const auto& p : inputs) {
+    std::error_code ec;
+    const auto bytes = fs::file_size(p, ec);
+    out.push_back({p.string(), sha256_file(p), ec ? 0 : static_cast<std::uint64_t>(bytes)});
+  }
+  return out;
+}
+
+// The grain spheres must have d = 1: rodflow works in the paper's reduced units.
+void check_reduced_units(const DumpFrame& f, const ClumpOptions& options) {
+  if (!f.has_radius) return;
+  for (std::size_t r = 0; r < f.atoms(); ++r) {
+    const bool grain = std::find(options.grain_types.begin(), options.grain_types.end(), f.type[r]) !=
+                           options.grain_types.end() && !(f.has_mol && f.mol[r] == -1);
+    if (grain && std::abs(f.radius[r] - 0.5) > 1e-6)
+      throw DataError(f.where(r) + ": grain sphere radius " + fmt(f.radius[r]) +
+                      ": rodflow needs reduced units with sphere diameter d = 1 (radius 0.5); unit conversion is "
+                      "not implemented");
+  }
+}
+
+// The clump template: R from the scene, else from the measured sphere spacing.
+geometry::ClumpTemplate choose_template(const ClumpLayout& layout, const DumpFrame& first, const SceneHints& hints,
+                                        std::vector<std::string>& notes) {
+  const int n = layout.spheres_per_body;
+  try {
+    if (n == 1) {
+      if (hints.aspect_ratio && *hints.aspect_ratio != 1.0)
+        throw DataError(first.file + ": the scene says aspect_ratio " + fmt(*hints.aspect_ratio) +
+                        " but the dump's bodies are single spheres");
+      return geometry::make_clump_template(1.0);
+    }
+    if (hints.aspect_ratio) {
+      notes.push_back("template: R = " + fmt(*hints.aspect_ratio) + " from the scene file, " + std::to_string(n) +
+                      " spheres per clump");
+      return geometry::make_clump_template(*hints.aspect_ratio, n);
+    }
+    const double s = mean_sphere_spacing(layout, first);
+    const double measured = 1.0 + (n - 1) * s;
+    const double R = std::round(measured * 1000.0) / 1000.0;
+    notes.push_back("template: R = " + fmt(R) + " from the first frame's mean sphere spacing " + fmt(s, 7) +
+                    " (R = 1 + (n-1) s = " + fmt(measured, 7) + " for n = " + std::to_string(n) +
+                    " spheres, rounded to 0.001)");
+    return geometry::make_clump_template(R, n);
+  } catch (const UsageError& e) {
+    throw DataError(first.file + ":" + std::to_string(first.atoms_line) + ": no valid clump template: " + e.what());
+  }
+}
+
+schema::TrajectoryHeader make_header(const ClumpLayout& layout, const geometry::ClumpTemplate& clump,
+                                     const DumpFrame& first, const SceneHints& hints,
+                                     const std::optional<double>& dt) {
+  schema::TrajectoryHeader h;
+  for (int a = 0; a < 3; ++a)
+    h.boundary[a] = first.periodic(a) ? schema::Boundary::kPeriodic : schema::Boundary::kNone;
+  h.origin = first.lo;
+  h.id = layout.body_id;
+  h.species.assign(layout.bodies(), 0);
+  h.mass.assign(layout.bodies(), clump.mass);
+  h.inertia.reserve(3 * layout.bodies());
+  for (std::size_t b = 0; b < layout.bodies(); ++b) h.inertia.insert(h.inertia.end(), clump.inertia.begin(), clump.inertia.end());
+  h.templates = {clump};
+  h.walls = describe_walls(layout, first);
+  h.observables = {"kinetic_energy", "rotational_energy"};
+  auto& sc = h.scene;
+  sc.numbers["aspect_ratio"] = clump.aspect_ratio;
+  sc.numbers["spheres_per_clump"] = clump.spheres;
+  sc.numbers["sidewalls"] = first.periodic(1) ? 0.0 : 1.0;
+  sc.numbers["lx"] = first.length(0);
+  sc.numbers["ly"] = first.length(1);
+  if (dt) sc.numbers["dt"] = *dt;
+  sc.strings["importer"] = "liggghts";
+  sc.strings["membership"] = layout.membership;
+  sc.toml = hints.toml;
+  h.provenance.source = "liggghts import";
+  h.provenance.code_version = kVersion;
+  h.provenance.created = utc_timestamp();
+  return h;
+}
+
+std::vector<std::string> static_notes(const ClumpLayout& layout, const DumpFrame& first, const schema::TrajectoryHeader& h,
+                                      const std::optional<double>& dt) {
+  std::vector<std::string> notes;
+  notes.push_back("membership: " + layout.membership + "; " + std::to_string(layout.bodies()) + " bodies");
+  notes.push_back("centre of mass = mean of the sphere centres (equal spheres, symmetric template); velocity = mean "
+                  "of the sphere velocities (the rotational parts cancel); axis = last minus first sphere by atom id; "
+                  "angular velocity = the omega column");
+  notes.push_back("mass and inertia: the template's exact union values (mass " + fmt(h.templates[0].mass, 7) + ")");
+  for (int a = 0; a < 3; ++a) {
+    if (!first.periodic(a) || first.unwrapped[a]) continue;
+    const char axis = "xyz"[a];
+    if (first.has_image[a])
+      notes.push_back(std::string("periodic ") + axis + ": unwrapped with the image flags i" + axis);
+    else
+      notes.push_back(std::string("periodic ") + axis + " without i" + axis + ": spheres unwrapped by minimum image within "
+                      "a clump, centres followed between frames by minimum image (valid while a body moves less than "
+                      "half the box between frames)");
+  }
+  for (std::size_t w = 0; w < layout.walls.size(); ++w)
+    notes.push_back("wall " + layout.walls[w].name + ": " + std::to_string(layout.walls[w].atom_ids.size()) +
+                    " spheres of type " + std::to_string(layout.walls[w].type));
+  if (layout.ignored_atoms) notes.push_back(std::to_string(layout.ignored_atoms) + " atoms of other types ignored");
+  if (!first.has_velocity) notes.push_back("the dump has no vx vy vz: velocities are zero");
+  if (!first.has_omega) notes.push_back("the dump has no omegax..z: angular velocities are zero");
+  notes.push_back(dt ? "time = step * dt, dt = " + fmt(*dt, 10) : "no dt given: time = step");
+  return notes;
+}
+
+std::vector<std::string> final_notes(std::vector<std::string> notes, const ImportSummary& s) {
+  if (s.spheres_per_clump > 1)
+    notes.push_back("rigidity: worst sphere-spacing deviation " + fmt(s.worst_rigidity, 3) + " d (tolerance " +
+                    fmt(s.rigidity_tolerance, 3) + " d, from the 6-digit %g of the dump)");
+  notes.push_back("omega: the spheres of a body agree within " + fmt(s.worst_omega_disagreement, 3));
+  if (s.mass_column)
+    notes.push_back("LIGGGHTS mass column: " + fmt(*s.mass_column, 7) + " per clump (its Monte Carlo estimate); the "
+                    "trajectory uses the exact union mass " + fmt(s.template_mass, 7));
+  if (s.duplicates) notes.push_back(std::to_string(s.duplicates) + " repeated timesteps: the later frame kept");
+  if (s.dropped) notes.push_back(std::to_string(s.dropped) + " truncated frames dropped");
+  return notes;
+}
+
+// Holds one frame back so that a repeated timestep can replace it (keep the later).
+class FramePipeline {
+ public:
+  // writer (null: build only) is fed through appender, on its thread.
+  FramePipeline(ClumpBuilder& builder, schema::TrajectoryWriter* writer, AsyncAppender* appender, fs::path path,
+                const schema::TrajectoryHeader& header, std::optional<double> dt, WarningSink& warn,
+                ImportSummary& summary)
+      : builder_(builder), writer_(writer), appender_(appender), path_(std::move(path)), dt_(dt), warn_(warn),
+        summary_(summary) {
+    out_.resize(header);
+  }
+
+  // Takes the next frame; the previous one is written unless f repeats its timestep.
+  void push(DumpFrame& f) {
+    ++summary_.frames_parsed;
+    if (has_pending_) {
+      if (f.step == pending_.step) {
+        ++summary_.duplicates;
+        if (warn_)
+          warn_(f.file + ":" + std::to_string(f.line) + ": warning: timestep " + std::to_string(f.step) +
+                " repeats the frame at " + pending_.file + ":" + std::to_string(pending_.line) + ": keeping the later");
+      } else if (f.step < pending_.step) {
+        rewind(f);
+      } else {
+        emit();
+      }
+    }
+    std::swap(pending_, f);
+    has_pending_ = true;
+  }
+  void finish() {
+    if (has_pending_) emit();
+    has_pending_ = false;
+  }
+
+ private:
+  // The timestep went back (a restarted run appending to its dump, or files overlapping in
+  // time): the later frames win, so the frames written from f.step on are dropped and the
+  // trajectory is reopened after the last earlier frame.
+  void rewind(const DumpFrame& f) {
+    const auto keep = static_cast<std::size_t>(std::lower_bound(steps_.begin(), steps_.end(), f.step) - steps_.begin());
+    const std::size_t replaced = steps_.size() - keep + 1;  // + the pending frame
+    if (warn_)
+      warn_(f.file + ":" + std::to_string(f.line) + ": warning: timestep " + std::to_string(f.step) +
+            " goes back (the previous frame was timestep " + std::to_string(pending_.step) + " at " + pending_.file +
+            ":" + std::to_string(pending_.line) + "): the later frames replace the " + std::to_string(replaced) +
+            " frames from timestep " + std::to_string(f.step) + " on");
+    summary_.duplicates += replaced;
+    steps_.resize(keep);
+    summary_.frames = keep;
+    has_pending_ = false;
+    if (writer_) {
+      appender_->drain();
+      writer_->close();
+      *writer_ = schema::TrajectoryWriter::reopen(path_, keep);
+    }
+  }
+
+  void emit() {
+    builder_.compute(pending_, out_);
+    out_.step = pending_.step;
+    out_.time = dt_ ? static_cast<double>(pending_.step) * *dt_ : static_cast<double>(pending_.step);
+    if (writer_) appender_->push(out_);  // out_ comes back as a recycled buffer
+    steps_.push_back(pending_.step);
+    if (summary_.frames == 0) summary_.first_step = pending_.step;
+    summary_.last_step = pending_.step;
+    ++summary_.frames;
+  }
+
+  ClumpBuilder& builder_;
+  schema::TrajectoryWriter* writer_;
+  AsyncAppender* appender_;
+  fs::path path_;
+  std::optional<double> dt_;
+  WarningSink& warn_;
+  ImportSummary& summary_;
+  schema::Frame out_;
+  std::vector<std::int64_t> steps_;  // of the frames written
+  DumpFrame pending_;
+  bool has_pending_ = false;
+};
+
+}  // namespace
+
+bool ImportOptions::IsValid(std::string* why) const {
+  auto no = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (inputs.empty()) return no("no dump files given");
+  if (dt && !(*dt > 0.0 && std::isfinite(*dt))) return no("--dt must be a positive number");
+  return clumps.IsValid(why);
+}
+
+std::vector<fs::path> order_by_first_timestep(const std::vector<fs::path>& inputs) {
+  std::vector<std::pair<std::int64_t, std::size_t>> keys;
+  for (std::size_t i = 0; i < inputs.size(); ++i) keys.push_back({read_first_timestep(inputs[i]), i});
+  std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<fs::path> out;
+  for (const auto& k : keys) out.push_back(inputs[k.second]);
+  return out;
+}
+
+std::string ImportSummary::one_line() const {
+  std::ostringstream s;
+  s << "imported " << frames << " frames x " << bodies;
+  if (spheres_per_clump > 1)
+    s << " clumps (R = " << aspect_ratio << ", " << spheres_per_clump << " spheres per clump, " << membership << ")";
+  else
+    s << " bodies (single spheres, " << membership << ")";
+  if (!walls.empty()) {
+    s << ", walls";
+    for (const auto& w : walls) s << " " << w;
+  }
+  s.precision(2);
+  if (spheres_per_clump > 1) s << "; worst rigidity deviation " << std::scientific << worst_rigidity << " d";
+  s << std::fixed << std::setprecision(1) << "; " << text_bytes / 1e6 << " MB of dump text in " << std::setprecision(2) << seconds
+    << " s (" << std::setprecision(0) << megabytes_per_second() << " MB/s)";
+  return s.str();
+}
+
+ImportSummary import_liggghts(const ImportOptions& options) {
+  std::string why;
+  if (!options.IsValid(&why)) throw UsageError(why);
+  const Stopwatch clock;
+  WarningSink warn = options.warn ? options.warn : WarningSink([](const std::string& m) {
+    std::fprintf(stderr, "%s\n", m.c_str());
+  });
+  const SceneHints hints = options.scene ? read_scene_hints(*options.scene) : SceneHints{};
+  const std::optional<double> dt = options.dt ? options.dt : hints.dt;
+  ClumpOptions clump_options = options.clumps;
+  if (clump_options.spheres_per_clump == 0 && hints.aspect_ratio)
+    clump_options.spheres_per_clump = hints.spheres_per_clump.value_or(0) > 0
+                                          ? *hints.spheres_per_clump
+                                          : geometry::default_sphere_count(*hints.aspect_ratio);
+
+  const std::vector<fs::path> files = order_by_first_timestep(options.inputs);
+  const bool write = !options.output.empty();
+  std::future<std::vector<schema::InputFile>> hashes;  // hashed alongside the parsing
+  if (write) hashes = std::async(std::launch::async, hash_inputs, options.inputs);
+
+  FrameSource source(files, warn);
+  DumpFrame frame;
+  if (!source.next(frame))
+    throw DataError(files.front().string() + ": no complete frame in the dump file(s)");
+  check_reduced_units(frame, clump_options);
+  ClumpLayout layout = make_layout(frame, clump_options);
+  std::vector<std::string> notes;
+  const geometry::ClumpTemplate clump = choose_template(layout, frame, hints, notes);
+  schema::TrajectoryHeader header = make_header(layout, clump, frame, hints, dt);
+  for (auto& n : static_notes(layout, frame, header, dt)) notes.push_back(std::move(n));
+  header.provenance.command_line = options.command_line;
+  header.provenance.notes = notes;
+  if (!dt) warn("notice: no --dt (nor [run] dt in a scene file): time = step");
+
+  ImportSummary summary;
+  summary.bodies = layout.bodies();
+  summary.spheres_per_clump = layout.spheres_per_body;
+  summary.aspect_ratio = clump.aspect_ratio;
+  summary.template_mass = clump.mass;
+  summary.membership = layout.membership;
+  summary.rigidity_tolerance = clump_options.rigidity_tolerance;
+  for (const auto& w : header.walls) summary.walls.push_back(w.name);
+
+  std::optional<AtomicOutput> output;
+  std::optional<schema::TrajectoryWriter> writer;
+  if (write) {
+    output.emplace(options.output);
+    writer.emplace(output->temporary_path(), header, options.write);
+  }
+  ClumpBuilder builder(std::move(layout), clump, clump_options);
+  {
+    std::optional<AsyncAppender> appender;
+    if (writer) appender.emplace(*writer, header);
+    FramePipeline pipeline(builder, writer ? &*writer : nullptr, appender ? &*appender : nullptr,
+                           write ? output->temporary_path() : fs::path(), header, dt, warn, summary);
+    do {
+      pipeline.push(frame);
+      if (options.progress) options.progress(summary.frames_parsed, source.bytes());
+    } while (source.next(frame));
+    pipeline.finish();
+    if (appender) appender->drain();
+  }
+  summary.worst_rigidity = builder.worst_rigidity_deviation();
+  summary.worst_omega_disagreement = builder.worst_omega_disagreement();
+  summary.mass_column = builder.mass_column();
+  summary.dropped = source.dropped();
+  summary.text_bytes = source.bytes();
+  summary.notes = final_notes(notes, summary);
+  if (write) {
+    schema::Provenance provenance = header.provenance;
+    provenance.inputs = hashes.get();
+    provenance.notes = summary.notes;
+    writer->update_provenance(provenance);
+    writer->close();
+    output->commit();
+    for (const auto& in : provenance.inputs) summary.file_bytes += in.bytes;
+  }
+  summary.seconds = clock.seconds();
+  return summary;
+}
+
+}  // namespace rodflow::io

@@ -1,0 +1,92 @@
+#include "rodflow/io/line_reader.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+
+#include "rodflow/common/error.h"
+
+namespace rodflow::io {
+namespace {
+
+constexpr unsigned kZlibBuffer = 1u << 20;  // zlib's own input buffer (gzbuffer)
+
+gzFile as_gz(void* p) { return static_cast<gzFile>(p); }
+
+}  // namespace
+
+LineReader::LineReader(const std::filesystem::path& path, std::size_t block)
+    : path_(path.string()), block_(std::max<std::size_t>(block, 4096)) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw DataError(path_ + ": cannot read: is a directory");
+  gzFile f = gzopen(path_.c_str(), "rb");
+  if (!f) throw DataError(path_ + ": cannot open: " + std::strerror(errno));
+  gzbuffer(f, block_ >= kZlibBuffer ? kZlibBuffer : static_cast<unsigned>(block_));
+  gz_ = f;
+  buffer_.resize(block_);
+}
+
+LineReader::~LineReader() {
+  if (gz_) gzclose(as_gz(gz_));
+}
+
+// Moves the unread tail to the front and appends one more block. Returns false when nothing
+// more could be read.
+bool LineReader::refill() {
+  if (eof_) return false;
+  const std::size_t tail = end_ - begin_;
+  if (tail > 0 && begin_ > 0) std::memmove(buffer_.data(), buffer_.data() + begin_, tail);
+  begin_ = 0;
+  end_ = tail;
+  if (buffer_.size() - end_ < block_ / 2) buffer_.resize(buffer_.size() + block_);  // a very long line
+  const unsigned want = static_cast<unsigned>(buffer_.size() - end_);
+  const int got = gzread(as_gz(gz_), buffer_.data() + end_, want);
+  if (got < 0) {
+    int code = 0;
+    const char* msg = gzerror(as_gz(gz_), &code);
+    throw DataError(path_ + ":" + std::to_string(line_number_ + 1) + ": read error: " + (msg ? msg : "unknown"));
+  }
+  if (got == 0) {
+    int code = 0;
+    const char* msg = gzerror(as_gz(gz_), &code);
+    // A gzip stream cut short reads as a clean end of data in zlib 1.2.x with Z_BUF_ERROR.
+    if (code != Z_OK && code != Z_BUF_ERROR)
+      throw DataError(path_ + ":" + std::to_string(line_number_ + 1) + ": read error: " + (msg ? msg : "unknown"));
+    eof_ = true;
+    return false;
+  }
+  end_ += static_cast<std::size_t>(got);
+  bytes_ += static_cast<std::uint64_t>(got);
+  return true;
+}
+
+bool LineReader::next(std::string_view& line) {
+  for (;;) {
+    const char* start = buffer_.data() + begin_;
+    const void* nl = std::memchr(start, '\n', end_ - begin_);
+    if (nl) {
+      const char* stop = static_cast<const char*>(nl);
+      std::size_t len = static_cast<std::size_t>(stop - start);
+      begin_ += len + 1;
+      if (len > 0 && start[len - 1] == '\r') --len;
+      line = std::string_view(start, len);
+      ++line_number_;
+      last_had_newline_ = true;
+      return true;
+    }
+    if (!refill()) {
+      if (begin_ == end_) return false;
+      // The file ends without a newline: hand out what is left.
+      start = buffer_.data() + begin_;
+      line = std::string_view(start, end_ - begin_);
+      begin_ = end_;
+      ++line_number_;
+      last_had_newline_ = false;
+      return true;
+    }
+  }
+}
+
+}  // namespace rodflow::io

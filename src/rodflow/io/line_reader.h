@@ -1,0 +1,52 @@
+// LineReader: streams the lines of a text file that may be gzip-compressed (zlib's gzread
+// reads plain and .gz files alike), one line at a time, with line numbers for error messages.
+// Lines are handed out as string_views into an internal buffer (valid until the next call),
+// found with memchr in large blocks: no iostreams, no per-line allocation.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rodflow::io {
+
+class LineReader {
+ public:
+  static constexpr std::size_t kDefaultBlock = std::size_t{4} << 20;  // bytes per gzread
+
+  // Opens path; throws DataError ("FILE: cannot open ...") when it cannot be read. block: bytes
+  // decompressed per read (small when only the first lines are wanted).
+  explicit LineReader(const std::filesystem::path& path, std::size_t block = kDefaultBlock);
+  ~LineReader();
+  LineReader(const LineReader&) = delete;
+  LineReader& operator=(const LineReader&) = delete;
+
+  // Next line without its '\n' (and without a trailing '\r'). Returns false at end of file.
+  // A last line with no final newline is returned too; ended_with_newline() tells it apart.
+  // Throws DataError on a read or decompression error.
+  bool next(std::string_view& line);
+  // Number of the line last returned (1-based); 0 before the first.
+  std::int64_t line_number() const { return line_number_; }
+  // False when the line last returned was cut off by the end of the file (no '\n').
+  bool ended_with_newline() const { return last_had_newline_; }
+  // Decompressed bytes consumed so far.
+  std::uint64_t bytes() const { return bytes_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  bool refill();
+
+  std::string path_;
+  void* gz_ = nullptr;  // gzFile (kept opaque so that zlib.h stays out of this header)
+  std::size_t block_;
+  std::vector<char> buffer_;
+  std::size_t begin_ = 0;  // first unread byte in buffer_
+  std::size_t end_ = 0;    // one past the last valid byte
+  bool eof_ = false;
+  bool last_had_newline_ = true;
+  std::int64_t line_number_ = 0;
+  std::uint64_t bytes_ = 0;
+};
+
+}  // namespace rodflow::io

@@ -1,0 +1,50 @@
+#include "rodflow/io/scene_hints.h"
+
+#include <fstream>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "rodflow/common/error.h"
+
+namespace rodflow::io {
+namespace {
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path.string() + ": cannot open the scene file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::optional<double> number(const toml::table& t, const char* section, const char* key, const std::string& file) {
+  const toml::node* n = t.at_path(std::string(section) + "." + key).node();
+  if (!n) return std::nullopt;
+  if (auto v = n->value<double>()) return *v;
+  throw DataError(file + ":" + std::to_string(n->source().begin.line) + ": [" + section + "] " + key +
+                  " must be a number");
+}
+
+}  // namespace
+
+SceneHints read_scene_hints(const std::filesystem::path& path) {
+  SceneHints hints;
+  hints.toml = read_text(path);
+  const std::string file = path.string();
+  toml::table t;
+  try {
+    t = toml::parse(hints.toml, file);
+  } catch (const toml::parse_error& e) {
+    throw DataError(file + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  hints.aspect_ratio = number(t, "scene", "aspect_ratio", file);
+  if (const auto n = number(t, "scene", "spheres_per_clump", file)) {
+    if (*n < 0 || *n != static_cast<int>(*n))
+      throw DataError(file + ": [scene] spheres_per_clump must be a whole number >= 0");
+    hints.spheres_per_clump = static_cast<int>(*n);
+  }
+  if (const auto dt = number(t, "run", "dt", file); dt && *dt > 0.0) hints.dt = dt;
+  return hints;
+}
+
+}  // namespace rodflow::io

@@ -1,0 +1,32 @@
+// A directory written as a whole (DESIGN.md §8 "Reports": a report directory is replaced only by
+// a complete one): files go into a temporary sibling ".<name>.tmp-<random>"; commit() moves an
+// existing <name> aside, renames the temporary into place and removes the old one. Without
+// commit (an exception, an early return) the destructor removes the temporary, and the parent
+// directories it had to create, and an existing directory at the final path is left untouched.
+// The two renames are each atomic on POSIX; between them the final path is briefly absent.
+#pragma once
+#include <filesystem>
+
+namespace rodflow::report {
+
+class DirectoryOutput {
+ public:
+  explicit DirectoryOutput(std::filesystem::path final_path);
+  ~DirectoryOutput();
+  DirectoryOutput(const DirectoryOutput&) = delete;
+  DirectoryOutput& operator=(const DirectoryOutput&) = delete;
+
+  // Where to write now.
+  const std::filesystem::path& path() const { return temporary_; }
+  const std::filesystem::path& final_path() const { return final_; }
+  // Throws DataError naming the final path when a rename fails (the old directory is restored).
+  void commit();
+
+ private:
+  std::filesystem::path final_;
+  std::filesystem::path temporary_;
+  std::filesystem::path created_;  // outermost parent created here; "" when the parent existed
+  bool committed_ = false;
+};
+
+}  // namespace rodflow::report

@@ -1,0 +1,167 @@
+#include "rodflow/report/fit_result.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "rodflow/common/error.h"
+
+namespace rodflow::report {
+namespace {
+
+using nlohmann::ordered_json;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const std::string& what) const { throw DataError(file_ + ": " + what); }
+
+  const ordered_json& at(const ordered_json& j, const std::string& key, const std::string& where) const {
+    if (!j.is_object() || !j.contains(key)) fail("missing key " + where + key + " (not a `rodflow fit` result?)");
+    return j.at(key);
+  }
+  double number(const ordered_json& j, const std::string& key, const std::string& where = "") const {
+    const ordered_json& v = at(j, key, where);
+    if (v.is_null()) return kNaN;
+    if (!v.is_number()) fail(where + key + " is not a number");
+    return v.get<double>();
+  }
+  // For keys added after the first fit format: NaN when absent.
+  double optional_number(const ordered_json& j, const std::string& key) const {
+    return j.is_object() && j.contains(key) ? number(j, key) : kNaN;
+  }
+  int integer(const ordered_json& j, const std::string& key, const std::string& where = "") const {
+    const double v = number(j, key, where);
+    return std::isfinite(v) ? static_cast<int>(std::lround(v)) : 0;
+  }
+  std::string text(const ordered_json& j, const std::string& key, const std::string& where = "") const {
+    const ordered_json& v = at(j, key, where);
+    if (v.is_null()) return "";
+    if (!v.is_string()) fail(where + key + " is not a string");
+    return v.get<std::string>();
+  }
+  bool flag(const ordered_json& j, const std::string& key, bool fallback) const {
+    if (!j.is_object() || !j.contains(key) || !j.at(key).is_boolean()) return fallback;
+    return j.at(key).get<bool>();
+  }
+  std::array<double, 2> interval(const ordered_json& j, const std::string& key, const std::string& where = "") const {
+    const ordered_json& v = at(j, key, where);
+    if (!v.is_array() || v.size() != 2) fail(where + key + " is not a pair [lo, hi]");
+    std::array<double, 2> out{};
+    for (std::size_t i = 0; i < 2; ++i) out[i] = v[i].is_number() ? v[i].get<double>() : kNaN;
+    return out;
+  }
+
+ private:
+  std::string file_;
+};
+
+}  // namespace
+
+const CaseFit* FitResult::find_case(const std::string& name) const {
+  for (const CaseFit& c : cases)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+FitResult read_fit_result(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::ifstream in(path);
+  if (!in) throw DataError(file + (std::filesystem::exists(path) ? ": cannot read" : ": no such file"));
+  ordered_json j;
+  try {
+    j = ordered_json::parse(in);
+  } catch (const ordered_json::parse_error& e) {
+    throw DataError(file + ": not JSON (" + std::string(e.what()) + ")");
+  }
+  const Reader r(file);
+  if (!j.is_object()) r.fail("not a `rodflow fit` result (not a JSON object)");
+  FitResult f;
+  f.path = path;
+  f.b = r.number(j, "b");
+  f.b_err = r.number(j, "b_err");
+  f.ci95 = r.interval(j, "b_ci95");
+  f.ci_method = j.contains("ci_method") ? r.text(j, "ci_method") : "";
+  f.chi2_dof = r.number(j, "chi2_dof");
+  f.n_cases = r.integer(j, "n_cases");
+  f.n_points = r.integer(j, "n_points");
+  f.order_parameter = r.text(j, "order_parameter");
+  f.fixed_b = r.flag(j, "fixed_b", false);
+  f.summary = r.text(j, "summary");
+
+  const ordered_json& defs = r.at(j, "b_by_definition", "");
+  if (!defs.is_object() || defs.empty()) r.fail("b_by_definition is empty");
+  for (const auto& [name, d] : defs.items()) {
+    const std::string where = "b_by_definition." + name + ".";
+    DefinitionFit e;
+    e.definition = name;
+    e.ok = r.flag(d, "ok", true);
+    e.b = r.number(d, "b", where);
+    e.b_err = r.number(d, "b_err", where);
+    e.ci95 = r.interval(d, "b_ci95", where);
+    e.chi2_dof = r.number(d, "chi2_dof", where);
+    e.n_cases = r.integer(d, "n_cases", where);
+    e.n_points = r.integer(d, "n_points", where);
+    e.summary = d.contains("summary") ? r.text(d, "summary", where) : "";
+    f.by_definition.push_back(std::move(e));
+  }
+
+  const ordered_json& cases = r.at(j, "cases", "");
+  if (!cases.is_array()) r.fail("cases is not an array");
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const ordered_json& c = cases[i];
+    const std::string where = "cases[" + std::to_string(i) + "].";
+    CaseFit e;
+    e.name = r.text(c, "name", where);
+    e.file = c.contains("file") ? r.text(c, "file", where) : "";
+    e.aspect_ratio = r.optional_number(c, "aspect_ratio");
+    e.k = r.number(c, "k", where);
+    e.k_err = r.number(c, "k_err", where);
+    e.k_err_scaled = r.optional_number(c, "k_err_scaled");
+    e.alpha = r.optional_number(c, "alpha");
+    e.alpha_err = r.optional_number(c, "alpha_err");
+    e.S = r.number(c, "S", where);
+    e.S_err = r.optional_number(c, "S_err");
+    e.S_implied = r.optional_number(c, "S_implied");
+    e.S_implied_err = r.optional_number(c, "S_implied_err");
+    e.residual_rms = r.number(c, "residual_rms", where);
+    e.k_points = c.contains("k_points") ? r.integer(c, "k_points", where) : 0;
+    e.points = c.contains("points") ? r.integer(c, "points", where) : 0;
+    f.cases.push_back(std::move(e));
+  }
+
+  if (j.contains("relations") && j["relations"].is_object()) {
+    for (const auto& [name, rel] : j["relations"].items()) {
+      const std::string where = "relations." + name + ".";
+      RelationFit e;
+      e.name = name;
+      e.available = r.flag(rel, "available", false);
+      e.n_cases = r.integer(rel, "n_cases", where);
+      e.n_points = r.integer(rel, "n_points", where);
+      e.chi2_dof = r.number(rel, "chi2_dof", where);
+      e.collapse_rms = r.number(rel, "collapse_rms", where);
+      e.case_spread = r.number(rel, "case_spread", where);
+      e.note = rel.contains("note") ? r.text(rel, "note", where) : "";
+      f.relations.push_back(std::move(e));
+    }
+  }
+
+  const ordered_json& options = r.at(j, "options", "");
+  f.options_json = options.dump();
+  f.require_orientation_ok = r.flag(options, "require_orientation_ok", true);
+
+  const ordered_json& prov = r.at(j, "provenance", "");
+  f.rodflow_version = r.text(prov, "rodflow_version", "provenance.");
+  f.command_line = r.text(prov, "command_line", "provenance.");
+  f.created = r.text(prov, "created", "provenance.");
+  if (prov.contains("inputs") && prov["inputs"].is_array())
+    for (const auto& in : prov["inputs"])
+      f.inputs.push_back({r.text(in, "path", "provenance.inputs[]."), r.text(in, "sha256", "provenance.inputs[].")});
+  return f;
+}
+
+}  // namespace rodflow::report

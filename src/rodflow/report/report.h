@@ -1,0 +1,51 @@
+// `rodflow report` (issue 5 item 4; DESIGN.md §8 "Reports"): from a fit result (`rodflow fit`,
+// fit_result.h) and the case analysis files it was fitted on (analysis_file.h), writes
+//   <output>/report.md     the main page: the fit line exactly as `rodflow fit` printed it, b for
+//                          each S definition (paper Eq. 2), b for each shear-rate derivative
+//                          method when fits for them are given (systematic beside statistical),
+//                          the Jeffery/Talbot comparison numbers, the case table, the figures
+//                          (paper Figs. 2-5, paper_figures.h), notes, and provenance (rodflow
+//                          version, every input file with its sha256, options, command line, date)
+//   <output>/tables.tex    the tables as LaTeX (booktabs)
+//   <output>/*.csv         every table as CSV: cases, b_by_definition, b_by_derivative (when
+//                          given), relations, inputs
+//   <output>/figures/      <name>.gp, and .png and .svg when gnuplot is installed
+// Every number is computed from the input files at this run. The directory is written as a whole:
+// into a temporary sibling, renamed over <output> only when everything succeeded (an existing
+// report is replaced then, and left untouched on failure).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rodflow::report {
+
+struct ReportOptions {
+  std::filesystem::path fit;                                               // fit.json
+  std::vector<std::pair<std::string, std::filesystem::path>> derivative_fits;  // {inslice|central|spline, fit.json}
+  std::vector<std::filesystem::path> cases;                                // analysis files
+  std::filesystem::path output;                                            // reports/<name>/
+  std::string title;            // "" : "rodflow report: <name>"
+  std::string command_line;     // for provenance
+
+  bool IsValid(std::string* why) const;
+};
+
+struct ReportSummary {
+  std::filesystem::path output;
+  std::string fit_line;
+  int n_cases = 0;
+  int figures = 0;           // figures written (scripts)
+  int figures_rendered = 0;  // of which rendered to PNG and SVG
+  std::vector<std::string> notices;
+  std::vector<std::string> files;  // relative to output
+
+  // "report of 2 cases, 8 figures (8 rendered) -> reports/x"
+  std::string BriefReport() const;
+};
+
+// Throws UsageError when !options.IsValid(), DataError naming the file for bad input.
+ReportSummary write_report(const ReportOptions& options);
+
+}  // namespace rodflow::report

@@ -1,0 +1,157 @@
+// The scene file (DESIGN.md §8): everything a minimal_dem run needs, as one plain struct with
+// the paper's values as defaults, read from and written to TOML (toml++).
+//
+// Paper: Pol, Artoni, Richard, "Collective alignment controls rotation frustration in granular
+// flows of elongated particles", Sec. II (CS cell, contact law, Table 1) and App. B (SS, SSH).
+//
+// Presets:
+//   cs  confined shear: periodic x, flat frictional sidewalls at y = 0 and y = Ly, bumpy bottom
+//       wall driven at V in x, heavy bumpy top wall free in z (M_w = m_tilde M_g). Lx = 20a.
+//   ss  simple shear: periodic x and y (Lx = 40d, Ly rounded to an even number of bump rows),
+//       no sidewalls, fixed bumpy bottom, top bumpy wall driven at V and free in z.
+//   ssh super stable heap: periodic x, sidewalls, fixed bumpy bottom, no top wall, gravity
+//       g (sin psi, 0, -cos psi); Lx = 20d, N_p = 6000, aligned start, a first flow at
+//       psi_prep_deg = 60 for prep_time, then psi_deg.
+//   custom  explicit [box], flat [[wall]]s and [[body]]s, for verification scenes.
+//
+// Derived values (resolve()): N_p = round(25 * Lx0 * Ly / m_p) with the unrounded Lx0 (20a when
+// lx = 0, else lx); Lx rounded to whole 1.5d bump periods; for a y-periodic scene with bumpy
+// walls Ly rounded to an even number of lattice rows (1.5 sqrt(3)/2 d apart); dt = t_c/50 from
+// the smallest effective contact mass when dt = 0.
+//
+// Keys are unique across the sections [scene], [contact], [run], [box], so set("lx", ...) and
+// set("run.dt", ...) both work. Unknown keys are an error.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace rodflow::scene {
+
+enum class Kind { kCs, kSs, kSsh, kCustom };
+// Effective mass of a contact, which sets gamma_n from the restitution:
+//   kTranslational: the bodies' translational reduced mass M1 M2/(M1+M2) (LIGGGHTS's rule);
+//   kContactPoint: 1/(sum_b 1/M_b + (r_b x n) . I_b^-1 (r_b x n)), rotation included.
+enum class EffectiveMass { kTranslational, kContactPoint };
+// Velocity the normal dashpot sees: kPredicted v* = v(n+1/2) + dt/2 a(n) (e within 0.1% at
+// t_c/50, REFERENCE-VALUES.md), or kHalfStep v(n+1/2) as LIGGGHTS does (+1% at t_c/50).
+enum class DampingVelocity { kPredicted, kHalfStep };
+enum class Alignment { kRandom, kAligned };
+
+std::string to_string(Kind k);
+Kind kind_from_string(const std::string& s);  // throws UsageError
+std::string to_string(EffectiveMass m);
+EffectiveMass effective_mass_from_string(const std::string& s);
+std::string to_string(DampingVelocity v);
+DampingVelocity damping_velocity_from_string(const std::string& s);
+std::string to_string(Alignment a);
+Alignment alignment_from_string(const std::string& s);
+
+struct Box {
+  std::array<double, 3> lo{0.0, 0.0, 0.0};
+  std::array<double, 3> hi{10.0, 10.0, 10.0};
+  std::array<bool, 3> periodic{true, true, false};
+};
+
+// A flat frictional wall: the half space (x - point) . normal >= 0 is inside.
+struct FlatWall {
+  std::array<double, 3> point{0.0, 0.0, 0.0};
+  std::array<double, 3> normal{0.0, 0.0, 1.0};  // normalised on reading
+  double mu = 0.0;
+};
+
+struct Body {
+  std::array<double, 3> position{0.0, 0.0, 0.0};
+  std::array<double, 3> velocity{0.0, 0.0, 0.0};
+  std::array<double, 3> angular_velocity{0.0, 0.0, 0.0};  // space frame
+  std::array<double, 3> axis{1.0, 0.0, 0.0};              // normalised on reading
+  double aspect_ratio = 0.0;  // 0: the scene's aspect_ratio
+};
+
+struct Scene {
+  // [scene]
+  Kind kind = Kind::kCs;
+  double aspect_ratio = 2.0;    // R = a/d
+  int spheres_per_clump = 0;    // 0: the rule that reproduces Table 1
+  std::int64_t n_particles = 0; // 0: M_g/(Lx Ly) = 25 m/d^2
+  double lx = 0.0;              // 0: 20a (rounded to whole 1.5d bump periods)
+  double ly = 10.0;
+  double m_tilde = 1.2;         // top wall mass / M_g
+  double v_tilde = 1.0;         // driving wall velocity / sqrt(g d)
+  double mu_p = 0.3;
+  double mu_w = 0.3;            // sidewalls
+  double psi_deg = 0.0;         // slope (ssh; custom scenes too: gravity g (sin psi, 0, -cos psi))
+  double psi_prep_deg = 60.0;   // ssh: slope of the preliminary flow (App. B)
+  bool gravity = true;
+  double polydispersity = 0.0;  // +-, in d: each clump is scaled by a uniform factor in [1-p, 1+p]
+  Alignment initial_alignment = Alignment::kRandom;  // ssh preset: aligned (theta = 0)
+  // [contact]
+  double kn = 5.0e6;
+  double kt_over_kn = 2.0 / 7.0;
+  double restitution = 0.7;
+  double gamman_rate = 0.0;  // > 0: LIGGGHTS hooke/stiffness damping meff * gamman_rate instead of e
+  EffectiveMass effective_mass = EffectiveMass::kTranslational;
+  DampingVelocity damping_velocity = DampingVelocity::kPredicted;
+  // [run]
+  double dt = 0.0;  // 0: t_c/50 from the smallest effective contact mass
+  double settle_time = 20.0;
+  double prep_time = 0.0;  // ssh: flow time at psi_prep_deg before psi_deg
+  double run_time = 100.0;
+  double output_interval = 0.5;
+  std::int64_t seed = 1;
+  int threads = 0;  // 0: all cores
+  double skin = 0.3;            // Verlet skin, d
+  double overlap_limit = 0.05;  // stop when an overlap exceeds this, d
+  // [box], [[wall]], [[body]] (custom scenes only)
+  Box box;
+  std::vector<FlatWall> walls;
+  std::vector<Body> bodies;
+
+  // Scene properties that follow from the kind.
+  bool has_sidewalls() const { return kind == Kind::kCs || kind == Kind::kSsh; }
+  bool has_top_wall() const { return kind == Kind::kCs || kind == Kind::kSs; }
+  bool has_bumpy_bottom() const { return kind != Kind::kCustom; }
+  bool periodic_y() const { return kind == Kind::kSs || (kind == Kind::kCustom && box.periodic[1]); }
+  // Trajectory header "drive": "bottom" (cs), "top" (ss; and ssh, gravity-driven with v_x
+  // growing towards the free surface), "none" (custom).
+  std::string drive() const;
+};
+
+// The preset with its defaults (nothing derived yet).
+Scene preset(Kind kind);
+
+// Sets one key from its TOML value text ("21", "2e-5", "\"ss\"" or a bare word for strings).
+// key is "name" or "section.name". Throws UsageError for an unknown key or a bad value.
+void set(Scene& scene, const std::string& key, const std::string& value);
+
+// Checks every value; throws DataError naming `where` and the key.
+void validate(const Scene& scene, const std::string& where);
+
+// Fills the derived values: n_particles, lx, ly (y-periodic bumpy scenes), dt. Idempotent.
+Scene resolve(Scene scene);
+
+// Table 1 rule: N_p = round(25 * Lx0 * Ly / m_p) with Lx0 = 20a when lx = 0, else lx.
+std::int64_t particle_count_rule(const Scene& scene);
+// Lx0 rounded to the nearest whole number of 1.5d bump periods (at least one).
+double rounded_lx(const Scene& scene);
+// The smallest effective mass over the contacts the scene can have (grain-grain; grain-wall
+// when there is a single body), with the scene's effective-mass rule and polydispersity.
+double smallest_effective_mass(const Scene& scene);
+
+// Linear spring-dashpot (paper Sec. II): damping ratio for restitution e,
+// zeta = -ln e / sqrt(pi^2 + ln^2 e); gamma_n = 2 zeta sqrt(m_eff kn);
+// contact time t_c = pi / sqrt(kn/m_eff - (gamma_n / 2 m_eff)^2).
+double damping_ratio(double restitution);
+double contact_time(const Scene& scene, double m_eff);
+// Largest dt the engine accepts for this scene: t_c/10 at the smallest effective mass.
+double max_stable_dt(const Scene& scene);
+
+// TOML: reading checks types, unknown keys and values (errors name `where`, e.g. the file).
+Scene from_toml(const std::string& text, const std::string& where);
+Scene read(const std::filesystem::path& path);
+// Every key written out, in section order, with a comment per key.
+std::string to_toml(const Scene& scene);
+
+}  // namespace rodflow::scene

@@ -1,0 +1,164 @@
+// `rodflow analyze` end to end: on a trajectory the test writes itself (exact answers through the
+// file, CSV and JSON paths, exit codes 2 for usage errors and 1 for bad data), and on the shipped
+// LIGGGHTS CS dump after `rodflow import liggghts` (runs through; physical sanity of the result).
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "rodflow/analysis/hdf5_table.h"
+#include "rodflow/schema/h5md_file.h"
+#include "synthetic_trajectory.h"
+#include "test_util.h"
+
+namespace rodflow::analysis {
+namespace {
+
+using test::BodyState;
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_synthetic(const std::filesystem::path& path) {
+  test::SyntheticScene scene;
+  scene.aspect_ratio = 2.0;
+  const std::size_t n = 400;
+  const auto h = test::make_header(scene, n);
+  schema::TrajectoryWriter w(path, h);
+  for (int f = 0; f < 12; ++f)
+    w.append(test::make_frame(h, scene, f, [&](std::size_t i, BodyState& b) {
+      b.position = {0.3 * (i % 40), 2.0 + 6.0 * ((i * 7) % 13) / 12.0, 0.05 * i + 0.025};  // z in (0, 20)
+      b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+      b.omega = {0.0, -0.025, 0.0};
+      b.axis = test::in_plane_axis(i % 2 ? 30.0 : -30.0);
+    }));
+}
+
+TEST(AnalyzeCli, SyntheticTrajectory) {
+  test::TempDir dir;
+  write_synthetic(dir / "t.h5");
+  std::string out;
+  const int code = test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "a.h5").string() +
+                                         "' --csv '" + (dir / "csv").string() +
+                                         "' --strain-kinematic 0 --strain-orientation 0 --window-start 0 --json",
+                                     &out);
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("\"S\": 0.625"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"kinematic_slices\": 10"), std::string::npos) << out;
+  Hdf5Reader f(dir / "a.h5");
+  const auto gdot = f.dataset("/profiles/gdot");
+  ASSERT_EQ(gdot.size(), 10u);
+  for (double g : gdot) EXPECT_NEAR(g, 0.05, 1e-9);
+  EXPECT_NEAR(f.attribute("/global", "k"), 0.5, 1e-9);  // omega_y = dv_x/dz / 2
+  EXPECT_NEAR(f.attribute("/global", "theta_bar"), 0.0, 1e-9);
+  const std::string csv = read_text(dir / "csv" / "profiles.csv");
+  EXPECT_EQ(csv.rfind("z,z_mean,n,v,v_err,dvdz", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 11);  // header + 10 slices
+  // The plain summary line.
+  ASSERT_EQ(test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "b.h5").string() +
+                                  "' --order-parameter qtensor --derivative central",
+                              &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("(qtensor)"), std::string::npos) << out;
+}
+
+TEST(AnalyzeCli, SceneFileSuppliesMissingKeys) {
+  // A trajectory without scene keys (as from an import) plus --scene: the shear start is the
+  // scene's settle_time, the aspect ratio and v_tilde come from it too.
+  test::TempDir dir;
+  test::SyntheticScene scene;
+  scene.scene_keys = false;
+  const auto h = test::make_header(scene, 200);
+  {
+    schema::TrajectoryWriter w(dir / "t.h5", h);
+    for (int f = 0; f < 8; ++f)
+      w.append(test::make_frame(h, scene, 2.0 + f, [&](std::size_t i, BodyState& b) {
+        b.position = {0.3 * (i % 40), 5.0, 0.1 * i + 0.05};
+        b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+      }));
+  }
+  std::ofstream(dir / "scene.toml") << "[scene]\nkind = \"cs\"\naspect_ratio = 1.5\nv_tilde = 1.0\n[run]\nsettle_time = 3.0\n";
+  std::string out;
+  ASSERT_EQ(test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "a.h5").string() + "' --scene '" +
+                                  (dir / "scene.toml").string() + "' --window-start 4",
+                              &out),
+            0)
+      << out;
+  Hdf5Reader f(dir / "a.h5");
+  EXPECT_EQ(f.attribute("/parameters/setup", "shear_start"), 3.0);
+  EXPECT_EQ(f.string_attribute("/parameters/setup", "shear_start_source"), "scene");
+  EXPECT_EQ(f.attribute("/global", "aspect_ratio"), 1.5);
+  // strain = 0.05 (4 - 3) = 0.05 < 5: no kinematic slice with the default thresholds.
+  EXPECT_EQ(f.attribute("/global", "kinematic_slices"), 0.0);
+  std::ofstream(dir / "bad.toml") << "[scene\n";
+  EXPECT_EQ(test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "a.h5").string() + "' --scene '" +
+                              (dir / "bad.toml").string() + "'"),
+            2);
+}
+
+TEST(AnalyzeCli, ExitCodes) {
+  test::TempDir dir;
+  write_synthetic(dir / "t.h5");
+  const std::string base = "analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "a.h5").string() + "'";
+  EXPECT_EQ(test::run_rodflow(base + " --order-parameter nematic"), 2);
+  EXPECT_EQ(test::run_rodflow(base + " --derivative forward"), 2);
+  EXPECT_EQ(test::run_rodflow(base + " --window-start soon"), 2);
+  EXPECT_EQ(test::run_rodflow(base + " --slice -2"), 2);
+  EXPECT_EQ(test::run_rodflow(base + " --window-start 1e6"), 2);  // after the last frame
+  EXPECT_FALSE(std::filesystem::exists(dir / "a.h5"));
+  std::ofstream(dir / "junk.h5") << "not hdf5";
+  EXPECT_EQ(test::run_rodflow("analyze '" + (dir / "junk.h5").string() + "' -o '" + (dir / "a.h5").string() + "'"), 1);
+}
+
+TEST(AnalyzeCli, ShippedLiggghtsCsDump) {
+  // datasets/liggghts/cs_clump_R2: 500 R = 2 clumps, dt = 2e-5, drive after 350000 steps (t = 7),
+  // 50 frames from t = 7.1 to 12 (README there). A short run: no slice reaches strain 5, so the
+  // thresholds are set to 0 to exercise every output.
+  const auto dump = test::data_dir() / "liggghts" / "cs_clump_R2" / "dump.cs_clump.txt.gz";
+  ASSERT_TRUE(std::filesystem::exists(dump)) << dump;
+  test::TempDir dir;
+  std::string out;
+  ASSERT_EQ(test::run_rodflow("import liggghts '" + dump.string() + "' --dt 2e-5 -o '" + (dir / "cs.h5").string() + "'", &out), 0)
+      << out;
+  ASSERT_EQ(test::run_rodflow("analyze '" + (dir / "cs.h5").string() + "' -o '" + (dir / "cs_ana.h5").string() +
+                                  "' --shear-start 7 --strain-kinematic 0 --strain-orientation 0 --csv '" +
+                                  (dir / "csv").string() + "'",
+                              &out),
+            0)
+      << out;
+  Hdf5Reader f(dir / "cs_ana.h5");
+  const auto z = f.dataset("/profiles/z"), n = f.dataset("/profiles/n"), v = f.dataset("/profiles/v");
+  const auto w = f.dataset("/profiles/omega_paper"), ok = f.dataset("/profiles/kinematic_ok");
+  ASSERT_GE(z.size(), 3u);
+  int used = 0;
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    if (!ok[k]) continue;
+    ++used;
+    EXPECT_GT(n[k], 50.0);
+    EXPECT_GT(v[k], 0.0);
+    EXPECT_LT(v[k], 1.0);  // the bottom wall drives at V = 1
+    EXPECT_LT(w[k], 0.0);  // rods spin against the shear, as spheres do
+  }
+  EXPECT_EQ(used, 3);
+  // Bottom-driven: v falls with height.
+  EXPECT_GT(v[0], v[1]);
+  EXPECT_GT(v[1], v[2]);
+  const double S = f.attribute("/global", "S"), tb = f.attribute("/global", "theta_bar");
+  EXPECT_GT(S, 0.25);  // planar S of a random medium is 0.25; sheared rods order
+  EXPECT_LT(S, 1.0);
+  EXPECT_LT(tb, 0.0);  // tilted towards the extensional axis of the bottom-driven cell
+  EXPECT_GT(tb, -45.0);
+  const auto pdf = f.dataset("/orientation/pdf");
+  double integral = 0;
+  for (double p : pdf) integral += p * 5.0;
+  EXPECT_NEAR(integral, 1.0, 1e-12);
+  EXPECT_GT(f.scalar("/zones/slip_velocity"), 0.0);
+  EXPECT_EQ(f.string_attribute("/parameters/provenance", "trajectory_source"), "liggghts import");
+}
+
+}  // namespace
+}  // namespace rodflow::analysis

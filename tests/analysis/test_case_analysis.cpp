@@ -1,0 +1,432 @@
+// The per-case analysis on synthetic trajectories with exact answers (issue 4, item 10): a linear
+// velocity field gives the exact shear rate by all three derivatives; spheres spinning at
+// omega_y = dv_x/dz / 2 give omega_paper/gdot = -1/2 with either wall driving; axes at +-30 deg
+// give theta_bar = 0 and S = 0.625; +-89 deg gives theta_bar = 90; random 3D axes give S -> 0
+// (director3d, qtensor) and 0.25 (planar); the mirror convention flips theta with the shear
+// sense; a simple cubic lattice gives phi = pi/6; errors shrink as 1/sqrt(T); the local-strain
+// criterion; the creep zone's lambda; the transient's global strain; and a file round trip.
+#include "rodflow/analysis/case_analysis.h"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "rodflow/analysis/analysis_file.h"
+#include "rodflow/analysis/hdf5_table.h"
+#include "rodflow/common/error.h"
+#include "rodflow/schema/h5md_file.h"
+#include "synthetic_trajectory.h"
+#include "test_util.h"
+
+namespace rodflow::analysis {
+namespace {
+
+using test::BodyState;
+using test::SyntheticScene;
+
+constexpr double kExact = 1e-9;  // sums of O(1e3) doubles
+constexpr std::size_t kPerSlice = 40;
+
+// Bodies stratified in z: slice k holds kPerSlice bodies at the same relative heights, so every
+// slice mean of a function of z - z_k is the same (exact slice-average identities).
+double stratified_z(std::size_t i) {
+  const std::size_t k = i / kPerSlice, j = i % kPerSlice;
+  return 2.0 * static_cast<double>(k) + (static_cast<double>(j) + 0.5) * 2.0 / kPerSlice;
+}
+
+struct Case {
+  SyntheticScene scene;
+  AnalysisOptions options;
+  std::size_t bodies = 10 * kPerSlice;
+  std::size_t frames = 10;
+  double t0 = 0.0, dt = 1.0;
+};
+
+CaseResult run(const Case& r, const std::function<void(std::size_t, std::size_t, BodyState&)>& fill) {
+  const auto h = test::make_header(r.scene, r.bodies);
+  std::vector<double> times;
+  for (std::size_t f = 0; f < r.frames; ++f) times.push_back(r.t0 + r.dt * static_cast<double>(f));
+  CaseAnalysis a(h, times, r.options);
+  for (std::size_t f = 0; f < r.frames; ++f)
+    a.accumulate(test::make_frame(h, r.scene, times[f], [&](std::size_t i, BodyState& b) { fill(f, i, b); }));
+  return a.reduce();
+}
+
+void place(std::size_t i, BodyState& b, const SyntheticScene& s) {
+  b.position = {0.37 * static_cast<double>(i % 31), 2.0 + 6.0 * static_cast<double>((i * 7) % 13) / 12.0,
+                s.z_bottom + stratified_z(i)};
+}
+
+AnalysisOptions accept_all() {
+  AnalysisOptions o;
+  o.strain_kinematic = 0.0;
+  o.strain_orientation = 0.0;
+  o.window_start = 0.0;
+  return o;
+}
+
+TEST(CaseAnalysis, LinearFieldGivesExactShearRate) {
+  for (auto d : {DerivativeMethod::kInSlice, DerivativeMethod::kCentral, DerivativeMethod::kSpline}) {
+    Case r;
+    r.scene.z_bottom = 3.0;  // slices are measured from the bottom wall
+    r.options = accept_all();
+    r.options.derivative = d;
+    const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+      place(i, b, r.scene);
+      b.velocity = {1.0 - (b.position[2] - 3.0) / 20.0, 0.0, 0.0};
+    });
+    ASSERT_EQ(res.profiles.z.size(), 10u) << to_string(d);
+    for (std::size_t k = 0; k < 10; ++k) {
+      EXPECT_NEAR(res.profiles.z[k], 2.0 * k + 1.0, 1e-12);
+      EXPECT_NEAR(res.profiles.dvdz[k], -0.05, kExact) << to_string(d) << " slice " << k;
+      EXPECT_NEAR(res.profiles.gdot[k], 0.05, kExact) << to_string(d) << " slice " << k;
+      EXPECT_NEAR(res.profiles.v[k], 1.0 - res.profiles.z[k] / 20.0, kExact);
+      EXPECT_NEAR(res.profiles.n[k], kPerSlice, 1e-12);
+      EXPECT_EQ(res.profiles.kinematic_ok[k], 1);
+    }
+  }
+}
+
+TEST(CaseAnalysis, SpinningSpheresGiveMinusOneHalfInBothDrives) {
+  for (bool bottom : {true, false}) {
+    Case r;
+    r.scene.bottom_drive = bottom;
+    r.options = accept_all();
+    const double G = bottom ? -0.05 : 0.05;  // dv_x/dz: bottom drive makes v fall with z
+    const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+      place(i, b, r.scene);
+      b.velocity = {(bottom ? 1.0 : 0.0) + G * b.position[2], 0.0, 0.0};
+      b.omega = {0.0, 0.5 * G, 0.0};  // the vorticity's half: rigid rotation with the flow
+      b.axis = test::in_plane_axis(-80.0 + 160.0 * static_cast<double>(i % 17) / 16.0);
+    });
+    for (std::size_t k = 0; k < 10; ++k) {
+      EXPECT_NEAR(res.profiles.omega_paper[k] / res.profiles.gdot[k], -0.5, kExact) << bottom << " " << k;
+      EXPECT_NEAR(res.profiles.omega_y[k], 0.5 * G, kExact);
+    }
+    EXPECT_NEAR(res.global.k, 0.5, kExact) << bottom;
+    EXPECT_EQ(res.global.kinematic_slices, 10u);
+    std::size_t filled = 0;
+    for (std::size_t b = 0; b < res.orientation.omega_theta.size(); ++b)
+      if (res.orientation.counts[b] > 0) {
+        EXPECT_NEAR(res.orientation.omega_theta[b], -0.5, kExact) << b;
+        ++filled;
+      }
+    EXPECT_GE(filled, 10u);
+    EXPECT_EQ(res.setup.bottom_drive, bottom);
+  }
+}
+
+TEST(CaseAnalysis, PlusMinusThirtyGivesZeroAndSixTwentyFive) {
+  Case r;
+  r.scene.aspect_ratio = 2.0;
+  r.options = accept_all();
+  const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+    place(i, b, r.scene);
+    b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+    b.axis = test::in_plane_axis(i % 2 ? 30.0 : -30.0);
+  });
+  for (std::size_t k = 0; k < 10; ++k) {
+    EXPECT_NEAR(res.profiles.theta_bar[k], 0.0, 1e-9);
+    EXPECT_NEAR(res.profiles.S[k], (1 + 3 * 0.5) / 4, kExact);
+    EXPECT_NEAR(res.profiles.S_director3d[k], 0.625, kExact);
+    EXPECT_NEAR(res.profiles.S_qtensor[k], 0.625, kExact);
+  }
+  EXPECT_NEAR(res.global.theta_bar, 0.0, 1e-9);
+  // Talbot's mean rate from S2D = 0.5, theta_bar = 0 at R = 2: -(1/2)(1 - 0.6 * 0.5).
+  for (double t : res.profiles.talbot_rate) EXPECT_NEAR(t, -0.35, kExact);
+  EXPECT_NEAR(res.global.talbot_rate, -0.35, kExact);
+  EXPECT_NEAR(res.global.S, 0.625, kExact);
+  EXPECT_NEAR(res.global.S_planar, 0.625, kExact);
+  EXPECT_NEAR(res.global.S_director3d, 0.625, kExact);
+  EXPECT_NEAR(res.global.S_qtensor, 0.625, kExact);
+  // pdf: half the bodies in [-30, -25), half in [30, 35): 0.5 / 5 deg each.
+  EXPECT_NEAR(res.orientation.pdf[12], 0.1, 1e-12);
+  EXPECT_NEAR(res.orientation.pdf[24], 0.1, 1e-12);
+  double integral = 0;
+  for (double p : res.orientation.pdf) integral += p * 5.0;
+  EXPECT_NEAR(integral, 1.0, 1e-12);
+  // The transient sees the same order in every frame.
+  for (double s : res.transient.S) EXPECT_NEAR(s, 0.625, kExact);
+  // Jeffery curve at the bin centres, R = 2.
+  EXPECT_NEAR(res.orientation.jeffery[18], -(std::pow(std::cos(2.5 * std::numbers::pi / 180), 2) +
+                                              4 * std::pow(std::sin(2.5 * std::numbers::pi / 180), 2)) / 5,
+              1e-12);
+}
+
+TEST(CaseAnalysis, PlusMinusEightyNineIsNinety) {
+  Case r;
+  r.scene.aspect_ratio = 2.0;
+  r.options = accept_all();
+  const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+    place(i, b, r.scene);
+    b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+    b.axis = test::in_plane_axis(i % 2 ? 89.0 : -89.0);
+  });
+  EXPECT_NEAR(res.global.theta_bar, 90.0, 1e-9);
+  EXPECT_NEAR(res.global.S_planar, 0.5 * (3 * std::pow(std::cos(std::numbers::pi / 180), 2) - 1), kExact);
+}
+
+TEST(CaseAnalysis, RandomAxes) {
+  Case r;
+  r.scene.aspect_ratio = 2.0;
+  r.options = accept_all();
+  r.bodies = 10 * kPerSlice;
+  r.frames = 60;  // 24000 axes: sampling sd ~ 0.006
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g;
+  const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+    place(i, b, r.scene);
+    b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+    std::array<double, 3> a{g(rng), g(rng), g(rng)};
+    const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    b.axis = {a[0] / n, a[1] / n, a[2] / n};
+  });
+  EXPECT_NEAR(res.global.S_director3d, 0.0, 0.03);
+  EXPECT_NEAR(res.global.S_qtensor, 0.0, 0.03);
+  EXPECT_NEAR(res.global.S_planar, 0.25, 0.03);
+  // The errors are honest: the values sit within ~4 standard errors of the truth.
+  EXPECT_LT(std::abs(res.global.S_director3d) / res.global.S_director3d_err, 5.0);
+  EXPECT_LT(std::abs(res.global.S_planar - 0.25), 5.0 * res.global.S_planar_err + 0.005);
+}
+
+TEST(CaseAnalysis, MirrorFlipsThetaWithTheShearSense) {
+  double tb[2];
+  std::vector<double> pdf[2];
+  for (int top = 0; top < 2; ++top) {
+    Case r;
+    r.scene.aspect_ratio = 2.0;
+    r.scene.bottom_drive = !top;
+    r.options = accept_all();
+    const double G = top ? 0.05 : -0.05;
+    const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+      place(i, b, r.scene);
+      b.velocity = {(top ? 0.0 : 1.0) + G * b.position[2], 0.0, 0.0};
+      b.axis = test::in_plane_axis(i % 2 ? -27.0 : -13.0);  // axial mean -20 in every slice
+    });
+    tb[top] = res.global.theta_bar;
+    pdf[top] = res.orientation.pdf;
+    for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(res.profiles.theta_bar[k], top ? 20.0 : -20.0, 1e-9);
+  }
+  EXPECT_NEAR(tb[0], -20.0, 1e-9);
+  EXPECT_NEAR(tb[1], 20.0, 1e-9);
+  // -27 deg lies in bin 12 = [-30, -25), -13 in bin 15; mirrored they are in bins 23 and 20.
+  EXPECT_NEAR(pdf[0][12], 0.1, 1e-12);
+  EXPECT_NEAR(pdf[0][15], 0.1, 1e-12);
+  for (std::size_t b = 0; b < 36; ++b) EXPECT_EQ(pdf[1][b], pdf[0][35 - b]) << b;
+}
+
+TEST(CaseAnalysis, SimpleCubicLatticeSolidFractionIsPiOverSix) {
+  Case r;
+  r.scene.lx = 6.0;
+  r.scene.ly = 6.0;
+  r.bodies = 6 * 6 * 20;
+  r.frames = 3;
+  r.options = accept_all();
+  const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+    const std::size_t ix = i % 6, iy = (i / 6) % 6, iz = i / 36;
+    b.position = {ix + 0.5, iy + 0.5, 0.5 + static_cast<double>(iz)};
+    b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+  });
+  ASSERT_EQ(res.profiles.phi.size(), 10u);
+  for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(res.profiles.phi[k], std::numbers::pi / 6, 1e-12) << k;
+}
+
+TEST(CaseAnalysis, ErrorsShrinkAsOneOverSqrtT) {
+  const double sigma = 0.1;
+  double err[2];
+  std::size_t frames[2] = {48, 192};
+  for (int c = 0; c < 2; ++c) {
+    Case r;
+    r.options = accept_all();
+    r.frames = frames[c];
+    std::mt19937_64 rng(100 + c);
+    std::normal_distribution<double> g(0.0, sigma);
+    const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+      place(i, b, r.scene);
+      b.velocity = {0.5 + g(rng), 0.0, 0.0};
+    });
+    err[c] = 0;
+    for (std::size_t k = 0; k < 10; ++k) err[c] += res.profiles.v_err[k] / 10;
+    // sigma / sqrt(bodies in the slice over the window)
+    EXPECT_NEAR(err[c], sigma / std::sqrt(kPerSlice * frames[c]), 0.2 * sigma / std::sqrt(kPerSlice * frames[c]));
+  }
+  EXPECT_NEAR(err[0] / err[1], 2.0, 0.3);
+}
+
+TEST(CaseAnalysis, LocalStrainCriterion) {
+  // gdot = 0.05 everywhere, drive from t = 0: strain at window start t_w is 0.05 t_w.
+  for (double tw : {50.0, 100.0, 200.0}) {
+    Case r;
+    r.options.window_start = tw;  // default thresholds 5 and 10
+    r.t0 = tw;
+    const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+      place(i, b, r.scene);
+      b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+    });
+    for (std::size_t k = 0; k < 10; ++k) {
+      EXPECT_NEAR(res.profiles.strain[k], 0.05 * tw, 1e-9);
+      EXPECT_EQ(res.profiles.kinematic_ok[k], tw >= 100.0) << tw;
+      EXPECT_EQ(res.profiles.orientation_ok[k], tw >= 200.0) << tw;
+    }
+  }
+}
+
+TEST(CaseAnalysis, CreepZoneLambdaIsUnbiased) {
+  // Linear shear zone below z = 8, exponential creep above with lambda = 2 (slice means of an
+  // exponential over identically stratified slices keep lambda exact).
+  Case r;
+  r.options = accept_all();
+  r.options.zones.tol_log = 0.05;
+  const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+    place(i, b, r.scene);
+    const double z = b.position[2];
+    b.velocity = {z < 8 ? 1.0 - 0.05 * z : 0.6 * std::exp(-(z - 8) / 2.0), 0.0, 0.0};
+  });
+  EXPECT_TRUE(res.zones.localized);
+  EXPECT_NEAR(res.zones.creep_lo, 8.0, 1e-12);
+  EXPECT_NEAR(res.zones.shear_lo, 0.0, 1e-12);
+  EXPECT_NEAR(res.zones.shear_hi, 8.0, 1e-12);
+  EXPECT_NEAR(res.zones.creep_lambda, 2.0, 1e-9);
+  // v_s = V - v(first slice) with V = 1 (the moving bottom wall).
+  EXPECT_NEAR(res.zones.slip_velocity, 1.0 - res.profiles.v[0], 1e-12);
+  EXPECT_NEAR(res.profiles.v_rescaled[0], 1.0, 1e-12);
+  for (std::size_t k = 0; k < 10; ++k) EXPECT_EQ(res.profiles.zone[k], k < 4 ? 0 : 1);
+  // The creep derivative: d/dz of the fitted exponential, -v/lambda at the slice centre.
+  EXPECT_NEAR(res.profiles.dvdz_creep[6], -res.zones.creep_vc * std::exp(-(13.0 - 9.0) / 2.0) / 2.0, 1e-9);
+  ASSERT_EQ(res.transverse.size(), 2u);
+  EXPECT_EQ(res.transverse[0].zone, "shear");
+  EXPECT_EQ(res.transverse[1].zone, "creep");
+}
+
+TEST(CaseAnalysis, LinearProfileIsAllShearZone) {
+  Case r;
+  r.options = accept_all();
+  const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+    place(i, b, r.scene);
+    b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+  });
+  EXPECT_FALSE(res.zones.localized);
+  EXPECT_NEAR(res.zones.shear_lo, 0.0, 1e-12);
+  EXPECT_NEAR(res.zones.shear_hi, 20.0, 1e-12);
+  ASSERT_EQ(res.transverse.size(), 1u);
+  // Transverse v(y) is rescaled by its y-average: the count-weighted mean of v_rescaled is 1,
+  // and the bins the bodies avoid (y < 2, y > 8) are empty.
+  const auto& t = res.transverse[0];
+  double sn = 0, sv = 0;
+  for (std::size_t b = 0; b < t.y.size(); ++b)
+    if (t.n[b] > 0) {
+      sn += t.n[b];
+      sv += t.n[b] * t.v_rescaled[b];
+    }
+  EXPECT_NEAR(sv / sn, 1.0, 1e-12);
+  EXPECT_EQ(t.n[0], 0.0);
+  EXPECT_EQ(t.n[9], 0.0);
+}
+
+TEST(CaseAnalysis, TransientGlobalStrain) {
+  Case r;
+  r.options = accept_all();
+  r.options.window_start = 5.0;
+  const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+    place(i, b, r.scene);
+    b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+  });
+  ASSERT_EQ(res.transient.time.size(), 10u);  // every driven frame, window or not
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_NEAR(res.transient.gamma_g[i], res.transient.time[i] / 20.0, 1e-12);  // V t / L_z
+    EXPECT_NEAR(res.transient.gamma_min[i], 0.05 * res.transient.time[i], 1e-9);
+  }
+  EXPECT_EQ(res.global.window_frames, 5u);
+}
+
+TEST(CaseAnalysis, BulkFilterOnlyWithSidewalls) {
+  for (bool side : {true, false}) {
+    Case r;
+    r.scene.sidewalls = side;
+    r.options = accept_all();
+    const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+      place(i, b, r.scene);
+      b.position[1] = i % 2 ? 0.7 : 5.0;  // half the bodies next to a sidewall
+      b.velocity = {1.0, 0.0, 0.0};
+    });
+    EXPECT_NEAR(res.profiles.n[3], side ? kPerSlice / 2 : kPerSlice, 1e-12) << side;
+  }
+}
+
+TEST(CaseAnalysis, ShearStartDefaultsAndOptions) {
+  Case r;
+  r.scene.scene_keys = false;  // an import: no scene keys at all
+  r.t0 = 7.0;
+  r.options.strain_kinematic = 0;
+  r.options.strain_orientation = 0;
+  const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+    place(i, b, r.scene);
+    b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+  });
+  EXPECT_EQ(res.setup.shear_start_source, "first frame");
+  EXPECT_NEAR(res.setup.shear_start, 7.0, 1e-12);
+  EXPECT_FALSE(res.setup.notices.empty());
+  // auto window: the strain 10 needs t = 200; the midpoint of [7, 16] wins.
+  EXPECT_NEAR(res.setup.window_start, 11.5, 1e-12);
+  EXPECT_TRUE(res.setup.sidewalls);  // y not periodic
+  std::string why;
+  AnalysisOptions bad;
+  bad.slice = -1;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_FALSE(why.empty());
+  const auto h = test::make_header(r.scene, 4);
+  EXPECT_THROW(CaseAnalysis(h, std::vector<double>{0.0}, bad), UsageError);
+  EXPECT_THROW(derivative_method_from_string("forward"), UsageError);
+}
+
+TEST(CaseAnalysis, FileRoundTrip) {
+  test::TempDir dir;
+  Case r;
+  r.scene.aspect_ratio = 2.0;
+  r.options = accept_all();
+  const auto h = test::make_header(r.scene, r.bodies);
+  {
+    schema::TrajectoryWriter w(dir / "traj.h5", h);
+    for (std::size_t f = 0; f < r.frames; ++f)
+      w.append(test::make_frame(h, r.scene, static_cast<double>(f), [&](std::size_t i, BodyState& b) {
+        place(i, b, r.scene);
+        b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+        b.axis = test::in_plane_axis(i % 2 ? 30.0 : -30.0);
+      }));
+  }
+  schema::TrajectoryReader reader(dir / "traj.h5");
+  const CaseResult res = analyze_trajectory(reader, r.options);
+  EXPECT_NEAR(res.global.S, 0.625, kExact);
+  write_analysis_file(dir / "out" / "case.h5", res, reader.header(), {"traj.h5", "test", "0", "now"});
+  write_analysis_csv(dir / "csv", res);
+  Hdf5Reader f(dir / "out" / "case.h5");
+  for (const char* name : {"z", "n", "v", "v_err", "dvdz", "gdot", "gdot_err", "omega_y", "omega_paper", "omega_err", "S",
+                           "S_err", "theta_bar", "phi", "strain", "kinematic_ok", "orientation_ok", "S_planar",
+                           "S_planar_err", "S_director3d", "S_director3d_err", "S_qtensor", "S_qtensor_err"})
+    EXPECT_EQ(f.dataset(std::string("/profiles/") + name).size(), 10u) << name;
+  EXPECT_EQ(f.dataset("/profiles/gdot"), res.profiles.gdot);
+  for (const char* name : {"S", "S_err", "S_planar", "S_director3d", "S_qtensor", "theta_bar", "k", "k_err", "aspect_ratio"})
+    EXPECT_TRUE(std::isfinite(f.attribute("/global", name)) || std::string(name) == "S_err") << name;
+  EXPECT_NEAR(f.attribute("/global", "S"), 0.625, kExact);
+  EXPECT_EQ(f.attribute("/global", "aspect_ratio"), 2.0);
+  EXPECT_EQ(f.dataset("/orientation/theta_edges").size(), 37u);
+  for (const char* name : {"pdf", "omega_theta", "omega_theta_err", "jeffery"})
+    EXPECT_EQ(f.dataset(std::string("/orientation/") + name).size(), 36u) << name;
+  for (const char* name : {"time", "gamma_g", "S"}) EXPECT_EQ(f.dataset(std::string("/transient/") + name).size(), 10u);
+  for (const char* name : {"shear_lo", "shear_hi", "creep_lambda", "slip_velocity"})
+    EXPECT_NO_THROW(f.scalar(std::string("/zones/") + name)) << name;
+  EXPECT_TRUE(f.exists("/transverse/shear/y"));
+  EXPECT_TRUE(f.exists("/transverse/shear/v"));
+  EXPECT_TRUE(f.exists("/transverse/shear/omega_y"));
+  EXPECT_EQ(f.string_attribute("/parameters/analysis", "order_parameter"), "planar");
+  EXPECT_EQ(f.string_attribute("/parameters/scene", "kind"), "cs");
+  for (const char* csv : {"profiles.csv", "orientation.csv", "transient.csv", "zones.csv", "global.csv", "transverse_shear.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "csv" / csv)) << csv;
+  // No temporary left next to the output.
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "out")) files += e.is_regular_file();
+  EXPECT_EQ(files, 1u);
+}
+
+}  // namespace
+}  // namespace rodflow::analysis

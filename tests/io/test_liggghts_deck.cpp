@@ -1,0 +1,207 @@
+// LIGGGHTS decks: the text follows LIGGGHTS 3.8's syntax rules (model keywords after
+// `primitive`, dump after fix multisphere, prime seeds), the damping of every type pair gives the
+// scene's restitution at that pair's effective mass (checked through the damped-oscillator
+// formula, independent of how the writer computed it), scenes leave out what they do not need,
+// and impossible requests are refused. With liggghts and mpirun installed, a tiny generated CS
+// deck runs on 2 MPI ranks and its dumps import and read back.
+#include "rodflow/io/liggghts_deck.h"
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "rodflow/common/error.h"
+#include "rodflow/geometry/clump_template.h"
+#include "test_util.h"
+
+namespace rodflow::io {
+namespace {
+
+const std::string& file(const Deck& d, const std::string& name) {
+  for (const auto& f : d.files)
+    if (f.first == name) return f.second;
+  static const std::string none;
+  ADD_FAILURE() << "deck has no file " << name;
+  return none;
+}
+
+std::vector<double> matrix(const std::string& deck, const std::string& property) {
+  std::smatch m;
+  const std::regex re("property/global " + property + " peratomtypepair 4((?: [-+0-9.eE]+){16})");
+  EXPECT_TRUE(std::regex_search(deck, m, re)) << property;
+  std::istringstream in(m[1].str());
+  std::vector<double> v;
+  double x;
+  while (in >> x) v.push_back(x);
+  return v;
+}
+
+// Restitution of a linear spring-dashpot with LIGGGHTS's hooke/stiffness damping
+// F = kn d - meff gamman v: e = exp(-pi b / sqrt(kn/meff - b^2)), b = gamman/2.
+double restitution(double kn, double meff, double gamman) {
+  const double b = 0.5 * gamman;
+  return std::exp(-geometry::kPi * b / std::sqrt(kn / meff - b * b));
+}
+
+scene::Scene small_cs() {
+  scene::Scene s = scene::preset(scene::Kind::kCs);
+  s.n_particles = 60;
+  s.lx = 6.0;
+  s.ly = 5.0;
+  return s;
+}
+
+TEST(LiggghtsDeck, ConfinedShearDeck) {
+  const Deck d = make_liggghts_deck(small_cs(), {"cs", 4});
+  const std::string& in = file(d, "in.cs");
+  EXPECT_EQ(d.run_command, "mpirun -np 4 liggghts -in in.cs");
+  EXPECT_NE(in.find("boundary        p f f"), std::string::npos);
+  // Sidewalls, with the model keywords after `primitive` (LIGGGHTS refuses the other order).
+  EXPECT_NE(in.find("primitive type 4 yplane 0.0 absolute_damping off"), std::string::npos) << in;
+  EXPECT_NE(in.find("primitive type 4 yplane 5 absolute_damping off"), std::string::npos) << in;
+  EXPECT_NE(in.find("fix botmove bottom move linear 1 0.0 0.0"), std::string::npos);
+  EXPECT_NE(in.find("fix topxy top setforce 0.0 0.0 NULL"), std::string::npos);
+  EXPECT_NE(in.find("spheres  -0.5 0.0 0.0 0.5  0 0.0 0.0 0.5  0.5 0.0 0.0 0.5 type 1"), std::string::npos) << in;
+  // The dump carries mol and comes after fix multisphere (else "property that isn't allocated").
+  const auto dump = in.find("dump dmp all custom");
+  ASSERT_NE(dump, std::string::npos);
+  EXPECT_LT(in.find("fix integr all multisphere"), dump);
+  EXPECT_NE(in.find("dump.cs.*.txt id type mol x y z ix iy iz"), std::string::npos);
+  // 6 / 1.5 = 4 bumps per row, floor(5 / 1.299) = 3 rows.
+  const std::string& bottom = file(d, "bottom_wall.in");
+  EXPECT_EQ(std::count(bottom.begin(), bottom.end(), '\n'), 12);
+  EXPECT_NE(file(d, "top_wall.in").find("${ztop}"), std::string::npos);
+  EXPECT_NE(file(d, "scene.toml").find("n_particles = 60"), std::string::npos);
+}
+
+TEST(LiggghtsDeck, EveryPairHasTheScenesRestitution) {
+  const scene::Scene s = small_cs();
+  const Deck d = make_liggghts_deck(s, {"cs", 2});
+  const std::string& in = file(d, "in.cs");
+  const auto gn = matrix(in, "gamman"), kn = matrix(in, "kn"), mu = matrix(in, "coefficientFriction"),
+             kt = matrix(in, "kt");
+  const double mp = geometry::make_clump_template(2.0).mass;  // 2.375
+  const double m_bump = 1.2 * 60 * mp / 12;                   // top-wall sphere: M_w / 12 bumps
+  // The deck prints 10 significant digits: e is met to ~1e-9.
+  EXPECT_NEAR(restitution(kn[0], mp / 2, gn[0]), 0.7, 1e-8);                         // grain-grain (1,1)
+  EXPECT_NEAR(restitution(kn[1], mp, gn[1]), 0.7, 1e-8);                             // grain-bottom bump (1,2)
+  EXPECT_NEAR(restitution(kn[2], mp * m_bump / (mp + m_bump), gn[2]), 0.7, 1e-8);    // grain-top bump (1,3)
+  EXPECT_NEAR(restitution(kn[3], mp, gn[3]), 0.7, 1e-8);                             // grain-sidewall (1,4)
+  EXPECT_EQ(gn[1], gn[4]);  // symmetric
+  EXPECT_NEAR(kt[0] / kn[0], 2.0 / 7.0, 1e-9);
+  EXPECT_EQ(mu[3], s.mu_w);
+  EXPECT_EQ(mu[0], s.mu_p);
+}
+
+TEST(LiggghtsDeck, SimpleShearHasNoSidewallsAndDrivesTheTop) {
+  scene::Scene s = scene::preset(scene::Kind::kSs);
+  s.n_particles = 100;
+  s.lx = 9.0;
+  const Deck d = make_liggghts_deck(s, {"ss", 2});
+  const std::string& in = file(d, "in.ss");
+  EXPECT_NE(in.find("boundary        p p f"), std::string::npos);
+  EXPECT_EQ(in.find("yplane"), std::string::npos) << "no sidewall on a scene without sidewalls";
+  EXPECT_EQ(in.find("botmove"), std::string::npos);
+  EXPECT_NE(in.find("fix topmove top move linear 1 0.0 NULL"), std::string::npos);
+}
+
+TEST(LiggghtsDeck, HeapTiltsGravityInTwoStagesAndHasNoTopWall) {
+  scene::Scene s = scene::preset(scene::Kind::kSsh);
+  s.n_particles = 100;
+  s.psi_deg = 30.0;
+  s.prep_time = 1.0;
+  const Deck d = make_liggghts_deck(s, {"ssh", 2});
+  const std::string& in = file(d, "in.ssh");
+  EXPECT_EQ(in.find("top_wall.in"), std::string::npos);
+  for (const auto& f : d.files) EXPECT_NE(f.first, "top_wall.in");
+  EXPECT_NE(in.find("gravity 1.0 vector 0.8660254038 0.0 -0.5"), std::string::npos) << in;  // psi_prep = 60 deg
+  EXPECT_NE(in.find("gravity 1.0 vector 0.5 0.0 -0.8660254038"), std::string::npos) << in;  // psi = 30 deg
+  EXPECT_NE(in.find("orientation template"), std::string::npos);  // aligned start (App. B)
+}
+
+TEST(LiggghtsDeck, SpheresCarryNoClumpBookkeeping) {
+  scene::Scene s = small_cs();
+  s.aspect_ratio = 1.0;
+  const Deck d = make_liggghts_deck(s, {"sph", 2});
+  const std::string& in = file(d, "in.sph");
+  EXPECT_EQ(in.find("multisphere"), std::string::npos);
+  EXPECT_NE(in.find("particletemplate/sphere"), std::string::npos);
+  EXPECT_NE(in.find("fix integr grains nve/sphere"), std::string::npos);
+  EXPECT_NE(in.find("id type x y z"), std::string::npos);  // no mol column without clumps
+}
+
+TEST(LiggghtsDeck, SeedsArePrimesAboveTenThousand) {
+  const Deck d = make_liggghts_deck(small_cs(), {"cs", 2});
+  const std::string& in = file(d, "in.cs");
+  const std::regex re("(?:particletemplate/multisphere|particledistribution/discrete|insert/pack seed) (\\d+)");
+  int seen = 0;
+  for (auto it = std::sregex_iterator(in.begin(), in.end(), re); it != std::sregex_iterator(); ++it, ++seen) {
+    const long long n = std::stoll((*it)[1].str());
+    EXPECT_GT(n, 10000);
+    for (long long q = 2; q * q <= n; ++q) ASSERT_NE(n % q, 0) << n << " is not prime";
+  }
+  EXPECT_EQ(seen, 3);
+}
+
+TEST(LiggghtsDeck, RefusesWhatLiggghtsCannotRun) {
+  scene::Scene custom = scene::preset(scene::Kind::kCustom);
+  EXPECT_THROW(make_liggghts_deck(custom, {"c", 2}), UsageError);
+  scene::Scene cp = small_cs();
+  cp.effective_mass = scene::EffectiveMass::kContactPoint;
+  EXPECT_THROW(make_liggghts_deck(cp, {"c", 2}), UsageError);
+  EXPECT_THROW(make_liggghts_deck(small_cs(), {"a/b", 2}), UsageError);
+}
+
+TEST(LiggghtsDeck, CommandLineWritesTheFolder) {
+  test::TempDir dir;
+  std::string out;
+  std::string args = "scene --preset cs --set n_particles=60 --set lx=6 --set ly=5 -o ";
+  args.append((dir / "tiny.toml").string());
+  ASSERT_EQ(test::run_rodflow(args, &out), 0) << out;
+  args = "deck ";
+  args.append((dir / "tiny.toml").string()).append(" -o ").append((dir / "deck").string());
+  ASSERT_EQ(test::run_rodflow(args, &out), 0) << out;
+  for (const char* f : {"in.tiny", "bottom_wall.in", "top_wall.in", "scene.toml", "README.md"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "deck" / f)) << f;
+  args = "deck ";
+  args.append((dir / "missing.toml").string()).append(" -o ").append((dir / "deck2").string());
+  EXPECT_EQ(test::run_rodflow(args, &out), 2) << out;
+}
+
+// The scale-out round trip (a few tens of seconds): LIGGGHTS on 2 MPI ranks runs a tiny deck,
+// rodflow imports its dumps. Soft stiffness (kn = 5e5) keeps the step count small; it changes
+// the physics, not the plumbing under test.
+TEST(LiggghtsDeck, RunsUnderMpiAndImports) {
+  if (std::system("command -v liggghts > /dev/null 2>&1 && command -v mpirun > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "liggghts or mpirun not installed: scale-out round trip not checked";
+  test::TempDir dir;
+  scene::Scene s = small_cs();
+  s.lx = 12.0;  // 6 d per rank: room to insert away from the subdomain borders
+  s.kn = 5e5;
+  s.dt = 2e-4;
+  s.settle_time = 6.0;
+  s.run_time = 1.0;
+  s.output_interval = 0.25;
+  const Deck d = make_liggghts_deck(s, {"rt", 2});
+  write_deck(d, dir.path());
+  std::string cmd = "cd '";
+  cmd.append(dir.path().string())
+      .append("' && mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -in in.rt -log log.rt > screen.rt 2>&1");
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "liggghts failed: see " << (dir / "screen.rt");
+  std::ifstream screen(dir / "screen.rt");
+  const std::string text((std::istreambuf_iterator<char>(screen)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("rodflow: inserted 180 grain spheres (expected 180)"), std::string::npos) << text.substr(0, 2000);
+  std::string out;
+  std::string args = "import liggghts ";
+  args.append((dir / "dump.rt.*.txt").string()).append(" --dt 2e-4 -o ").append((dir / "rt.h5").string());
+  ASSERT_EQ(test::run_rodflow(args, &out), 0) << out;
+  args = "inspect --json ";
+  args.append((dir / "rt.h5").string());
+  ASSERT_EQ(test::run_rodflow(args, &out), 0) << out;
+  EXPECT_NE(out.find("\"frames\": 5"), std::string::npos) << out;  // steps 30000 .. 35000 every 1250
+  EXPECT_NE(out.find("\"bodies\": 60"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace rodflow::io

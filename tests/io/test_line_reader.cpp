@@ -1,0 +1,79 @@
+// LineReader: the same lines from plain and gzip files, line numbers, CRLF, a last line with
+// no newline, lines longer than the read block, and clear errors for unreadable input.
+#include "rodflow/io/line_reader.h"
+
+#include "io/dump_fixtures.h"
+#include "rodflow/common/error.h"
+#include "test_util.h"
+
+namespace rodflow::io {
+namespace {
+
+std::vector<std::string> all_lines(const std::filesystem::path& p, std::size_t block = LineReader::kDefaultBlock) {
+  LineReader r(p, block);
+  std::vector<std::string> out;
+  std::string_view line;
+  while (r.next(line)) out.emplace_back(line);
+  return out;
+}
+
+TEST(LineReader, PlainAndGzipGiveTheSameLines) {
+  test::TempDir dir;
+  std::string text;
+  for (int i = 0; i < 20000; ++i) text += "line " + std::to_string(i) + " " + std::string(i % 50, 'x') + "\n";
+  test::write_file(dir / "a.txt", text);
+  test::write_gz(dir / "a.txt.gz", text);
+  const auto plain = all_lines(dir / "a.txt", 4096);  // many refills
+  const auto gz = all_lines(dir / "a.txt.gz");
+  ASSERT_EQ(plain.size(), 20000u);
+  EXPECT_EQ(plain, gz);
+  EXPECT_EQ(plain[12345], "line 12345 " + std::string(12345 % 50, 'x'));
+  LineReader r(dir / "a.txt.gz");
+  std::string_view line;
+  while (r.next(line)) {
+  }
+  EXPECT_EQ(r.bytes(), text.size());
+  EXPECT_EQ(r.line_number(), 20000);
+}
+
+TEST(LineReader, CrLfLastLineWithoutNewlineAndLongLines) {
+  test::TempDir dir;
+  const std::string longline(20000, 'y');
+  test::write_file(dir / "b.txt", "one\r\n\ntwo\n" + longline + "\nlast");
+  LineReader r(dir / "b.txt", 4096);
+  std::string_view line;
+  ASSERT_TRUE(r.next(line));
+  EXPECT_EQ(line, "one");
+  ASSERT_TRUE(r.next(line));
+  EXPECT_EQ(line, "");
+  ASSERT_TRUE(r.next(line));
+  EXPECT_EQ(line, "two");
+  EXPECT_TRUE(r.ended_with_newline());
+  ASSERT_TRUE(r.next(line));
+  EXPECT_EQ(line, longline);
+  ASSERT_TRUE(r.next(line));
+  EXPECT_EQ(line, "last");
+  EXPECT_FALSE(r.ended_with_newline());
+  EXPECT_EQ(r.line_number(), 5);
+  EXPECT_FALSE(r.next(line));
+}
+
+TEST(LineReader, UnreadableInputThrowsDataError) {
+  test::TempDir dir;
+  EXPECT_THROW(LineReader(dir / "missing.txt"), DataError);
+  EXPECT_THROW(LineReader(dir.path()), DataError);  // a directory
+  // A gzip header followed by garbage: a decompression error, not silent data.
+  test::write_gz(dir / "ok.gz", std::string(100000, 'a'));
+  std::string bad = test::read_file(dir / "ok.gz");
+  for (std::size_t i = 20; i < bad.size(); ++i) bad[i] = static_cast<char>(i * 7);
+  test::write_file(dir / "bad.gz", bad);
+  try {
+    all_lines(dir / "bad.gz");
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.gz:1: read error"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace rodflow::io

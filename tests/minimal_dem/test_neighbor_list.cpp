@@ -1,0 +1,97 @@
+// Cell + Verlet lists (minimal_dem/neighbor_list.h) against a brute-force search, with
+// periodic images, clump exclusions, and the history carried over a rebuild.
+#include "minimal_dem/neighbor_list.h"
+
+#include <random>
+#include <map>
+#include <set>
+
+#include "rodflow/common/error.h"
+#include "test_util.h"
+
+namespace rodflow::dem {
+namespace {
+
+TEST(NeighborList, MatchesBruteForceWithPeriodicImagesAndExclusions) {
+  Domain dom;
+  dom.lo = {0, 0, -3};
+  dom.hi = {9, 7, 3};
+  dom.periodic = {true, true, false};
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int n = 400;
+  std::vector<Vec3> x(n);
+  std::vector<double> r(n);
+  std::vector<int> group(n);
+  for (int i = 0; i < n; ++i) {
+    x[i] = {9 * u(rng), 7 * u(rng), -3 + 6 * u(rng)};
+    r[i] = 0.45 + 0.1 * u(rng);
+    group[i] = i < 20 ? -1 - (i % 2) : i / 3;  // 20 wall spheres of two walls, then clumps of 3
+  }
+  const double skin = 0.3;
+  NeighborList list;
+  list.build(dom, x, r, group, skin);
+  std::set<std::pair<int, int>> want, got;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      if (group[i] == group[j] || (group[i] < 0 && group[j] < 0)) continue;
+      const Vec3 d = dom.min_image(x[i] - x[j]);
+      if (norm(d) < r[i] + r[j] + skin) want.insert({i, j});
+    }
+  for (int i = 0; i < n; ++i)
+    for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) got.insert({i, list.col()[p]});
+  EXPECT_EQ(got, want);
+  EXPECT_EQ(list.pairs(), want.size());
+  // Transpose: every pair appears once under its j.
+  std::size_t tr = 0;
+  for (int j = 0; j < n; ++j)
+    for (int k = list.tr_start()[j]; k < list.tr_start()[j + 1]; ++k) {
+      EXPECT_EQ(list.col()[list.tr_pair()[k]], j);
+      ++tr;
+    }
+  EXPECT_EQ(tr, list.pairs());
+
+  // History survives a rebuild for pairs still listed, keyed by (i, j).
+  for (std::size_t p = 0; p < list.pairs(); ++p) list.history()[p] = {double(p), 0, 0};
+  std::map<std::pair<int, int>, double> before;
+  for (int i = 0; i < n; ++i)
+    for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) before[{i, list.col()[p]}] = list.history()[p].x;
+  for (int i = 0; i < n; i += 7) x[i] = dom.wrap(x[i] + Vec3{0.2, -0.1, 0});  // some move
+  EXPECT_TRUE(list.needs_rebuild(dom, x));  // moved 0.224 > skin/2 = 0.15
+  list.build(dom, x, r, group, skin);
+  int carried = 0;
+  for (int i = 0; i < n; ++i)
+    for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) {
+      auto it = before.find({i, list.col()[p]});
+      if (it != before.end()) {
+        EXPECT_EQ(list.history()[p].x, it->second);
+        ++carried;
+      } else {
+        EXPECT_EQ(list.history()[p].x, 0.0);
+      }
+    }
+  EXPECT_GT(carried, 100);
+}
+
+TEST(NeighborList, RebuildTriggerAndSmallBox) {
+  Domain dom;
+  dom.lo = {0, 0, 0};
+  dom.hi = {10, 10, 10};
+  dom.periodic = {true, true, true};
+  std::vector<Vec3> x{{1, 1, 1}, {2, 1, 1}};
+  std::vector<double> r{0.5, 0.5};
+  std::vector<int> g{0, 1};
+  NeighborList list;
+  list.build(dom, x, r, g, 0.3);
+  x[0].x += 0.14;  // < skin/2
+  EXPECT_FALSE(list.needs_rebuild(dom, x));
+  x[0].x -= 0.3;  // net -0.16 > skin/2
+  EXPECT_TRUE(list.needs_rebuild(dom, x));
+  x[1] = {9.95, 1, 1};  // across the periodic boundary from the build position 2: min image
+  EXPECT_TRUE(list.needs_rebuild(dom, x));
+  dom.hi = {3, 10, 10};  // 3 / 1.3 = 2 cells on a periodic axis: refused
+  EXPECT_THROW(list.build(dom, x, r, g, 0.3), DataError);
+}
+
+}  // namespace
+}  // namespace rodflow::dem

@@ -1,0 +1,132 @@
+// Preset scenes (minimal_dem/preparation.h): walls and insertion of cs, ss, ssh, the stage
+// changes (top wall placed at z_max + 1.2 and released, bottom driven), and `rodflow
+// simulate` end to end: the trajectory reads back, and the overlap guard stops a run with a
+// clear error while keeping the frames written.
+#include "minimal_dem/preparation.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "rodflow/schema/h5md_file.h"
+#include "test_util.h"
+
+namespace rodflow::dem {
+namespace {
+
+scene::Scene small(scene::Kind kind, int n) {
+  scene::Scene s = scene::preset(kind);
+  s.lx = 21;
+  s.n_particles = n;
+  s.settle_time = 0.004;
+  s.prep_time = kind == scene::Kind::kSsh ? 0.002 : 0.0;
+  s.run_time = 0.004;
+  s.output_interval = 0.002;
+  s.dt = 2e-5;
+  return scene::resolve(s);
+}
+
+TEST(Preparation, ConfinedShearCell) {
+  const scene::Scene s = small(scene::Kind::kCs, 300);
+  dem::Run run(s);
+  const System& sys = run.system();
+  EXPECT_EQ(sys.bodies(), 300u);
+  ASSERT_EQ(sys.bumpy_walls(), 2u);
+  EXPECT_EQ(sys.setup().bumpy[0].spheres.size(), 98u);  // 14 x 7, as the LIGGGHTS deck
+  EXPECT_EQ(sys.planes(), 2u);                          // sidewalls
+  EXPECT_NEAR(sys.setup().bumpy[1].mass, 1.2 * 300 * 2.375, 1e-9);
+  EXPECT_EQ(sys.max_overlap(), 0.0);  // insertion without overlaps (walls included)
+  EXPECT_EQ(run.walls().size(), 4u);
+  EXPECT_EQ(run.stage(), "settle");
+  run.advance(run.total_steps() / 2);  // to the end of settling: top wall placed, drive on
+  EXPECT_EQ(run.stage(), "drive");
+  double zmax = -1e9;
+  for (std::size_t b = 0; b < sys.bodies(); ++b)
+    zmax = std::max(zmax, sys.position()[b].z + 0.5 * std::abs(body_x(sys.orientation()[b]).z));
+  EXPECT_NEAR(sys.bumpy_report(1).position.z, zmax + 1.2, 1e-3);  // moved by at most one step since
+  EXPECT_EQ(sys.bumpy_report(0).velocity.x, 1.0);
+  EXPECT_GT(run.settle_kinetic_energy(), 0);
+  run.advance(10);
+  EXPECT_LT(sys.bumpy_report(1).velocity.z, 0);  // free in z, falling under its weight
+  EXPECT_EQ(sys.bumpy_report(1).velocity.x, 0.0);
+  EXPECT_NEAR(run.shear_start(), 0.004, 1e-12);
+}
+
+TEST(Preparation, SimpleShearAndHeap) {
+  const scene::Scene ss = small(scene::Kind::kSs, 200);
+  dem::Run a(ss);
+  EXPECT_EQ(a.system().planes(), 0u);  // no sidewalls
+  EXPECT_TRUE(a.system().domain().periodic[1]);
+  EXPECT_EQ(a.system().setup().bumpy[0].spheres.size(), 112u);  // 14 x 8 rows, periodic in y
+  a.advance(a.total_steps() / 2 + 1);
+  EXPECT_EQ(a.system().bumpy_report(1).velocity.x, 1.0);  // the top wall drives
+  EXPECT_EQ(a.system().bumpy_report(0).velocity.x, 0.0);
+
+  scene::Scene h = small(scene::Kind::kSsh, 200);
+  dem::Run b(h);
+  EXPECT_EQ(b.system().bumpy_walls(), 1u);  // no top wall
+  for (std::size_t i = 0; i < b.system().bodies(); ++i) EXPECT_NEAR(body_x(b.system().orientation()[i]).x, 1.0, 1e-12);
+  b.advance(200);  // end of settling: the preparation slope
+  EXPECT_EQ(b.stage(), "prep");
+  EXPECT_NEAR(b.system().setup().gravity.x, std::sin(60 * geometry::kPi / 180), 1e-12);
+  b.advance(100);
+  EXPECT_EQ(b.stage(), "drive");
+  EXPECT_NEAR(b.system().setup().gravity.x, std::sin(42 * geometry::kPi / 180), 1e-12);
+}
+
+TEST(Simulate, WritesATrajectoryThatReadsBack) {
+  test::TempDir dir;
+  std::string out;
+  ASSERT_EQ(test::run_rodflow("scene --preset cs --set lx=21 --set n_particles=100 --set settle_time=0.004 "
+                              "--set run_time=0.004 --set output_interval=0.002 --set dt=2e-5 -o " +
+                                  (dir / "s.toml").string(),
+                              &out),
+            0)
+      << out;
+  ASSERT_EQ(test::run_rodflow("simulate " + (dir / "s.toml").string() + " -o " + (dir / "t.h5").string() + " --threads 1",
+                              &out),
+            0)
+      << out;
+  schema::TrajectoryReader r(dir / "t.h5");
+  EXPECT_EQ(r.frames(), 5u);  // t = 0, 0.002, ..., 0.008
+  EXPECT_EQ(r.header().bodies(), 100u);
+  EXPECT_EQ(r.header().scene.string("drive", ""), "bottom");
+  EXPECT_EQ(r.header().scene.number("sidewalls", -1), 1.0);
+  EXPECT_NEAR(r.header().scene.number("shear_start", -1), 0.004, 1e-12);
+  ASSERT_EQ(r.header().walls.size(), 4u);
+  EXPECT_EQ(r.header().walls[1].name, "top");
+  const auto last = r.read(r.frames() - 1);
+  EXPECT_EQ(last.walls[0].velocity[0], 1.0);  // bottom driven at V
+  EXPECT_EQ(test::run_rodflow("inspect " + (dir / "t.h5").string(), &out), 0) << out;
+}
+
+TEST(Simulate, OverlapGuardStopsAndKeepsFrames) {
+  // Two spheres meet head on at 1 sqrt(gd); the overlap reaches ~2e-4 d > overlap_limit = 1e-5.
+  test::TempDir dir;
+  std::ofstream(dir / "c.toml") << R"(
+[scene]
+kind = "custom"
+aspect_ratio = 1.0
+gravity = false
+[run]
+run_time = 0.1
+output_interval = 0.01
+overlap_limit = 1e-5
+[box]
+lo = [-5.0, -5.0, -5.0]
+hi = [5.0, 5.0, 5.0]
+periodic = [false, false, false]
+[[body]]
+position = [0.0, 0.0, 1.03]
+velocity = [0.0, 0.0, -1.0]
+[[body]]
+position = [0.0, 0.0, 0.0]
+)";
+  std::string out;
+  EXPECT_EQ(test::run_rodflow("simulate " + (dir / "c.toml").string() + " -o " + (dir / "c.h5").string(), &out), 1) << out;
+  EXPECT_NE(out.find("overlap_limit"), std::string::npos) << out;
+  schema::TrajectoryReader r(dir / "c.h5");
+  EXPECT_GE(r.frames(), 3u);  // t = 0, 0.01, 0.02 were written before the contact at t = 0.03
+}
+
+}  // namespace
+}  // namespace rodflow::dem

@@ -1,0 +1,145 @@
+// Scene file: Table 1's particle counts from the paper's rule, derived Lx and dt, TOML round
+// trip, --set by key and section.key, and errors for unknown keys and bad values.
+#include "rodflow/scene/scene.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "rodflow/common/error.h"
+#include "rodflow/geometry/clump_template.h"
+#include "test_util.h"
+
+namespace rodflow::scene {
+namespace {
+
+TEST(Scene, TableOneParticleCounts) {
+  // Paper Table 1 (N_p rounded to tens by the authors): the exact rule must land within +-15.
+  const double R[] = {1.2, 1.5, 1.8, 2.0, 3.0, 4.0};
+  const std::int64_t np[] = {4620, 4300, 4210, 4200, 4000, 3900};
+  for (int i = 0; i < 6; ++i) {
+    Scene s = preset(Kind::kCs);
+    s.aspect_ratio = R[i];
+    const Scene r = resolve(s);
+    EXPECT_LE(std::llabs(r.n_particles - np[i]), 15) << "R = " << R[i] << ": " << r.n_particles;
+  }
+  // 25 * 40 * 10 / 2.375 = 4210.53 -> 4211 (the unrounded 20a = 40, not the rounded 40.5).
+  EXPECT_EQ(resolve(preset(Kind::kCs)).n_particles, 4211);
+}
+
+TEST(Scene, DerivedLxAndDt) {
+  const Scene cs = resolve(preset(Kind::kCs));
+  // 20a = 40 -> 26.67 periods of 1.5 -> 27 -> 40.5.
+  EXPECT_DOUBLE_EQ(cs.lx, 40.5);
+  // dt = t_c/50 at m_eff = m_p/2 = 1.1875 (translational, R = 2):
+  // t_c = 1.006424 pi sqrt(1.1875/5e6) = 1.5409e-3 (REFERENCE-VALUES.md factor) -> 3.0818e-5.
+  EXPECT_TRUE(test::near_relative(cs.dt / 1e-5, 1.006424 * geometry::kPi * std::sqrt(1.1875 / 5e6) / 50 / 1e-5, 1e-6));
+  Scene sph = preset(Kind::kCs);
+  sph.aspect_ratio = 1.0;
+  // spheres: t_c = 9.998e-4 (REFERENCE-VALUES.md) -> dt = 2.0e-5 to 4 digits.
+  EXPECT_NEAR(resolve(sph).dt, 9.998e-4 / 50, 2e-9);
+  // SS: Ly rounded to an even number of lattice rows: 8 x 1.299038 = 10.392305 (as the LIGGGHTS deck).
+  const Scene ss = resolve(preset(Kind::kSs));
+  EXPECT_NEAR(ss.ly, 8 * 1.5 * std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(ss.lx, 40.5);
+  EXPECT_EQ(resolve(preset(Kind::kSsh)).n_particles, 6000);
+  // resolve is idempotent: a written scene is a fixed point.
+  const Scene again = resolve(cs);
+  EXPECT_EQ(again.n_particles, cs.n_particles);
+  EXPECT_EQ(again.lx, cs.lx);
+  EXPECT_EQ(again.dt, cs.dt);
+}
+
+TEST(Scene, ContactPointMassGivesSmallerDt) {
+  Scene s = preset(Kind::kCs);
+  s.effective_mass = EffectiveMass::kContactPoint;
+  // Tip sphere (offset o = 0.5) with the normal across the axis: |r x n| = o, so per body
+  // m = 1/(1/M + o^2/I_perp) = 1/(1/2.375 + 0.25/0.733203) = M/1.810 (I_perp from `rodflow clump -R 2`;
+  // REFERENCE-VALUES.md quotes M/2.30, which needs |r x n| = 0.63 > o: not reachable on a sphere
+  // of this clump). Two such bodies: half of it.
+  const auto t = geometry::make_clump_template(2.0);
+  EXPECT_NEAR(smallest_effective_mass(s), 0.5 / (1 / t.mass + 0.25 / t.inertia[1]), 1e-12);
+  EXPECT_NEAR(t.mass / (2 * smallest_effective_mass(s)), 1.810, 5e-4);
+  EXPECT_LT(resolve(s).dt, resolve(preset(Kind::kCs)).dt);
+}
+
+TEST(Scene, RoundTrip) {
+  Scene s = preset(Kind::kCustom);
+  s.aspect_ratio = 1.5;
+  s.mu_p = 0.123456789012345;
+  s.box.lo = {-1, -2, -3};
+  s.box.hi = {4, 5, 6.5};
+  s.box.periodic = {true, false, true};
+  s.walls.push_back({{0, 0, 0.25}, {0, 0, 1}, 0.4});
+  s.bodies.push_back({{1, 2, 3}, {0.1, 0, -1}, {0, 0.5, 0}, {0, 0, 1}, 2.0});
+  s.bodies.push_back({{0, 0, 1}, {0, 0, 0}, {0, 0, 0}, {1, 0, 0}, 0.0});
+  s = resolve(s);
+  const std::string text = to_toml(s);
+  const Scene r = from_toml(text, "roundtrip.toml");
+  EXPECT_EQ(to_toml(r), text);  // every key survives with full precision
+  EXPECT_EQ(r.mu_p, s.mu_p);
+  EXPECT_EQ(r.dt, s.dt);
+  ASSERT_EQ(r.bodies.size(), 2u);
+  EXPECT_EQ(r.bodies[0].velocity[0], 0.1);
+  EXPECT_EQ(r.box.periodic[2], true);
+  const Scene cs = resolve(preset(Kind::kCs));
+  EXPECT_EQ(to_toml(from_toml(to_toml(cs), "cs.toml")), to_toml(cs));
+}
+
+TEST(Scene, SetByKeyAndSection) {
+  Scene s = preset(Kind::kCs);
+  set(s, "lx", "21");
+  set(s, "run.dt", "2e-5");
+  set(s, "kind", "ss");
+  set(s, "contact.effective_mass", "\"contact_point\"");
+  EXPECT_EQ(s.lx, 21.0);
+  EXPECT_EQ(s.dt, 2e-5);
+  EXPECT_EQ(s.kind, Kind::kSs);
+  EXPECT_EQ(s.effective_mass, EffectiveMass::kContactPoint);
+  EXPECT_THROW(set(s, "no_such_key", "1"), UsageError);
+  EXPECT_THROW(set(s, "contact.dt", "1"), UsageError);  // dt lives in [run]
+  EXPECT_THROW(set(s, "n_particles", "1.5"), UsageError);
+}
+
+TEST(Scene, UnknownKeyIsAnError) {
+  try {
+    from_toml("[scene]\nkind = \"cs\"\nlz = 3.0\n", "bad.toml");
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.toml"), std::string::npos) << m;
+    EXPECT_NE(m.find("lz"), std::string::npos) << m;
+  }
+  EXPECT_THROW(from_toml("[physics]\nkn = 1.0\n", "bad.toml"), DataError);
+  EXPECT_THROW(from_toml("[[body]]\nposition = [0.0, 0.0, 1.0]\n", "bad.toml"), DataError);  // body needs custom
+}
+
+TEST(Scene, BadValuesNameFileAndKey) {
+  try {
+    from_toml("[contact]\nrestitution = 1.5\n", "e.toml");
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("e.toml"), std::string::npos) << m;
+    EXPECT_NE(m.find("restitution"), std::string::npos) << m;
+  }
+  EXPECT_THROW(from_toml("[run]\ndt = 1e-3\n", "dt.toml"), DataError);  // above t_c/10
+  EXPECT_THROW(from_toml("[scene]\nmu_p = \"high\"\n", "t.toml"), DataError);
+  EXPECT_THROW(from_toml("[scene\n", "syntax.toml"), DataError);
+}
+
+TEST(SceneCommand, WritesPresetAndRejectsUnknownKey) {
+  test::TempDir dir;
+  std::string out;
+  ASSERT_EQ(test::run_rodflow("scene --preset cs --set lx=21 --set run.dt=2e-5 -o " + (dir / "cs.toml").string(), &out), 0) << out;
+  const Scene s = read(dir / "cs.toml");
+  EXPECT_EQ(s.lx, 21.0);
+  EXPECT_EQ(s.dt, 2e-5);
+  EXPECT_EQ(s.n_particles, std::llround(25 * 21 * 10 / 2.375));
+  EXPECT_EQ(test::run_rodflow("scene --preset cs --set bogus=1 -o " + (dir / "x.toml").string(), &out), 2) << out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.toml"));
+  ASSERT_EQ(test::run_rodflow("scene --preset ssh --json -o " + (dir / "ssh.toml").string(), &out), 0) << out;
+  EXPECT_NE(out.find("\"n_particles\": 6000"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace rodflow::scene

@@ -1,0 +1,145 @@
+// rodflow analyze TRAJ -o OUT.h5: the per-case analysis (analysis/case_analysis.h) of one
+// trajectory into the analysis file of DESIGN.md §8 (atomic), optional CSV tables, and a one-line
+// summary (or JSON) with the global S, theta_bar, k and the number of usable slices. Notices
+// (defaults taken because the trajectory lacks a scene key) go to stderr.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <toml++/toml.h>
+
+#include "commands.h"
+#include "rodflow/analysis/analysis_file.h"
+#include "rodflow/common/clock.h"
+#include "rodflow/common/error.h"
+#include "rodflow/schema/h5md_file.h"
+#include "rodflow/version.h"
+
+namespace rodflow::tools {
+namespace {
+
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+// Scene keys the analysis uses, from a scene TOML (DESIGN.md §8), where the trajectory has none:
+// shear_start = [run] settle_time (the drive starts after the deposition), aspect_ratio, ly, lx,
+// v_tilde, kind.
+void apply_scene_file(const std::string& path, schema::SceneParameters& scene) {
+  toml::table t;
+  try {
+    t = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw UsageError("--scene " + path + ": " + std::string(e.description()));
+  }
+  auto set = [&](const char* section, const char* key, const char* as) {
+    if (scene.numbers.count(as)) return;
+    if (auto v = t[section][key].value<double>()) scene.numbers[as] = *v;
+  };
+  set("run", "settle_time", "shear_start");
+  set("scene", "aspect_ratio", "aspect_ratio");
+  set("scene", "ly", "ly");
+  set("scene", "v_tilde", "v_tilde");
+  if (auto lx = t["scene"]["lx"].value<double>(); lx && *lx > 0 && !scene.numbers.count("lx")) scene.numbers["lx"] = *lx;
+  if (!scene.strings.count("kind"))
+    if (auto k = t["scene"]["kind"].value<std::string>()) scene.strings["kind"] = *k;
+}
+
+}  // namespace
+
+void register_analyze(CLI::App& root) {
+  struct Options {
+    std::string trajectory, output, csv, scene, window = "auto", order = "planar", derivative = "inslice";
+    double shear_start = analysis::AnalysisOptions::kUnset;
+    analysis::AnalysisOptions a;
+    bool json = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* cmd = root.add_subcommand("analyze", "Slice profiles, orientation statistics, zones and transient of one trajectory");
+  cmd->add_option("trajectory", opt->trajectory, "trajectory .h5 (minimal_dem or an import)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", opt->output, "analysis file (.h5), written atomically")->required();
+  cmd->add_option("--slice", opt->a.slice, "slice thickness, d")->capture_default_str();
+  cmd->add_option("--bulk", opt->a.bulk, "sidewall margin of the bulk filter, d (ignored without sidewalls)")->capture_default_str();
+  cmd->add_option("--shear-start", opt->shear_start,
+                  "time the drive started (default: the trajectory's scene, else --scene's settle_time, else the first frame)");
+  cmd->add_option("--scene", opt->scene, "scene TOML supplying keys the trajectory lacks (settle_time, aspect_ratio, ly, v_tilde)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--window-start", opt->window, "start of the averaging window: a time, or auto")->capture_default_str();
+  cmd->add_option("--window-strain", opt->a.auto_window_strain, "auto window: global strain to reach first")->capture_default_str();
+  cmd->add_option("--strain-kinematic", opt->a.strain_kinematic, "local strain for kinematic_ok (0 accepts all)")->capture_default_str();
+  cmd->add_option("--strain-orientation", opt->a.strain_orientation, "local strain for orientation_ok (0 accepts all)")->capture_default_str();
+  cmd->add_option("--order-parameter", opt->order, "S definition: planar | director3d | qtensor")->capture_default_str();
+  cmd->add_option("--derivative", opt->derivative, "dv_x/dz: inslice | central | spline")->capture_default_str();
+  cmd->add_option("--theta-bins", opt->a.theta_bins, "bins of pdf(theta) over (-90, 90] (even)")->capture_default_str();
+  cmd->add_option("--transverse-bin", opt->a.transverse_bin, "bin width of the transverse profiles, d")->capture_default_str();
+  cmd->add_option("--min-bodies", opt->a.min_bodies, "bodies per frame a slice needs to be used")->capture_default_str();
+  cmd->add_option("--min-blocks", opt->a.min_blocks, "fewest time blocks behind an error bar (caps the block length)")
+      ->capture_default_str();
+  cmd->add_option("--csv", opt->csv, "also write the tables as CSV into this directory");
+  cmd->add_flag("--json", opt->json, "print the summary as JSON");
+  cmd->callback([opt] {
+    const Stopwatch clock;
+    analysis::AnalysisOptions o = opt->a;
+    o.order = analysis::order_definition_from_string(opt->order);
+    o.derivative = analysis::derivative_method_from_string(opt->derivative);
+    o.shear_start = opt->shear_start;
+    if (opt->window != "auto") {
+      try {
+        std::size_t used = 0;
+        o.window_start = std::stod(opt->window, &used);
+        if (used != opt->window.size()) throw std::invalid_argument("trailing text");
+      } catch (const std::exception&) {
+        throw UsageError("--window-start must be a time or 'auto' (got '" + opt->window + "')");
+      }
+    }
+    std::string why;
+    if (!o.IsValid(&why)) throw UsageError(why);
+    schema::TrajectoryReader reader(opt->trajectory);
+    schema::TrajectoryHeader header = reader.header();
+    if (!opt->scene.empty()) apply_scene_file(opt->scene, header.scene);
+    analysis::CaseAnalysis a(header, reader.times(), o);
+    reader.for_each(0, reader.frames(), [&](const schema::Frame& f) { a.accumulate(f); });
+    const analysis::CaseResult r = a.reduce();
+    for (const auto& n : r.setup.notices) std::fprintf(stderr, "rodflow: notice: %s\n", n.c_str());
+    analysis::write_analysis_file(opt->output, r, header,
+                                  {opt->trajectory, command_line(), kVersion, utc_timestamp()});
+    if (!opt->csv.empty()) analysis::write_analysis_csv(opt->csv, r);
+    const auto& g = r.global;
+    const double seconds = clock.seconds();
+    if (opt->json) {
+      nlohmann::ordered_json j;
+      j["trajectory"] = opt->trajectory;
+      j["output"] = opt->output;
+      j["order_parameter"] = opt->order;
+      j["derivative"] = opt->derivative;
+      j["S"] = number_or_null(g.S);
+      j["S_err"] = number_or_null(g.S_err);
+      j["S_planar"] = number_or_null(g.S_planar);
+      j["S_director3d"] = number_or_null(g.S_director3d);
+      j["S_qtensor"] = number_or_null(g.S_qtensor);
+      j["theta_bar"] = number_or_null(g.theta_bar);
+      j["theta_bar_err"] = number_or_null(g.theta_bar_err);
+      j["k"] = number_or_null(g.k);
+      j["k_err"] = number_or_null(g.k_err);
+      j["slices"] = r.profiles.z.size();
+      j["kinematic_slices"] = g.kinematic_slices;
+      j["orientation_slices"] = g.orientation_slices;
+      j["window_frames"] = g.window_frames;
+      j["shear_start"] = r.setup.shear_start;
+      j["window_start"] = r.setup.window_start;
+      j["localized"] = r.zones.localized;
+      j["creep_lambda"] = number_or_null(r.zones.creep_lambda);
+      j["slip_velocity"] = number_or_null(r.zones.slip_velocity);
+      j["seconds"] = seconds;
+      j["notices"] = r.setup.notices;
+      std::cout << j.dump(2) << "\n";
+      return;
+    }
+    std::printf("S = %.4f +- %.4f (%s), theta_bar = %.2f +- %.2f deg, k = %.4f +- %.4f over %zu kinematic slices "
+                "(%zu orientation, %zu in all), %zu frames in the window -> %s\n",
+                g.S, g.S_err, opt->order.c_str(), g.theta_bar, g.theta_bar_err, g.k, g.k_err, g.kinematic_slices,
+                g.orientation_slices, r.profiles.z.size(), g.window_frames, opt->output.c_str());
+  });
+}
+
+}  // namespace rodflow::tools
