@@ -5,32 +5,16 @@
 #include <map>
 
 #include "rodflow/common/error.h"
+#include "rodflow/geometry/bump_lattice.h"
 #include "rodflow/geometry/clump_template.h"
 
 namespace rodflow::dem {
 
-std::vector<Vec3> bump_lattice(double lx, double ly, double z0, bool periodic_y, double spacing) {
-  const double row = spacing * std::sqrt(3.0) / 2.0;
-  const int nx = static_cast<int>(std::lround(lx / spacing));
-  if (nx < 1 || std::abs(nx * spacing - lx) > 1e-9 * lx)
-    throw UsageError("bumpy wall: lx = " + std::to_string(lx) + " is not a whole number of " + std::to_string(spacing) + " d");
-  int ny = 0;
-  double y0 = 0;
-  if (periodic_y) {
-    ny = static_cast<int>(std::lround(ly / row));
-    if (ny < 2 || ny % 2 || std::abs(ny * row - ly) > 1e-9 * ly)
-      throw UsageError("bumpy wall: a y-periodic ly = " + std::to_string(ly) + " must be an even number of rows of " +
-                       std::to_string(row) + " d");
-    y0 = 0.5 * row;
-  } else {
-    ny = static_cast<int>(std::floor(ly / row + 1e-9));
-    if (ny < 1) ny = 1;
-    y0 = 0.5 * (ly - (ny - 1) * row);
-  }
+std::vector<Vec3> bump_lattice(double lx, double ly, double z0, bool periodic_y) {
+  const geometry::BumpLattice lattice = geometry::make_bump_lattice(lx, ly, periodic_y);
   std::vector<Vec3> out;
-  out.reserve(static_cast<std::size_t>(nx) * ny);
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) out.push_back({(i + 0.5 * (j % 2)) * spacing, y0 + j * row, z0});
+  out.reserve(lattice.x.size());
+  for (std::size_t i = 0; i < lattice.x.size(); ++i) out.push_back({lattice.x[i], lattice.y[i], z0});
   return out;
 }
 

@@ -10,11 +10,9 @@
 
 namespace rodflow::dem {
 
-// Triangular lattice of spacing a in the plane z = z0 over [0, lx) x [0, ly): rows along x,
-// row spacing a sqrt(3)/2, every other row shifted by a/2. lx must be a whole number of a.
-// periodic_y: ly must be an even number of rows and the rows start at half a row spacing;
-// otherwise the rows are centred in [0, ly] (as the shipped LIGGGHTS decks).
-std::vector<Vec3> bump_lattice(double lx, double ly, double z0, bool periodic_y, double spacing = 1.5);
+// The paper's bumpy-wall lattice (geometry/bump_lattice.h: spacing 1.5 d, rows centred between
+// sidewalls or, with periodic y, an even number of rows) as sphere centres in the plane z = z0.
+std::vector<Vec3> bump_lattice(double lx, double ly, double z0, bool periodic_y);
 
 // The contact law, gravity, dt and skin of a (resolved) scene.
 void apply_common(const scene::Scene& scene, Setup& setup);

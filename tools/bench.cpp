@@ -5,7 +5,7 @@
 namespace rodflow::tools {
 
 void register_bench(CLI::App& root) {
-  CLI::App* bench = root.add_subcommand("bench", "Benchmarks: import (more to come: dem, analyze, accuracy)");
+  CLI::App* bench = root.add_subcommand("bench", "Benchmarks: import, dem, analyze (speed; never run as tests)");
   bench->require_subcommand(1);
   register_bench_import(*bench);
   register_bench_dem(*bench);
