@@ -2,6 +2,7 @@
 #include "minimal_dem/neighbor_list.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <string>
 
@@ -9,10 +10,14 @@
 
 namespace rodflow::dem {
 
-void NeighborList::build(const Domain& domain, const std::vector<Vec3>& x, const std::vector<double>& radius,
+void NeighborList::build(const Domain& domain, const std::vector<Vec3>& x_in, const std::vector<double>& radius,
                          const std::vector<int>& group, double skin) {
-  const int n = static_cast<int>(x.size());
+  const int n = static_cast<int>(x_in.size());
   skin_ = skin;
+  domain_ = domain;
+  x_build_.resize(n);
+  for (int i = 0; i < n; ++i) x_build_[i] = domain.wrap(x_in[i]);
+  const std::vector<Vec3>& x = x_build_;
   double rmax = 0;
   for (double r : radius) rmax = std::max(rmax, r);
   const double reach = 2 * rmax + skin;
@@ -115,9 +120,28 @@ void NeighborList::build(const Domain& domain, const std::vector<Vec3>& x, const
       if (o < oe && old_col_[o] == col_[p]) history_[p] = old_history_[o];
     }
   }
-  x_build_ = x;
   transpose();
+  compute_shifts();
   ++builds_;
+}
+
+void NeighborList::compute_shifts() {
+  for (int code = 0; code < 27; ++code) {
+    const int k[3] = {code % 3 - 1, code / 3 % 3 - 1, code / 9 - 1};
+    for (int a = 0; a < 3; ++a) shifts_[code][a] = -k[a] * domain_.length(a);
+  }
+  const int n = static_cast<int>(row_start_.size()) - 1;
+  shift_code_.resize(col_.size());
+  for (int i = 0; i < n; ++i)
+    for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) {
+      const Vec3 d = x_build_[i] - x_build_[col_[p]];
+      int code = 0;
+      for (int a = 2; a >= 0; --a) {
+        const int k = domain_.periodic[a] ? static_cast<int>(std::nearbyint(d[a] / domain_.length(a))) : 0;
+        code = 3 * code + (std::clamp(k, -1, 1) + 1);
+      }
+      shift_code_[p] = static_cast<std::uint8_t>(code);
+    }
 }
 
 void NeighborList::transpose() {
@@ -153,6 +177,7 @@ void NeighborList::restore(const State& s) {
   x_build_ = s.x_at_build;
   skin_ = s.skin;
   transpose();
+  compute_shifts();
 }
 
 }  // namespace rodflow::dem

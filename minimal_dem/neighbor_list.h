@@ -7,8 +7,16 @@
 // summed per sphere in a fixed order: results do not depend on the thread count.
 // Pairs of spheres with the same group (spheres of one clump) and pairs of two wall spheres
 // (negative groups) are never listed: contacts inside one clump do not exist.
+//
+// Periodic images are resolved once per build: each pair keeps the image shift (a multiple of
+// the box lengths) that makes x_i - x_j + shift the minimum-image separation of the build
+// positions. Between builds the caller keeps every sphere at the image nearest to its build
+// position (Domain::nearest_image, no re-wrapping), so that the shift stays valid while no
+// sphere has moved more than skin/2 and the per-pair cost has no rounding to the box.
 #pragma once
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "minimal_dem/vec3.h"
@@ -25,6 +33,15 @@ struct Domain {
     for (int a = 0; a < 3; ++a)
       if (periodic[a]) d[a] -= length(a) * std::nearbyint(d[a] / length(a));
     return d;
+  }
+  // The periodic image of x nearest to ref (x unchanged when it is within half a box of ref).
+  Vec3 nearest_image(Vec3 x, Vec3 ref) const {
+    for (int a = 0; a < 3; ++a) {
+      if (!periodic[a]) continue;
+      const double d = x[a] - ref[a], len = length(a);
+      if (std::abs(d) > 0.5 * len) x[a] -= len * std::nearbyint(d / len);
+    }
+    return x;
   }
   // Wraps x into the box on periodic axes; adds the crossings to image when given.
   Vec3 wrap(Vec3 x, std::array<int, 3>* image = nullptr) const {
@@ -43,8 +60,9 @@ struct Domain {
 
 class NeighborList {
  public:
-  // Builds the list for spheres at x (wrapped) with radii and groups; carries the history of
-  // pairs present before. Throws DataError when a periodic axis is shorter than 3 cells.
+  // Builds the list for spheres at x (wrapped here on periodic axes; x_at_build() keeps the
+  // wrapped positions) with radii and groups; carries the history of pairs present before.
+  // Throws DataError when a periodic axis is shorter than 3 cells.
   void build(const Domain& domain, const std::vector<Vec3>& x, const std::vector<double>& radius,
              const std::vector<int>& group, double skin);
   // True when some sphere moved more than skin/2 since the last build (minimum image).
@@ -56,11 +74,18 @@ class NeighborList {
   const std::vector<int>& col() const { return col_; }              // j of each pair
   const std::vector<int>& tr_start() const { return tr_start_; }    // n + 1
   const std::vector<int>& tr_pair() const { return tr_pair_; }      // pairs where the sphere is j
+  // Per pair, the image shift to add to x_i - x_j: shifts()[shift_code()[p]]; kNoShift (the
+  // zero shift) for pairs that do not cross a periodic boundary.
+  static constexpr std::uint8_t kNoShift = 13;
+  const std::vector<std::uint8_t>& shift_code() const { return shift_code_; }
+  const std::array<Vec3, 27>& shifts() const { return shifts_; }
+  const std::vector<Vec3>& x_at_build() const { return x_build_; }
   std::vector<Vec3>& history() { return history_; }
   const std::vector<Vec3>& history() const { return history_; }
 
   // Raw state for checkpoints: the pairs and their history (positions at build are restored
-  // by a rebuild-free restore of the same arrays).
+  // by a rebuild-free restore of the same arrays; the transpose and the pair shifts are derived
+  // from them, with the domain of the last build).
   struct State {
     std::vector<int> row_start, col;
     std::vector<Vec3> history, x_at_build;
@@ -71,11 +96,15 @@ class NeighborList {
 
  private:
   void transpose();
+  void compute_shifts();
+  Domain domain_;  // of the last build (fixed by the setup)
   double skin_ = 0.3;
   std::size_t builds_ = 0;
   std::vector<int> row_start_, col_, tr_start_, tr_pair_;
   std::vector<Vec3> history_;
   std::vector<Vec3> x_build_;
+  std::vector<std::uint8_t> shift_code_;
+  std::array<Vec3, 27> shifts_{};
   // scratch (kept to avoid allocation)
   std::vector<int> cell_of_, cell_start_, cell_items_, counts_;
   std::vector<int> old_row_start_, old_col_;

@@ -182,4 +182,29 @@ double Run::top_height() const {
   return z;
 }
 
+Run::State Run::state() const {
+  State s;
+  s.next_change = static_cast<std::int64_t>(next_);
+  s.stage = stage_;
+  s.settle_ke = settle_ke_;
+  s.system = system_->state();
+  return s;
+}
+
+void Run::restore(const State& s) {
+  const std::int64_t step = s.system.step;
+  const auto n = static_cast<std::int64_t>(changes_.size());
+  const bool ok = s.next_change >= 0 && s.next_change <= n && step >= 0 && step <= total_steps_ &&
+                  (s.next_change == 0 || changes_[s.next_change - 1].step <= step) &&
+                  (s.next_change == n || changes_[s.next_change].step > step) &&
+                  (s.next_change == 0 ? s.stage == stage_ : s.stage == changes_[s.next_change - 1].stage);
+  if (!ok)
+    throw DataError("minimal_dem: the run state to restore (step " + std::to_string(step) + ", stage '" + s.stage +
+                    "') does not fit the schedule of this scene");
+  system_->restore(s.system);
+  next_ = static_cast<std::size_t>(s.next_change);
+  stage_ = s.stage;
+  settle_ke_ = s.settle_ke;
+}
+
 }  // namespace rodflow::dem

@@ -53,6 +53,18 @@ class Run {
   // Height of the top of the cell for the box edges: the top wall, else the highest grain.
   double top_height() const;
 
+  // Checkpoint state (minimal_dem/checkpoint.h): the engine's state and where the run is in its
+  // schedule (the stage changes still to come; gravity and the walls' motion are in the System).
+  struct State {
+    std::int64_t next_change = 0;  // index of the next stage change
+    std::string stage;
+    double settle_ke = -1;
+    System::State system;
+  };
+  State state() const;
+  // Restores a state captured from a Run of the same scene; throws DataError when it does not fit.
+  void restore(const State& state);
+
  private:
   struct Change {
     std::int64_t step;

@@ -1,7 +1,17 @@
 // The engine's step: integration, sphere expansion, neighbour lists, contact forces (system.h).
+// Layout of a step (one OpenMP parallel region): per body, the half-kick, drift, free rotation,
+// sphere positions (kept at the image nearest to their list-build position, so that each pair's
+// periodic shift is fixed at the build) and the velocities the contacts need, packed per sphere;
+// per row of the half list, the pair forces (a squared-distance test first), summed at once for
+// the row's sphere i and stored for j; per body, the sums over its spheres' transposed pairs,
+// gravity and the second half-kick. Every sum runs in a fixed order: results are bit-identical
+// for any thread count, and the team size (one thread or all) is chosen by timing the steps.
 #include "minimal_dem/system.h"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "rodflow/common/error.h"
@@ -9,8 +19,14 @@
 namespace rodflow::dem {
 namespace {
 
-// Below this many items a loop runs on one thread: a parallel region costs more than it saves.
+// Below this many spheres a step runs on one thread: a parallel region costs more than it saves.
 constexpr int kParallelMin = 512;
+// Rows of the pair loop handed out at a time (dynamic: a thread held up by the OS is helped).
+constexpr int kRowChunk = 64;
+// Team choice: the other team size is tried for kTrialSteps steps after kFirstGap steps, then
+// again after a gap that doubles (up to kMaxGap) each time the trial loses.
+constexpr int kTrialSteps = 16;
+constexpr std::int64_t kFirstGap = 256, kMaxGap = 65536;
 
 // Free rotation of an axisymmetric rigid body over dt, exact: with L fixed in space and axis a,
 // omega = L/I_p + (1/I_a - 1/I_p)(L.a) a, i.e. a rotation at |L|/I_p about L (space frame)
@@ -106,6 +122,7 @@ System::System(const Setup& setup) : setup_(setup), dt_(setup.dt) {
     const double nn = norm(p.normal);
     if (!(nn > 0)) throw UsageError("minimal_dem: wall " + p.name + " has a zero normal");
     plane.spec.normal = (1.0 / nn) * p.normal;
+    for (int a = 0; a < 3; ++a) plane.wrap = plane.wrap || (setup_.domain.periodic[a] && plane.spec.normal[a] != 0);
     plane.history.assign(n_grain_spheres_, Vec3{});
     plane.force.assign(n_grain_spheres_, Vec3{});
     planes_.push_back(std::move(plane));
@@ -115,8 +132,10 @@ System::System(const Setup& setup) : setup_(setup), dt_(setup.dt) {
   lever_.assign(ns, Vec3{});
   sf_.assign(ns, Vec3{});
   st_.assign(ns, Vec3{});
+  kin_.resize(ns);
   expand_spheres();
-  nlist_.build(setup_.domain, sx_, radius_, group_, setup_.skin);
+  rebuild_list();
+  guard_x_ = sx_;  // skin guard reference
   compute_velocities();
   compute_forces();
 }
@@ -130,225 +149,349 @@ Vec3 System::unwrapped_position(std::size_t b) const {
   return x;
 }
 
-void System::expand_spheres() {
-  const int nb = static_cast<int>(x_.size());
-  const Domain& dom = setup_.domain;
+// ---- sphere positions and velocities ----
+
+void System::expand_body(int b) {
+  const Vec3 a = body_x(q_[b]);
+  axis_[b] = a;
+  const int first = first_sphere_[b], last = first + sphere_count_[b];
   if (clumps_) {
-#pragma omp parallel for schedule(static) if (nb > kParallelMin)
-    for (int b = 0; b < nb; ++b) {
-      const Vec3 a = body_x(q_[b]);
-      axis_[b] = a;
-      for (int s = first_sphere_[b]; s < first_sphere_[b] + sphere_count_[b]; ++s) {
-        lever_[s] = offset_[s] * a;
-        sx_[s] = dom.wrap(x_[b] + lever_[s]);
-      }
+    for (int s = first; s < last; ++s) {
+      lever_[s] = offset_[s] * a;
+      sx_[s] = x_[b] + lever_[s];
     }
   } else {
-    for (int b = 0; b < nb; ++b) {
-      axis_[b] = body_x(q_[b]);
-      sx_[b] = x_[b];  // sphere = body, already wrapped
-    }
+    sx_[first] = x_[b];  // sphere = body
   }
+}
+
+double System::continue_spheres(int first, int last) {
+  const Domain& dom = setup_.domain;
+  const std::vector<Vec3>& ref = nlist_.x_at_build();
+  double d2max = 0;
+  for (int s = first; s < last; ++s) {
+    sx_[s] = dom.nearest_image(sx_[s], ref[s]);
+    const Vec3 d = sx_[s] - ref[s];
+    const double d2 = dot(d, d);
+    d2max = d2 > d2max || d2 != d2 ? d2 : d2max;  // a NaN wins (it is reported, not missed)
+  }
+  return d2max;
+}
+
+void System::body_velocities(int b) {
+  const bool predicted = setup_.law.damping_velocity == scene::DampingVelocity::kPredicted;
+  const Vec3 a = axis_[b], L = L_[b], v = v_[b];
+  const double ia = inv_ia_[b], ip = inv_ip_[b], im = inv_mass_[b], h = 0.5 * dt_;
+  const Vec3 w = dem::angular_velocity(L, a, ia, ip);
+  Vec3 vp = v, wp = w;
+  if (predicted) {
+    vp = v + (h * im) * f_[b];
+    wp = dem::angular_velocity(L + h * t_[b], a, ia, ip);
+  }
+  w_half_[b] = w;
+  v_pred_[b] = vp;
+  w_pred_[b] = wp;
+  const double mu = setup_.mu;
+  const int first = first_sphere_[b], last = first + sphere_count_[b];
+  SphereKin* k = kin_.data();
+  const Vec3* lever = lever_.data();
+  for (int s = first; s < last; ++s) {
+    const Vec3 l = lever[s];
+    k[s] = SphereKin{v + cross(w, l), w, vp + cross(wp, l), im, mu};
+  }
+}
+
+void System::wall_spheres() {
+  const Domain& dom = setup_.domain;
   for (const Bumpy& w : bumpy_)
     for (int k = 0; k < w.count; ++k) sx_[w.first + k] = dom.wrap(wall_base_[w.first + k - n_grain_spheres_] + w.shift);
 }
 
-void System::compute_velocities() {
-  const int nb = static_cast<int>(x_.size());
+void System::wall_velocities() {
   const bool predicted = setup_.law.damping_velocity == scene::DampingVelocity::kPredicted;
-#pragma omp parallel for schedule(static) if (nb > kParallelMin)
-  for (int b = 0; b < nb; ++b) {
-    w_half_[b] = dem::angular_velocity(L_[b], axis_[b], inv_ia_[b], inv_ip_[b]);
-    if (predicted) {
-      v_pred_[b] = v_[b] + (0.5 * dt_ * inv_mass_[b]) * f_[b];
-      w_pred_[b] = dem::angular_velocity(L_[b] + (0.5 * dt_) * t_[b], axis_[b], inv_ia_[b], inv_ip_[b]);
-    } else {
-      v_pred_[b] = v_[b];
-      w_pred_[b] = w_half_[b];
-    }
-  }
   for (Bumpy& w : bumpy_) {
     w.velocity_pred = w.velocity;
     if (predicted && w.spec.motion == WallMotion::kFreeZ)
       w.velocity_pred.z += 0.5 * dt_ * (w.force.z * w.inv_mass + setup_.gravity.z);
+    for (int k = w.first; k < w.first + w.count; ++k) kin_[k] = {w.velocity, Vec3{}, w.velocity_pred, w.inv_mass, w.spec.mu};
   }
 }
 
-void System::compute_forces() {
-  const Domain& dom = setup_.domain;
+void System::expand_spheres() {
+  const int nb = static_cast<int>(x_.size()), ns = static_cast<int>(sx_.size());
+  for (int b = 0; b < nb; ++b) expand_body(b);
+  wall_spheres();
+  // Continue every sphere from its build position (the pair shifts of the list stay valid).
+  if (nlist_.x_at_build().size() == sx_.size()) continue_spheres(0, ns);
+}
+
+void System::compute_velocities() {
+  const int nb = static_cast<int>(x_.size());
+  for (int b = 0; b < nb; ++b) body_velocities(b);
+  wall_velocities();
+}
+
+void System::rebuild_list() {
+  nlist_.build(setup_.domain, sx_, radius_, group_, setup_.skin);
+  expand_spheres();  // continued from the new build positions
+}
+
+// ---- forces ----
+
+double System::plane_height(const Plane& pl, int s) const {
+  // Spheres are kept near their build position, possibly outside the box: a plane whose normal
+  // has a component along a periodic axis sees the wrapped position, as before.
+  return dot((pl.wrap ? setup_.domain.wrap(sx_[s]) : sx_[s]) - pl.spec.point, pl.spec.normal);
+}
+
+double System::pair_row(int i, bool fresh) {
   const ContactLaw& law = setup_.law;
   const bool point_mass = law.effective_mass == scene::EffectiveMass::kContactPoint;
-  const double dt = dt_, mu = setup_.mu;
-  const int ns = static_cast<int>(radius_.size());
+  const double dt = dt_;
   const auto& rows = nlist_.row_start();
   const auto& col = nlist_.col();
+  const auto& code = nlist_.shift_code();
+  const auto& shifts = nlist_.shifts();
   auto& hist = nlist_.history();
-  const std::size_t np = col.size();
-  pf_.resize(np);
-  pti_.resize(np);
-  ptj_.resize(np);
-  pdelta_.resize(np);
-  double maxd = 0;
-
-  // Velocity of sphere s's material at r (from the body centre, or the wall's velocity).
-  struct Kin {
-    Vec3 vh, vp;
-    double inv_m, rot;  // inverse mass and rotational inverse mass (contact-point rule)
-    double mu;
-  };
-  auto kin = [&](int s, Vec3 r, Vec3 n) {
-    Kin k;
+  // Rotational part of the contact-point inverse mass of sphere s's body at lever r.
+  auto rot = [&](int s, Vec3 r, Vec3 n) {
     const int g = group_[s];
-    if (g >= 0) {
-      k.vh = v_[g] + cross(w_half_[g], r);
-      k.vp = v_pred_[g] + cross(w_pred_[g], r);
-      k.inv_m = inv_mass_[g];
-      k.rot = point_mass ? rotational_inverse_mass(r, n, axis_[g], inv_ia_[g], inv_ip_[g]) : 0.0;
-      k.mu = mu;
-    } else {
-      const Bumpy& w = bumpy_[-g - 1];
-      k.vh = w.velocity;
-      k.vp = w.velocity_pred;
-      k.inv_m = w.inv_mass;
-      k.rot = 0;
-      k.mu = w.spec.mu;
-    }
-    return k;
+    return g >= 0 ? rotational_inverse_mass(r, n, axis_[g], inv_ia_[g], inv_ip_[g]) : 0.0;
   };
-
-#pragma omp parallel for schedule(dynamic, 128) reduction(max : maxd) if (ns > kParallelMin)
-  for (int i = 0; i < ns; ++i) {
-    for (int p = rows[i]; p < rows[i + 1]; ++p) {
-      const int j = col[p];
-      const Vec3 d = dom.min_image(sx_[i] - sx_[j]);
-      const double cut = radius_[i] + radius_[j], d2 = dot(d, d);
-      if (d2 >= cut * cut) {
-        pf_[p] = pti_[p] = ptj_[p] = Vec3{};
-        pdelta_[p] = 0;
-        hist[p] = Vec3{};  // the contact opened: history reset
+  const Vec3 xi = sx_[i];
+  const double ri = radius_[i];
+  const SphereKin& ki = kin_[i];
+  Vec3 F, T;
+  double maxd = 0;
+  for (int p = rows[i]; p < rows[i + 1]; ++p) {
+    const int j = col[p];
+    Vec3 d = xi - sx_[j];
+    if (code[p] != NeighborList::kNoShift) d += shifts[code[p]];
+    const double rj = radius_[j], cut = ri + rj, d2 = dot(d, d);
+    if (d2 < cut * cut) {
+      const double dist = std::sqrt(d2), delta = cut - dist;
+      if (delta > 0) {
+        const Vec3 n = (1.0 / dist) * d;  // from j to i
+        const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
+        const SphereKin& kj = kin_[j];
+        double inv_m = ki.inv_m + kj.inv_m;
+        if (point_mass) inv_m += rot(i, lever_[i] - ai * n, n) + rot(j, lever_[j] + aj * n, n);
+        // Normal: the rotation adds nothing to the normal relative velocity of two spheres.
+        const double fn = law.normal.force(delta, dot(ki.vp - kj.vp, n), 1.0 / inv_m);
+        // Relative velocity of the contact points: v_i + w_i x (-a_i n) - v_j - w_j x (a_j n).
+        const Vec3 vh = (ki.vh - kj.vh) - cross(ai * ki.wh + aj * kj.wh, n);
+        const Vec3 vt = vh - dot(vh, n) * n;
+        const Vec3 ft = law.tangential.update(hist[p], n, vt, dt, std::min(ki.mu, kj.mu), std::abs(fn));
+        const Vec3 Fp = fn * n + ft;
+        const Vec3 c = cross(n, ft);  // n x F: torques about the sphere centres are -a_i c, -a_j c
+        F += Fp;
+        T -= ai * c;
+        pf_[p] = Fp;
+        ptj_[p] = (-aj) * c;
+        pdelta_[p] = delta;
+        maxd = std::max(maxd, delta);
         continue;
       }
-      const double dist = std::sqrt(d2), delta = cut - dist;
-      const Vec3 n = (1.0 / dist) * d;  // from j to i
-      const double ai = radius_[i] - 0.5 * delta, aj = radius_[j] - 0.5 * delta;
-      const Kin ki = kin(i, lever_[i] - ai * n, n), kj = kin(j, lever_[j] + aj * n, n);
-      const double m_eff = 1.0 / (ki.inv_m + kj.inv_m + ki.rot + kj.rot);
-      const double fn = law.normal.force(delta, dot(ki.vp - kj.vp, n), m_eff);
-      const Vec3 vh = ki.vh - kj.vh;
+    }
+    // Open: zero force, history reset (a pair that was open already holds zeros).
+    if (fresh || pdelta_[p] != 0) {
+      pf_[p] = ptj_[p] = hist[p] = Vec3{};
+      pdelta_[p] = 0;
+    }
+  }
+  if (!planes_.empty() && i < static_cast<int>(n_grain_spheres_)) {
+    for (Plane& pl : planes_) {
+      const double h = plane_height(pl, i), delta = ri - h;
+      if (delta <= 0) {
+        pl.history[i] = Vec3{};
+        pl.force[i] = Vec3{};
+        continue;
+      }
+      const Vec3 n = pl.spec.normal;  // from the wall to the sphere
+      double inv_m = ki.inv_m;
+      if (point_mass) inv_m += rot(i, lever_[i] - h * n, n);
+      const double fn = law.normal.force(delta, dot(ki.vp, n), 1.0 / inv_m);
+      const Vec3 vh = ki.vh - h * cross(ki.wh, n);
       const Vec3 vt = vh - dot(vh, n) * n;
-      const Vec3 ft = law.tangential.update(hist[p], n, vt, dt, std::min(ki.mu, kj.mu), std::abs(fn));
-      const Vec3 F = fn * n + ft;
-      pf_[p] = F;
-      pti_[p] = cross((-ai) * n, F);
-      ptj_[p] = cross(aj * n, -F);
-      pdelta_[p] = delta;
+      const Vec3 ft = law.tangential.update(pl.history[i], n, vt, dt, pl.spec.mu, std::abs(fn));
+      const Vec3 Fp = fn * n + ft;
+      pl.force[i] = Fp;
+      F += Fp;
+      T -= h * cross(n, ft);
       maxd = std::max(maxd, delta);
     }
   }
+  sf_[i] = F;
+  st_[i] = T;
+  return maxd;
+}
 
-  // Per-sphere sums in a fixed order: own rows, then the pairs where the sphere is j, then planes.
+void System::sum_body(int b) {
   const auto& trs = nlist_.tr_start();
   const auto& trp = nlist_.tr_pair();
-  const int ng = static_cast<int>(n_grain_spheres_);
-  const bool any_planes = !planes_.empty();
-#pragma omp parallel for schedule(static) reduction(max : maxd) if (ns > kParallelMin)
-  for (int s = 0; s < ns; ++s) {
-    Vec3 F, T;
-    for (int p = rows[s]; p < rows[s + 1]; ++p) {
-      F += pf_[p];
-      T += pti_[p];
-    }
+  Vec3 F = mass_[b] * setup_.gravity, T;
+  const int first = first_sphere_[b], last = first + sphere_count_[b];
+  for (int s = first; s < last; ++s) {
+    Vec3 Fs = sf_[s], Ts = st_[s];
     for (int k = trs[s]; k < trs[s + 1]; ++k) {
       const int p = trp[k];
-      F -= pf_[p];
-      T += ptj_[p];
+      Fs -= pf_[p];
+      Ts += ptj_[p];
     }
-    if (any_planes && s < ng) {
-      for (Plane& pl : planes_) {
-        const double h = dot(sx_[s] - pl.spec.point, pl.spec.normal), delta = radius_[s] - h;
-        if (delta <= 0) {
-          pl.history[s] = Vec3{};
-          pl.force[s] = Vec3{};
-          continue;
-        }
-        const Vec3 n = pl.spec.normal;  // from the wall to the sphere
-        const Kin k = kin(s, lever_[s] - h * n, n);
-        const double m_eff = 1.0 / (k.inv_m + k.rot);
-        const double fn = law.normal.force(delta, dot(k.vp, n), m_eff);
-        const Vec3 vt = k.vh - dot(k.vh, n) * n;
-        const Vec3 ft = law.tangential.update(pl.history[s], n, vt, dt, pl.spec.mu, std::abs(fn));
-        const Vec3 Fp = fn * n + ft;
-        pl.force[s] = Fp;
-        F += Fp;
-        T += cross((-h) * n, Fp);
-        maxd = std::max(maxd, delta);
-      }
-    }
-    sf_[s] = F;
-    st_[s] = T;
+    F += Fs;
+    T += clumps_ ? cross(lever_[s], Fs) + Ts : Ts;
   }
-  max_overlap_ = maxd;
+  f_[b] = F;
+  t_[b] = T;
+}
 
-  // Per-body sums, gravity.
-  const int nb = static_cast<int>(x_.size());
-  const Vec3 g = setup_.gravity;
-  if (clumps_) {
-#pragma omp parallel for schedule(static) if (nb > kParallelMin)
-    for (int b = 0; b < nb; ++b) {
-      Vec3 F = mass_[b] * g, T;
-      for (int s = first_sphere_[b]; s < first_sphere_[b] + sphere_count_[b]; ++s) {
-        F += sf_[s];
-        T += cross(lever_[s], sf_[s]) + st_[s];
-      }
-      f_[b] = F;
-      t_[b] = T;
-    }
-  } else {
-#pragma omp parallel for schedule(static) if (nb > kParallelMin)
-    for (int b = 0; b < nb; ++b) {
-      f_[b] = mass_[b] * g + sf_[b];
-      t_[b] = st_[b];
-    }
-  }
+void System::sum_walls() {
+  const auto& trs = nlist_.tr_start();
+  const auto& trp = nlist_.tr_pair();
   for (Bumpy& w : bumpy_) {
     Vec3 F;
-    for (int k = 0; k < w.count; ++k) F += sf_[w.first + k];
+    for (int s = w.first; s < w.first + w.count; ++s) {
+      Vec3 Fs = sf_[s];
+      for (int k = trs[s]; k < trs[s + 1]; ++k) Fs -= pf_[trp[k]];
+      F += Fs;
+    }
     w.force = F;
   }
 }
 
+void System::compute_forces() {
+  const int ns = static_cast<int>(radius_.size()), nb = static_cast<int>(x_.size());
+  const std::size_t np = nlist_.col().size();
+  pf_.resize(np);
+  ptj_.resize(np);
+  pdelta_.resize(np);
+  double maxd = 0;
+#pragma omp parallel if (ns > kParallelMin)
+  {
+#pragma omp for schedule(dynamic, kRowChunk) reduction(max : maxd)
+    for (int i = 0; i < ns; ++i) maxd = std::max(maxd, pair_row(i, true));
+#pragma omp for schedule(static) nowait
+    for (int b = 0; b < nb; ++b) sum_body(b);
+#pragma omp single nowait
+    sum_walls();
+  }
+  max_overlap_ = maxd;
+}
+
+// ---- the step ----
+
+void System::choose_team(int choice, double seconds) {
+  Team& t = team_;
+  if (t.gap == 0) t.next_probe = step_ + (t.gap = kFirstGap);
+  if (t.probe_left > 0) {
+    t.probe_seconds += seconds;
+    if (--t.probe_left > 0) return;
+    t.pace[choice] = t.probe_seconds / kTrialSteps;
+    if (t.pace[choice] < t.pace[t.best]) {
+      t.best = choice;
+      t.gap = kFirstGap;
+    } else {
+      t.gap = std::min(2 * t.gap, kMaxGap);
+    }
+    t.next_probe = step_ + t.gap;
+    return;
+  }
+  // Running mean over about 100 steps (steps with a list rebuild are left out by the caller).
+  t.pace[choice] = t.pace[choice] == 0 ? seconds : 0.99 * t.pace[choice] + 0.01 * seconds;
+  if (step_ >= t.next_probe) {
+    t.probe_left = kTrialSteps;
+    t.probe_seconds = 0;
+  }
+}
+
+
 void System::step() {
-  const int nb = static_cast<int>(x_.size());
-  const double h = 0.5 * dt_;
+  const int nb = static_cast<int>(x_.size()), ns = static_cast<int>(radius_.size());
+  const double h = 0.5 * dt_, dt = dt_;
   const Domain& dom = setup_.domain;
-#pragma omp parallel for schedule(static) if (nb > kParallelMin)
-  for (int b = 0; b < nb; ++b) {
-    v_[b] += (h * inv_mass_[b]) * f_[b];
-    L_[b] += h * t_[b];
-    x_[b] = dom.wrap(x_[b] + dt_ * v_[b], &image_[b]);
-    q_[b] = free_rotor(q_[b], L_[b], inv_ia_[b], inv_ip_[b], dt_);
-  }
-  for (Bumpy& w : bumpy_) {
-    if (w.spec.motion == WallMotion::kFreeZ) w.velocity.z += h * (w.force.z * w.inv_mass + setup_.gravity.z);
-    if (w.spec.motion != WallMotion::kFixed) w.shift += dt_ * w.velocity;
-  }
   time_ += dt_;
   ++step_;
-  expand_spheres();
-  if (nlist_.needs_rebuild(dom, sx_)) nlist_.build(dom, sx_, radius_, group_, setup_.skin);
-  compute_velocities();
-  compute_forces();
+  const bool check = check_every_ == 1 || step_ % check_every_ == 0;
+  const double limit2 = 0.25 * setup_.skin * setup_.skin;
+  double moved2 = 0, wall_moved2 = 0, maxd = 0;
+  bool bad = false, rebuilt = false;
+  // One parallel region per step; its synchronisation points are the ends of the three
+  // worksharing loops (positions complete, pair forces complete) and of the region.
+  const int max_threads = omp_get_max_threads();
+  const bool team_choice = ns > kParallelMin && max_threads > 1;
+  const int choice = team_.probe_left > 0 ? 1 - team_.best : team_.best;
+  const int threads = team_choice && choice == 1 ? max_threads : 1;
+  const auto start = std::chrono::steady_clock::now();
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    // Walls: first half-kick of a free wall, rigid motion, sphere positions and velocities.
+#pragma omp single nowait
+    {
+      for (Bumpy& w : bumpy_) {
+        if (w.spec.motion == WallMotion::kFreeZ) w.velocity.z += h * (w.force.z * w.inv_mass + setup_.gravity.z);
+        if (w.spec.motion != WallMotion::kFixed) w.shift += dt * w.velocity;
+      }
+      wall_spheres();
+      wall_moved2 = continue_spheres(static_cast<int>(n_grain_spheres_), ns);
+      wall_velocities();
+    }
+    // Bodies: half-kick, drift, free rotation, sphere positions, velocities for the forces.
+#pragma omp for schedule(static) reduction(max : moved2)
+    for (int b = 0; b < nb; ++b) {
+      v_[b] += (h * inv_mass_[b]) * f_[b];
+      L_[b] += h * t_[b];
+      x_[b] = dom.wrap(x_[b] + dt * v_[b], &image_[b]);
+      q_[b] = free_rotor(q_[b], L_[b], inv_ia_[b], inv_ip_[b], dt);
+      expand_body(b);
+      const double d2 = continue_spheres(first_sphere_[b], first_sphere_[b] + sphere_count_[b]);
+      moved2 = d2 == d2 ? std::max(moved2, d2) : HUGE_VAL;
+      body_velocities(b);
+    }
+    // Every thread takes the same decision from the reduced values.
+    const double moved = std::max(moved2, wall_moved2 == wall_moved2 ? wall_moved2 : HUGE_VAL);
+    const bool finite = moved < HUGE_VAL;
+    if (finite && check && moved > limit2) {
+#pragma omp single
+      {
+        rebuilt = true;
+        guard_rebuild_check();  // skin guard (checkpoint block)
+        rebuild_list();
+        guard_x_ = sx_;
+        pf_.resize(nlist_.col().size());
+        ptj_.resize(nlist_.col().size());
+        pdelta_.resize(nlist_.col().size());
+      }
+    }
+    if (finite) {
+      const bool fresh = check && moved > limit2;
+#pragma omp for schedule(dynamic, kRowChunk) reduction(max : maxd)
+      for (int i = 0; i < ns; ++i) maxd = std::max(maxd, pair_row(i, fresh));
+      // Per-body sums, gravity and the second half-kick.
+#pragma omp for schedule(static) nowait
+      for (int b = 0; b < nb; ++b) {
+        sum_body(b);
+        v_[b] += (h * inv_mass_[b]) * f_[b];
+        L_[b] += h * t_[b];
+      }
+#pragma omp single nowait
+      {
+        sum_walls();
+        for (Bumpy& w : bumpy_) {
+          if (w.spec.motion == WallMotion::kFreeZ) w.velocity.z += h * (w.force.z * w.inv_mass + setup_.gravity.z);
+          // Power delivered to the grains by the wall: -(force on the wall) . v_wall.
+          if (w.spec.motion != WallMotion::kFixed) wall_work_ -= dt * dot(w.force, w.velocity);
+        }
+      }
+    } else {
+#pragma omp single nowait
+      bad = true;
+    }
+  }
+  if (bad) throw DataError("minimal_dem: non-finite sphere position at step " + std::to_string(step_));
+  if (threads > 1) ++parallel_steps_;
+  if (team_choice && !rebuilt) choose_team(choice, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  max_overlap_ = maxd;
   if (!std::isfinite(max_overlap_)) throw DataError("minimal_dem: non-finite overlap at step " + std::to_string(step_));
-#pragma omp parallel for schedule(static) if (nb > kParallelMin)
-  for (int b = 0; b < nb; ++b) {
-    v_[b] += (h * inv_mass_[b]) * f_[b];
-    L_[b] += h * t_[b];
-  }
-  for (Bumpy& w : bumpy_) {
-    if (w.spec.motion == WallMotion::kFreeZ) w.velocity.z += h * (w.force.z * w.inv_mass + setup_.gravity.z);
-    // Power delivered to the grains by the wall: -(force on the wall) . v_wall.
-    if (w.spec.motion != WallMotion::kFixed) wall_work_ -= dt_ * dot(w.force, w.velocity);
-  }
 }
 
 void System::set_wall_motion(std::size_t w, WallMotion motion, Vec3 velocity) {
@@ -366,7 +509,8 @@ void System::set_wall_motion(std::size_t w, WallMotion motion, Vec3 velocity) {
 void System::shift_wall(std::size_t w, Vec3 shift) {
   bumpy_.at(w).shift += shift;
   expand_spheres();
-  nlist_.build(setup_.domain, sx_, radius_, group_, setup_.skin);
+  rebuild_list();
+  guard_x_ = sx_;
   compute_velocities();
   compute_forces();
 }
@@ -397,7 +541,7 @@ double System::elastic_energy() const {
     if (pdelta_[p] > 0) e += 0.5 * kn * pdelta_[p] * pdelta_[p] + 0.5 * kt * dot(hist[p], hist[p]);
   for (const Plane& pl : planes_)
     for (std::size_t s = 0; s < n_grain_spheres_; ++s) {
-      const double delta = radius_[s] - dot(sx_[s] - pl.spec.point, pl.spec.normal);
+      const double delta = radius_[s] - plane_height(pl, static_cast<int>(s));
       if (delta > 0) e += 0.5 * kn * delta * delta + 0.5 * kt * dot(pl.history[s], pl.history[s]);
     }
   return e;
@@ -409,7 +553,7 @@ std::int64_t System::contacts() const {
   std::int64_t c = 0;
   for (double d : pdelta_) c += d > 0;
   for (const Plane& pl : planes_)
-    for (std::size_t s = 0; s < n_grain_spheres_; ++s) c += radius_[s] > dot(sx_[s] - pl.spec.point, pl.spec.normal);
+    for (std::size_t s = 0; s < n_grain_spheres_; ++s) c += radius_[s] > plane_height(pl, static_cast<int>(s));
   return c;
 }
 
@@ -438,5 +582,136 @@ WallReport System::bumpy_report(std::size_t w) const {
   r.force = b.force;
   return r;
 }
+
+// ---- checkpoint state ----
+// (system.h: State, restore, the skin guard and the gravity term of the energy ledger.)
+
+void System::set_gravity(Vec3 g) {
+  // The potential energy -M g . x jumps by -M (g_new - g_old) . x: book it as work put in.
+  const Vec3 dg = g - setup_.gravity;
+  double jump = 0;
+  for (std::size_t b = 0; b < x_.size(); ++b) jump -= mass_[b] * dot(dg, unwrapped_position(b));
+  gravity_work_ += jump;
+  setup_.gravity = g;
+}
+
+void System::set_neighbor_check_every(int k) {
+  if (k < 1) throw UsageError("minimal_dem: the neighbour-list check interval must be >= 1 step (got " + std::to_string(k) + ")");
+  check_every_ = k;
+}
+
+void System::guard_rebuild_check() {
+  const Domain& dom = setup_.domain;
+  const int ns = static_cast<int>(sx_.size());
+  if (guard_x_.size() != sx_.size()) return;
+  double d2max = 0;
+  for (int s = 0; s < ns; ++s) {
+    const Vec3 d = dom.min_image(sx_[s] - guard_x_[s]);
+    d2max = std::max(d2max, dot(d, d));
+  }
+  const double half = 0.5 * setup_.skin, dmax = std::sqrt(d2max);
+  if (dmax <= half) return;
+  // The largest displacement of any sphere in the last step: translation dt |v| plus the
+  // rotation of the axis by dt |L|/I_p (the spin about the axis does not move axis spheres).
+  double bound = 0;
+  for (std::size_t b = 0; b < x_.size(); ++b) {
+    double reach = 0;
+    for (int s = first_sphere_[b]; s < first_sphere_[b] + sphere_count_[b]; ++s) reach = std::max(reach, std::abs(offset_[s]));
+    bound = std::max(bound, dt_ * (norm(v_[b]) + reach * norm(L_[b]) * inv_ip_[b]));
+  }
+  for (const Bumpy& w : bumpy_)
+    if (w.spec.motion != WallMotion::kFixed) bound = std::max(bound, dt_ * norm(w.velocity));
+  if (dmax <= half + bound * (1 + 1e-9) + 1e-12) return;
+  if (guard_.events == 0) {
+    guard_.first_time = time_;
+    guard_.first_displacement = dmax;
+    guard_.first_step_bound = bound;
+  }
+  ++guard_.events;
+  guard_.worst_displacement = std::max(guard_.worst_displacement, dmax);
+}
+
+System::State System::state() const {
+  State s;
+  s.time = time_;
+  s.step = step_;
+  s.wall_work = wall_work_;
+  s.gravity_work = gravity_work_;
+  s.max_overlap = max_overlap_;
+  s.gravity = setup_.gravity;
+  s.x = x_, s.v = v_, s.L = L_, s.f = f_, s.t = t_;
+  s.w_half = w_half_, s.v_pred = v_pred_, s.w_pred = w_pred_;
+  s.q = q_;
+  s.image = image_;
+  s.pair_delta = pdelta_;
+  for (const Plane& p : planes_) {
+    s.plane_history.insert(s.plane_history.end(), p.history.begin(), p.history.end());
+    s.plane_force.insert(s.plane_force.end(), p.force.begin(), p.force.end());
+  }
+  for (const Bumpy& w : bumpy_) {
+    s.wall_motion.push_back(static_cast<int>(w.spec.motion));
+    s.wall_shift.push_back(w.shift);
+    s.wall_velocity.push_back(w.velocity);
+    s.wall_velocity_pred.push_back(w.velocity_pred);
+    s.wall_force.push_back(w.force);
+    s.wall_inv_mass.push_back(w.inv_mass);
+  }
+  s.nlist = nlist_.state();
+  s.guard_x = guard_x_;
+  s.guard = guard_;
+  return s;
+}
+
+void System::restore(const State& s) {
+  const std::size_t nb = x_.size(), ns = radius_.size(), nw = bumpy_.size(), npl = planes_.size() * n_grain_spheres_;
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw DataError("minimal_dem: the state to restore does not fit this system (" + what + ")");
+  };
+  for (const auto* v : {&s.x, &s.v, &s.L, &s.f, &s.t, &s.w_half, &s.v_pred, &s.w_pred}) need(v->size() == nb, "bodies");
+  need(s.q.size() == nb && s.image.size() == nb, "bodies");
+  need(s.plane_history.size() == npl && s.plane_force.size() == npl, "plane walls");
+  need(s.wall_motion.size() == nw && s.wall_shift.size() == nw && s.wall_velocity.size() == nw &&
+           s.wall_velocity_pred.size() == nw && s.wall_force.size() == nw && s.wall_inv_mass.size() == nw,
+       "bumpy walls");
+  need(s.nlist.x_at_build.size() == ns && s.nlist.row_start.size() == ns + 1 && s.guard_x.size() == ns, "spheres");
+  need(s.nlist.col.size() == s.nlist.history.size() && s.pair_delta.size() == s.nlist.col.size() &&
+           static_cast<std::size_t>(s.nlist.row_start.back()) == s.nlist.col.size(),
+       "neighbour pairs");
+  for (int j : s.nlist.col) need(j >= 0 && static_cast<std::size_t>(j) < ns, "neighbour index");
+  for (int m : s.wall_motion) need(m >= 0 && m <= static_cast<int>(WallMotion::kFreeZ), "wall motion");
+  time_ = s.time;
+  step_ = s.step;
+  wall_work_ = s.wall_work;
+  gravity_work_ = s.gravity_work;
+  max_overlap_ = s.max_overlap;
+  setup_.gravity = s.gravity;
+  x_ = s.x, v_ = s.v, L_ = s.L, f_ = s.f, t_ = s.t;
+  w_half_ = s.w_half, v_pred_ = s.v_pred, w_pred_ = s.w_pred;
+  q_ = s.q;
+  image_ = s.image;
+  for (std::size_t p = 0; p < planes_.size(); ++p) {
+    const auto first = static_cast<std::ptrdiff_t>(p * n_grain_spheres_), last = first + static_cast<std::ptrdiff_t>(n_grain_spheres_);
+    planes_[p].history.assign(s.plane_history.begin() + first, s.plane_history.begin() + last);
+    planes_[p].force.assign(s.plane_force.begin() + first, s.plane_force.begin() + last);
+  }
+  for (std::size_t w = 0; w < nw; ++w) {
+    Bumpy& b = bumpy_[w];
+    b.spec.motion = static_cast<WallMotion>(s.wall_motion[w]);
+    b.shift = s.wall_shift[w];
+    b.velocity = s.wall_velocity[w];
+    b.velocity_pred = s.wall_velocity_pred[w];
+    b.force = s.wall_force[w];
+    b.inv_mass = s.wall_inv_mass[w];
+  }
+  nlist_.restore(s.nlist);
+  guard_x_ = s.guard_x;
+  guard_ = s.guard;
+  expand_spheres();  // sx_, lever_, axis_ from x_, q_ and the wall shifts
+  pdelta_ = s.pair_delta;
+  pf_.assign(pdelta_.size(), Vec3{});
+  ptj_.assign(pdelta_.size(), Vec3{});
+}
+
+// ---- end of checkpoint state ----
 
 }  // namespace rodflow::dem

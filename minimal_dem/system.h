@@ -106,6 +106,10 @@ class System {
   const Domain& domain() const { return setup_.domain; }
   std::size_t neighbor_builds() const { return nlist_.builds(); }
   std::size_t grain_spheres() const { return n_grain_spheres_; }
+  // Steps run by more than one thread. The team of each step is one thread or all of
+  // omp_get_max_threads(), whichever the timing of recent steps found faster (results do not
+  // depend on it: an oversubscribed machine makes every barrier cost a time slice).
+  std::int64_t parallel_steps() const { return parallel_steps_; }
 
   // Observables (computed on call).
   double kinetic_energy() const;     // translational
@@ -126,7 +130,8 @@ class System {
   const std::string& bumpy_name(std::size_t w) const { return bumpy_[w].spec.name; }
 
   // Changes during a run (preparation stages): gravity, a bumpy wall's motion.
-  void set_gravity(Vec3 g) { setup_.gravity = g; }
+  // (The change of the potential energy reference is booked in gravity_work(), see below.)
+  void set_gravity(Vec3 g);
   void set_wall_motion(std::size_t w, WallMotion motion, Vec3 velocity);
   // Moves a bumpy wall rigidly by dz (placing the top wall); resets its velocity to 0 in z.
   void shift_wall(std::size_t w, Vec3 shift);
@@ -136,6 +141,7 @@ class System {
     PlaneWallSpec spec;
     std::vector<Vec3> history;  // per grain sphere
     std::vector<Vec3> force;    // per grain sphere: force on the sphere (summed lazily for the report)
+    bool wrap = false;          // the normal has a component along a periodic axis
   };
   struct Bumpy {
     BumpyWallSpec spec;
@@ -144,10 +150,29 @@ class System {
     double inv_mass = 0;
   };
 
+  // Per grain or wall sphere, what its contacts need of its body (filled before the forces).
+  struct SphereKin {
+    Vec3 vh;     // velocity of the sphere centre at the half step (body: v + w x lever)
+    Vec3 wh;     // angular velocity at the half step (0 for walls)
+    Vec3 vp;     // centre velocity seen by the dashpot (predicted or half step)
+    double inv_m, mu;
+  };
+
+  // The pieces of a step, each for one body, sphere row or all walls (system.cpp).
+  void expand_body(int b);                    // axis, levers, sphere positions (not wrapped)
+  double continue_spheres(int first, int last);  // nearest image to the build position; max d^2
+  void body_velocities(int b);                // w_half_, v_pred_, w_pred_, kin_ of its spheres
+  void wall_spheres();
+  void wall_velocities();
   void expand_spheres();
   void compute_velocities();
+  void rebuild_list();
+  double plane_height(const Plane& pl, int s) const;
+  double pair_row(int i, bool fresh);  // forces of the pairs of row i and the planes; max overlap
+  void sum_body(int b);
+  void sum_walls();
   void compute_forces();
-  void kick();
+  void choose_team(int choice, double seconds);  // after a step that took seconds with team choice
 
   Setup setup_;
   double dt_;
@@ -171,11 +196,100 @@ class System {
   std::vector<Vec3> wall_base_;          // creation position of wall spheres (index - n_grain)
   // pairs
   NeighborList nlist_;
-  std::vector<Vec3> pf_, pti_, ptj_;  // per pair: force on i, torques about the sphere centres
+  // Team size of the steps (not state: results do not depend on it), see parallel_steps().
+  struct Team {
+    int best = 1;                 // 0: one thread, 1: all threads
+    double pace[2] = {0, 0};      // seconds per step measured with each (0: not yet)
+    int probe_left = 0;           // steps left in a trial of the other choice
+    double probe_seconds = 0;
+    std::int64_t next_probe = 0, gap = 0;
+  };
+  Team team_;
+  std::int64_t parallel_steps_ = 0;
+  std::vector<SphereKin> kin_;  // per sphere
+  std::vector<Vec3> pf_, ptj_;  // per pair: force on i, torque on j about its centre (i's is summed at once)
   std::vector<double> pdelta_;
   double max_overlap_ = 0;
   std::vector<Plane> planes_;
   std::vector<Bumpy> bumpy_;
+
+ public:
+  // ---- checkpoint state ----
+  // Everything that persists from one step to the next, for bit-identical restarts
+  // (minimal_dem/checkpoint.h). Members not listed are either fixed by the Setup (masses,
+  // inertia, radii, offsets, groups, wall base positions, wall specs except the motion) or
+  // scratch recomputed before use in every step (sx_, lever_, axis_ are recomputed from x_, q_
+  // and the wall shifts by restore(); sf_, st_, kin_, pf_, ptj_ are rewritten by every step).
+  // Whoever adds a member that persists between steps adds it here and in visit().
+  struct SkinGuard {
+    std::int64_t events = 0;        // rebuilds after which contacts may have been missed
+    double first_time = 0;          // time of the first event
+    double first_displacement = 0;  // its largest displacement since the previous build, d
+    double first_step_bound = 0;    // what the last step alone could explain at that time, d
+    double worst_displacement = 0;  // largest such displacement over all events
+  };
+  struct State {
+    double time = 0;
+    std::int64_t step = 0;
+    double wall_work = 0, gravity_work = 0, max_overlap = 0;
+    Vec3 gravity;
+    std::vector<Vec3> x, v, L, f, t, w_half, v_pred, w_pred;
+    std::vector<Quat> q;
+    std::vector<std::array<int, 3>> image;
+    std::vector<double> pair_delta;                  // pdelta_: contacts and elastic energy read it
+    std::vector<Vec3> plane_history, plane_force;   // planes x grain spheres, plane-major
+    std::vector<int> wall_motion;                    // per bumpy wall: WallMotion
+    std::vector<Vec3> wall_shift, wall_velocity, wall_velocity_pred, wall_force;
+    std::vector<double> wall_inv_mass;
+    NeighborList::State nlist;
+    std::vector<Vec3> guard_x;  // sphere positions at the last neighbour-list build (skin guard)
+    SkinGuard guard;
+    // Calls op(name, member) for every member, in a fixed order (checkpoint files, comparisons).
+    template <class Op>
+    void visit(Op&& op) { members(*this, op); }
+    template <class Op>
+    void visit(Op&& op) const { members(*this, op); }
+    template <class S, class Op>
+    static void members(S& s, Op& op) {
+      op("time", s.time); op("step", s.step); op("wall_work", s.wall_work); op("gravity_work", s.gravity_work);
+      op("max_overlap", s.max_overlap); op("gravity", s.gravity); op("x", s.x); op("v", s.v); op("L", s.L); op("f", s.f);
+      op("t", s.t); op("w_half", s.w_half); op("v_pred", s.v_pred); op("w_pred", s.w_pred); op("q", s.q); op("image", s.image);
+      op("pair_delta", s.pair_delta); op("plane_history", s.plane_history); op("plane_force", s.plane_force);
+      op("wall_motion", s.wall_motion); op("wall_shift", s.wall_shift); op("wall_velocity", s.wall_velocity);
+      op("wall_velocity_pred", s.wall_velocity_pred); op("wall_force", s.wall_force); op("wall_inv_mass", s.wall_inv_mass);
+      op("nlist.row_start", s.nlist.row_start); op("nlist.col", s.nlist.col); op("nlist.history", s.nlist.history);
+      op("nlist.x_at_build", s.nlist.x_at_build); op("nlist.skin", s.nlist.skin); op("guard_x", s.guard_x);
+      op("guard.events", s.guard.events); op("guard.first_time", s.guard.first_time);
+      op("guard.first_displacement", s.guard.first_displacement); op("guard.first_step_bound", s.guard.first_step_bound);
+      op("guard.worst_displacement", s.guard.worst_displacement);
+    }
+  };
+  State state() const;
+  // Restores a state captured from a System built from the same Setup; throws DataError when
+  // the sizes do not match.
+  void restore(const State& s);
+
+  // Energy ledger: the jumps of the potential energy -M g . x when gravity changes (ssh stages),
+  // summed: energy put into the grains by the changes of g, so that
+  // E0 + wall_work + gravity_work - (kinetic + rotational + potential + elastic) = dissipated.
+  double gravity_work() const { return gravity_work_; }
+  // Skin guard: the Verlet list is valid while no sphere moved more than skin/2 since its
+  // build. At each rebuild in step() the largest displacement since the build is compared with
+  // skin/2 plus the largest displacement the last step alone can explain (|v| dt + |offset|
+  // |L|/I_p dt per grain sphere, |v_wall| dt per wall sphere): above it, the list was stale for
+  // at least one step and contacts may have been missed.
+  const SkinGuard& skin_guard() const { return guard_; }
+  // Checks the list every k steps instead of every step (LIGGGHTS's neigh_modify every k):
+  // cheaper, unsafe when spheres move fast; the skin guard reports it. Configuration, not state.
+  void set_neighbor_check_every(int k);
+
+ private:
+  void guard_rebuild_check();
+  double gravity_work_ = 0;
+  int check_every_ = 1;
+  std::vector<Vec3> guard_x_;
+  SkinGuard guard_;
+  // ---- end of checkpoint state ----
 };
 
 }  // namespace rodflow::dem

@@ -10,6 +10,9 @@ void register_bench(CLI::App& root) {
   register_bench_import(*bench);
   register_bench_dem(*bench);
   register_bench_analyze(*bench);
+  register_bench_accuracy(*bench);
+  register_bench_stability(*bench);
+  register_bench_crosscheck(*bench);
 }
 
 }  // namespace rodflow::tools

@@ -17,6 +17,7 @@ void register_simulate(CLI::App& root);  // tools/simulate.cpp (minimal_dem)
 void register_deck(CLI::App& root);      // tools/deck.cpp
 void register_fit(CLI::App& root);       // tools/fit.cpp
 void register_report(CLI::App& root);    // tools/report.cpp
+void register_reproduce(CLI::App& root);  // tools/reproduce.cpp (campaigns)
 // Later subcommands (each in its own file, registered in main.cpp once it exists):
 // register_scene, register_simulate (minimal_dem), register_analyze, register_fit,
 // register_report, register_reproduce, register_deck.
@@ -25,6 +26,9 @@ void register_report(CLI::App& root);    // tools/report.cpp
 void register_bench_import(CLI::App& bench);
 void register_bench_dem(CLI::App& bench);  // tools/bench_dem.cpp
 void register_bench_analyze(CLI::App& bench);  // tools/bench_analyze.cpp
+void register_bench_accuracy(CLI::App& bench);   // tools/bench_accuracy.cpp
+void register_bench_stability(CLI::App& bench);  // tools/bench_stability.cpp
+void register_bench_crosscheck(CLI::App& bench);  // tools/bench_crosscheck.cpp
 
 // The command line as typed, for provenance.
 const std::string& command_line();

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   tools::register_deck(app);
   tools::register_fit(app);
   tools::register_report(app);
+  tools::register_reproduce(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

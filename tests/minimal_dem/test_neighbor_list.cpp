@@ -93,5 +93,67 @@ TEST(NeighborList, RebuildTriggerAndSmallBox) {
   EXPECT_THROW(list.build(dom, x, r, g, 0.3), DataError);
 }
 
+TEST(NeighborList, PairShiftsGiveTheMinimumImageOfContinuedPositions) {
+  // Spheres placed across the periodic faces of a box periodic in x and y; the list is built
+  // from positions given outside the box (it wraps them), then every sphere moves by less than
+  // skin/2 and is kept at the image nearest to its build position (Domain::nearest_image, as
+  // the engine does). x_i - x_j + shift must equal the minimum image of the separation for
+  // every listed pair, exactly where no shift applies and to round-off (1e-12 d, far below the
+  // 1e-3 d of any moved distance) where it does; and restore() must give back the same shifts.
+  Domain dom;
+  dom.lo = {0, 0, -2};
+  dom.hi = {8, 6, 2};
+  dom.periodic = {true, true, false};
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  const int n = 300;
+  std::vector<Vec3> x(n);
+  std::vector<double> r(n, 0.5);
+  std::vector<int> group(n);
+  for (int i = 0; i < n; ++i) {
+    // a third of the spheres within 1 d of a periodic face, some given outside the box
+    const double fx = i % 3 == 0 ? (u(rng) < 0.5 ? -0.6 + 1.2 * u(rng) : 7.4 + 1.2 * u(rng)) : 8 * u(rng);
+    x[i] = {fx, 6 * u(rng) - (i % 5 == 0 ? 0.4 : 0.0), -2 + 4 * u(rng)};
+    group[i] = i / 2;  // pairs of spheres form clumps
+  }
+  const double skin = 0.3;
+  NeighborList list;
+  list.build(dom, x, r, group, skin);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 w = list.x_at_build()[i];
+    EXPECT_TRUE(w.x >= 0 && w.x < 8 && w.y >= 0 && w.y < 6) << "build positions are wrapped";
+  }
+  std::vector<Vec3> moved(n);
+  for (int i = 0; i < n; ++i) {
+    const Vec3 step{0.14 * (2 * u(rng) - 1), 0.14 * (2 * u(rng) - 1), 0.05 * (2 * u(rng) - 1)};
+    const Vec3 shifted = dom.wrap(list.x_at_build()[i] + (1.0 / std::sqrt(3.0)) * step);  // wrapped, as a body would be
+    moved[i] = dom.nearest_image(shifted, list.x_at_build()[i]);
+  }
+  EXPECT_FALSE(list.needs_rebuild(dom, moved));
+  int crossing = 0;
+  for (int i = 0; i < n; ++i)
+    for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) {
+      const int j = list.col()[p];
+      const Vec3 want = dom.min_image(moved[i] - moved[j]);
+      Vec3 got = moved[i] - moved[j];
+      if (list.shift_code()[p] != NeighborList::kNoShift) {
+        got += list.shifts()[list.shift_code()[p]];
+        ++crossing;
+        EXPECT_NEAR(got.x, want.x, 1e-12);
+        EXPECT_NEAR(got.y, want.y, 1e-12);
+      } else {
+        EXPECT_EQ(got.x, want.x);
+        EXPECT_EQ(got.y, want.y);
+      }
+      EXPECT_EQ(got.z, want.z);
+    }
+  EXPECT_GT(crossing, 20);  // the test exercises the periodic faces
+  NeighborList restored;
+  restored.build(dom, x, r, group, skin);  // same domain; then a restore of the state
+  restored.restore(list.state());
+  EXPECT_EQ(restored.shift_code(), list.shift_code());
+  EXPECT_EQ(restored.tr_pair(), list.tr_pair());
+}
+
 }  // namespace
 }  // namespace rodflow::dem

@@ -73,6 +73,46 @@ TEST(Preparation, SimpleShearAndHeap) {
   EXPECT_NEAR(b.system().setup().gravity.x, std::sin(42 * geometry::kPi / 180), 1e-12);
 }
 
+TEST(Preparation, EnergyLedgerClosesAcrossSlopeChanges) {
+  // ssh with elastic (e = 1: no dashpot), frictionless (mu = 0) grains on fixed walls: nothing
+  // dissipates, so E0 + wall_work + gravity_work - E must stay at the integrator's error while
+  // gravity turns from (0, 0, -1) to psi = 60 deg and then to 42 deg. Each change makes the
+  // potential energy -M g . x jump by -M dg . x (~ M g Lx/2 sin psi ~ 1e3 here), which
+  // gravity_work books; without it the ledger would be off by that jump.
+  scene::Scene s = scene::preset(scene::Kind::kSsh);
+  s.lx = 21;
+  s.n_particles = 60;
+  s.kn = 2e5;  // soft: dt = t_c/50 ~ 1.6e-4
+  s.restitution = 1.0;
+  s.mu_p = 0;
+  s.mu_w = 0;
+  s.settle_time = 0.6;
+  s.prep_time = 0.2;
+  s.run_time = 0.2;
+  s = scene::resolve(s);
+  dem::Run run(s);
+  const System& sys = run.system();
+  auto energy = [&] { return sys.kinetic_energy() + sys.rotational_energy() + sys.potential_energy() + sys.elastic_energy(); };
+  const double e0 = energy();
+  double worst = 0, scale = 0;
+  std::vector<std::string> stages;
+  const std::int64_t chunk = 50;
+  for (std::int64_t done = 0; done < run.total_steps(); done += chunk) {
+    run.advance(std::min(chunk, run.total_steps() - done));
+    const double ledger = e0 + sys.wall_work() + sys.gravity_work() - energy();
+    worst = std::max(worst, std::abs(ledger));
+    scale = std::max(scale, sys.kinetic_energy() + sys.rotational_energy());
+    if (stages.empty() || stages.back() != run.stage()) stages.push_back(run.stage());
+  }
+  ASSERT_EQ(stages, (std::vector<std::string>{"settle", "prep", "drive"}));
+  EXPECT_GT(sys.contacts(), 0);  // the grains do collide (the integrator's error is tested)
+  const double jumps = std::abs(sys.gravity_work());
+  EXPECT_GT(jumps, 100.0);
+  // Velocity Verlet at dt = t_c/50 is off by O((pi/50)^2) ~ 4e-3 of the energy stored in the
+  // contacts in progress and returns it when they end; 1e-3 of the kinetic energy bounds it.
+  EXPECT_LT(worst, 1e-3 * scale) << "jumps " << jumps << " kinetic scale " << scale;
+}
+
 TEST(Simulate, WritesATrajectoryThatReadsBack) {
   test::TempDir dir;
   std::string out;
@@ -126,6 +166,45 @@ position = [0.0, 0.0, 0.0]
   EXPECT_NE(out.find("overlap_limit"), std::string::npos) << out;
   schema::TrajectoryReader r(dir / "c.h5");
   EXPECT_GE(r.frames(), 3u);  // t = 0, 0.01, 0.02 were written before the contact at t = 0.03
+}
+
+TEST(Simulate, SkinGuardWarnsOnceAndCounts) {
+  // Two spheres at 10 sqrt(gd) (5e-4 d per step), the list checked every 1000 steps: each
+  // check finds a sphere 0.5 d from where the list was built, more than skin/2 + one step.
+  test::TempDir dir;
+  std::ofstream(dir / "f.toml") << R"(
+[scene]
+kind = "custom"
+aspect_ratio = 1.0
+gravity = false
+[run]
+dt = 5e-5
+run_time = 0.25
+output_interval = 0.05
+[box]
+lo = [-50.0, -50.0, -50.0]
+hi = [50.0, 50.0, 50.0]
+periodic = [false, false, false]
+[[body]]
+position = [0.0, 0.0, 0.0]
+velocity = [10.0, 0.0, 0.0]
+[[body]]
+position = [0.0, 3.0, 0.0]
+velocity = [-10.0, 0.0, 0.0]
+)";
+  std::string out;
+  const std::string base = "simulate " + (dir / "f.toml").string() + " -o " + (dir / "f.h5").string();
+  ASSERT_EQ(test::run_rodflow(base, &out), 0) << out;
+  EXPECT_EQ(out.find("warning"), std::string::npos) << out;
+  EXPECT_NE(out.find("skin guard events 0"), std::string::npos) << out;
+  std::filesystem::remove(dir / "f.h5");
+  ASSERT_EQ(test::run_rodflow(base + " --neighbor-check-every 1000", &out), 0) << out;
+  const auto first = out.find("warning");
+  ASSERT_NE(first, std::string::npos) << out;
+  EXPECT_EQ(out.find("warning", first + 1), std::string::npos) << "warned more than once: " << out;
+  EXPECT_NE(out.find("at t = 0.05 a sphere had moved 0.5 d"), std::string::npos) << out;
+  const std::int64_t checks = std::llround(0.25 / 5e-5) / 1000;
+  EXPECT_NE(out.find("skin guard events " + std::to_string(checks)), std::string::npos) << out;
 }
 
 }  // namespace

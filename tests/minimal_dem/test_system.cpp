@@ -10,6 +10,7 @@
 #include <random>
 
 #include "minimal_dem/setup.h"
+#include "rodflow/common/error.h"
 #include "rodflow/scene/scene.h"
 #include "test_util.h"
 
@@ -204,19 +205,22 @@ dem::Setup column(int n) {
 }
 
 TEST(System, SettledColumnWallLoadEqualsWeight) {
-  // 25 clumps settle for t = 12; then the floor carries the weight: mean wall force over the
-  // last 500 steps within 1% of M g (the residual motion is the only difference).
+  // 25 clumps settle for t = 16; then the floor carries the weight: the mean wall force over
+  // t = 16..20 is M g up to the change of the bodies' momentum over that window divided by
+  // its length (momentum balance), which for the residual rattling (|v| < 0.05) is below
+  // 1% of M g. A window of only 0.1 time units (500 steps) ended in a late rearrangement on
+  // some round-off paths (2.3% off), hence the longer settle and window.
   System sys(column(25));
   double weight = 0;
   for (std::size_t b = 0; b < sys.bodies(); ++b) weight += sys.mass(b);
-  const auto steps = static_cast<std::int64_t>(12.0 / sys.dt());
-  sys.run(steps - 500);
+  sys.run(static_cast<std::int64_t>(16.0 / sys.dt()));
+  const auto window = static_cast<std::int64_t>(4.0 / sys.dt());
   double load = 0;
-  for (int k = 0; k < 500; ++k) {
+  for (std::int64_t k = 0; k < window; ++k) {
     sys.step();
     load += sys.plane_report(0).force.z;
   }
-  load /= 500;
+  load /= static_cast<double>(window);
   EXPECT_LT(sys.kinetic_energy() / weight, 1e-3);
   EXPECT_TRUE(test::near_relative(-load / weight, 1.0, 0.01)) << -load << " vs " << weight;
 }
@@ -240,6 +244,75 @@ TEST(System, ResultsDoNotDependOnThreadCount) {
   }
   EXPECT_EQ(same, static_cast<std::int64_t>(a.bodies()));
   EXPECT_GT(a.contacts(), 0);
+}
+
+// Two spheres crossing an open box at 10 sqrt(gd), no gravity, no contacts: 5e-4 d per step.
+const char* kFastSpheres = R"(
+[scene]
+kind = "custom"
+aspect_ratio = 1.0
+gravity = false
+[run]
+dt = 5e-5
+run_time = 0.25
+[box]
+lo = [-50.0, -50.0, -50.0]
+hi = [50.0, 50.0, 50.0]
+periodic = [false, false, false]
+[[body]]
+position = [0.0, 0.0, 0.0]
+velocity = [10.0, 0.0, 0.0]
+[[body]]
+position = [0.0, 3.0, 0.0]
+velocity = [-10.0, 0.0, 0.0]
+)";
+
+TEST(System, SkinGuardFlagsAStaleVerletList) {
+  const scene::Scene s = custom(kFastSpheres);
+  const std::int64_t steps = std::llround(s.run_time / s.dt);
+  const double step_move = 10.0 * s.dt;
+  {  // checked every step (the default): the list is rebuilt before it goes stale
+    System sys(custom_setup(s));
+    sys.run(steps);
+    EXPECT_GT(sys.neighbor_builds(), 3u);  // 0.5 d per 1000 steps, skin/2 = 0.15 d
+    EXPECT_EQ(sys.skin_guard().events, 0);
+  }
+  // Checked every k steps: at each check the spheres moved k * 5e-4 = 0.5 d > skin/2 + one
+  // step, so every check is an event.
+  const int k = 1000;
+  System sys(custom_setup(s));
+  sys.set_neighbor_check_every(k);
+  sys.run(steps);
+  const auto& g = sys.skin_guard();
+  EXPECT_EQ(g.events, steps / k);
+  EXPECT_NEAR(g.first_time, k * s.dt, 1e-12);
+  EXPECT_NEAR(g.first_displacement, k * step_move, 1e-9);  // straight lines, exact up to rounding
+  EXPECT_NEAR(g.first_step_bound, step_move, 1e-12);
+  EXPECT_NEAR(g.worst_displacement, k * step_move, 1e-9);
+  EXPECT_THROW(sys.set_neighbor_check_every(0), rodflow::UsageError);
+}
+
+TEST(System, GravityChangeIsBookedInTheLedger) {
+  // One resting sphere, gravity turned from -z to 30 deg: the potential energy -M g . x jumps
+  // by -M dg . x, booked in gravity_work, so E + gravity_work is continuous across the change.
+  const scene::Scene s = custom(R"(
+[scene]
+kind = "custom"
+aspect_ratio = 1.0
+[box]
+lo = [-5.0, -5.0, -5.0]
+hi = [5.0, 5.0, 5.0]
+periodic = [false, false, false]
+[[body]]
+position = [1.5, 0.5, 2.0]
+)");
+  System sys(custom_setup(s));
+  const double e_before = sys.potential_energy(), m = sys.mass(0);
+  const double psi = 30 * kPi / 180;
+  sys.set_gravity({std::sin(psi), 0, -std::cos(psi)});
+  const double want = -m * (std::sin(psi) * 1.5 + (1 - std::cos(psi)) * 2.0);  // -M (g_new - g_old) . x
+  EXPECT_NEAR(sys.gravity_work(), want, 1e-12);
+  EXPECT_NEAR(sys.potential_energy() - e_before, sys.gravity_work(), 1e-12);
 }
 
 }  // namespace

@@ -83,11 +83,17 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
   auto gamman = [&](double meff) { return s.gamman_rate > 0 ? s.gamman_rate : 2.0 * zeta * std::sqrt(s.kn / meff); };
   const double m_bump_top = s.m_tilde * np * mp / static_cast<double>(lattice.x.size());
   const double meff_gg = 0.5 * mp, meff_wall = mp, meff_top = mp * m_bump_top / (mp + m_bump_top);
+  // The top wall moves rigidly (aveforce): a grain-top contact is a grain of mass mp against the
+  // whole wall M_w, reduced mass mp M_w/(mp + M_w), as in minimal_dem. LIGGGHTS multiplies gamman
+  // by the single bump's meff_top, so gamman is scaled to give minimal_dem's damping coefficient
+  // (e at the rigid-wall reduced mass, or gamman_rate times it).
+  const double wall_mass = s.m_tilde * np * mp, meff_top_rigid = mp * wall_mass / (mp + wall_mass);
+  const double gamman_top = gamman(meff_top_rigid) * meff_top_rigid / meff_top;
 
   TypeMatrix kn = uniform(s.kn), kt = uniform(s.kn * s.kt_over_kn), gammat = uniform(0.0), mu = uniform(s.mu_p);
   TypeMatrix gn = uniform(gamman(meff_gg));
   set_pair(gn, 1, 2, gamman(meff_wall));
-  set_pair(gn, 1, 3, gamman(meff_top));
+  set_pair(gn, 1, 3, gamman_top);
   set_pair(gn, 1, 4, gamman(meff_wall));
   set_pair(mu, 1, 4, s.mu_w);
 
@@ -126,7 +132,8 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
      << "# contact law (paper Sec. II): linear spring-dashpot, kn = " << num(s.kn) << ", kt = " << num(s.kt_over_kn)
      << " kn, no tangential damping, Coulomb friction. gamman per type pair gives e = " << num(s.restitution)
      << " at each pair's effective mass:\n#   grain-grain " << num(meff_gg) << ", grain-bottom bump and grain-flat wall "
-     << num(meff_wall) << ", grain-top bump " << num(meff_top) << "\n"
+     << num(meff_wall) << ", grain-top bump " << num(meff_top_rigid) << " (the rigid top wall's reduced mass; gamman scaled by "
+     << num(meff_top_rigid / meff_top) << " because LIGGGHTS multiplies it by the bump's meff " << num(meff_top) << ")\n"
      << "fix p_kn all property/global kn peratomtypepair 4" << kn.text() << "\n"
      << "fix p_kt all property/global kt peratomtypepair 4" << kt.text() << "\n"
      << "fix p_gamman all property/global gamman peratomtypepair 4" << gn.text() << "\n"
@@ -227,12 +234,17 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
   in << "variable vxg equal vcm(grains,x)\n"
      << "thermo_style    custom step time atoms v_gke v_vxg" << (top_wall ? " v_ztopw v_vztop" : "") << "\n"
      << "thermo_modify   norm no lost error\n"
-     << "thermo          " << every << "\n"
-     << "dump dmp all custom " << every << " " << deck.dump_pattern << " id type " << (clumps ? "mol " : "")
-     << "x y z ix iy iz vx vy vz omegax omegay omegaz fx fy fz radius mass\n"
-     << "dump_modify dmp sort id\n"
-     << "# ---- driven stage: run_time = " << num(s.run_time) << " (" << run << " steps), a frame every " << every
-     << " steps\nrun             " << run << "\n";
+     << "thermo          " << every << "\n";
+  if (opt.dumps) {
+    in << "dump dmp all custom " << every << " " << deck.dump_pattern << " id type " << (clumps ? "mol " : "")
+       << "x y z ix iy iz vx vy vz omegax omegay omegaz fx fy fz radius mass\n"
+       << "dump_modify dmp sort id\n"
+       << "# ---- driven stage: run_time = " << num(s.run_time) << " (" << run << " steps), a frame every " << every
+       << " steps\n";
+  } else {
+    in << "# ---- driven stage: run_time = " << num(s.run_time) << " (" << run << " steps), no dumps (timing run)\n";
+  }
+  in << "run             " << run << "\n";
 
   std::ostringstream bottom;
   for (std::size_t i = 0; i < lattice.x.size(); ++i)

@@ -11,7 +11,8 @@
 //     kt = kt_over_kn kn, friction per type pair (mu_p between grains and with the bumps, mu_w
 //     with the sidewalls); gamman per type pair so that every kind of contact has the scene's
 //     restitution at its LIGGGHTS effective mass (grain-grain M/2, grain with a frozen bump or a
-//     flat wall M, grain with a top-wall bump the reduced mass), i.e. the translational
+//     flat wall M, grain with a top-wall bump the reduced mass with the rigid wall's whole mass
+//     M_w, gamman scaled because LIGGGHTS multiplies it by the single bump's meff), i.e. the translational
 //     effective mass of the scene's default; the contact-point option has no LIGGGHTS
 //     equivalent and is refused;
 //   - walls: bumpy walls of d = 1 spheres (geometry/bump_lattice.h), the bottom frozen and, in
@@ -44,6 +45,7 @@ namespace rodflow::io {
 struct DeckOptions {
   std::string name = "rodflow";  // in.<name>, dump.<name>.*.txt
   int ranks = 2;                 // for the command line written in the README
+  bool dumps = true;             // false: no dump of the driven stage (timing runs)
 };
 
 struct Deck {

@@ -55,6 +55,105 @@ std::string format_bools(const std::array<bool, 3>& v) {
 [[noreturn]] void bad(const std::string& where, const std::string& key, const std::string& why) {
   throw DataError(where + ": " + key + ": " + why);
 }
+// Guards of validate() added by the stability matrix (rodflow bench stability, README):
+// A top wall free in z (cs, ss) resting on the grains oscillates with period 2 pi sqrt(M_w/k_eff);
+// k_eff = (number of top bumps) kn is the stiffest case (every bump in contact). Verlet needs
+// omega dt < 2; like the t_c/10 rule for dt, the period must span at least 10 dt. A single
+// grain-wall contact sees the reduced mass of M_w and the grain: it must last >= 10 dt too.
+// Checked once n_particles and lx are known (after resolve).
+void check_top_wall(const Scene& s, const std::string& where) {
+  if (!s.has_top_wall() || s.n_particles <= 0 || !(s.lx > 0)) return;
+  const auto t = geometry::make_clump_template(s.aspect_ratio, s.spheres_per_clump);
+  const double scale = 1.0 - s.polydispersity;
+  const double M = t.mass * scale * scale * scale;  // the lightest grain
+  const double Mw = s.m_tilde * static_cast<double>(s.n_particles) * t.mass;
+  const double per_row = std::max(1.0, std::round(s.lx / kBumpSpacing));
+  const double rows = std::max(1.0, std::floor(s.ly / kBumpRow));
+  const double period = 2.0 * geometry::kPi * std::sqrt(Mw / (per_row * rows * s.kn));
+  if (period < 10.0 * s.dt) {
+    std::ostringstream os;
+    os << "the top wall (M_w = " << Mw << ") oscillates on its " << per_row * rows << " bumps with period "
+       << period << " < 10 dt = " << 10.0 * s.dt << "; raise m_tilde or lower dt below " << period / 10.0;
+    bad(where, "[scene] m_tilde", os.str());
+  }
+  const double tc = contact_time(s, Mw * M / (Mw + M));
+  if (s.dt > tc / 10.0) {
+    std::ostringstream os;
+    os << "a grain-top wall contact (reduced mass " << Mw * M / (Mw + M) << ") lasts t_c = " << tc
+       << " < 10 dt = " << 10.0 * s.dt << "; raise m_tilde or lower dt below " << tc / 10.0;
+    bad(where, "[scene] m_tilde", os.str());
+  }
+}
+
+// Custom scenes: bodies inserted overlapping each other or a flat wall by more than
+// overlap_limit would start with an elastic energy the run cannot take (the run stops at that
+// overlap anyway): refused at setup, naming the bodies.
+void check_insertion(const Scene& s, const std::string& where) {
+  struct Sphere {
+    std::array<double, 3> x;
+    double r;
+  };
+  std::vector<std::vector<Sphere>> bodies;
+  std::vector<double> reach;  // largest centre distance + radius
+  for (const auto& b : s.bodies) {
+    const auto t = geometry::make_clump_template(b.aspect_ratio > 0 ? b.aspect_ratio : s.aspect_ratio,
+                                                 b.aspect_ratio > 0 && b.aspect_ratio != s.aspect_ratio ? 0 : s.spheres_per_clump);
+    const double n = std::sqrt(b.axis[0] * b.axis[0] + b.axis[1] * b.axis[1] + b.axis[2] * b.axis[2]);
+    std::vector<Sphere> sp;
+    double r = 0;
+    for (std::size_t k = 0; k < t.offsets.size(); ++k) {
+      Sphere q;
+      for (int a = 0; a < 3; ++a) q.x[a] = b.position[a] + (n > 0 ? t.offsets[k] * b.axis[a] / n : 0.0);
+      q.r = t.radii[k];
+      r = std::max(r, std::abs(t.offsets[k]) + q.r);
+      sp.push_back(q);
+    }
+    bodies.push_back(std::move(sp));
+    reach.push_back(r);
+  }
+  auto separation = [&](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    double d2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      double d = a[k] - b[k];
+      const double L = s.box.hi[k] - s.box.lo[k];
+      // Nearest image only between positions inside the box (a verification scene may list
+      // unwrapped positions that its test maps onto another box).
+      const bool inside = a[k] >= s.box.lo[k] && a[k] <= s.box.hi[k] && b[k] >= s.box.lo[k] && b[k] <= s.box.hi[k];
+      if (s.box.periodic[k] && L > 0 && inside) d -= L * std::round(d / L);
+      d2 += d * d;
+    }
+    return std::sqrt(d2);
+  };
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    for (const auto& w : s.walls) {
+      const double n = std::sqrt(w.normal[0] * w.normal[0] + w.normal[1] * w.normal[1] + w.normal[2] * w.normal[2]);
+      if (!(n > 0)) continue;
+      for (const auto& q : bodies[i]) {
+        double h = 0;
+        for (int k = 0; k < 3; ++k) h += (q.x[k] - w.point[k]) * w.normal[k] / n;
+        if (q.r - h > s.overlap_limit) {
+          std::ostringstream os;
+          os << "body " << i + 1 << " starts " << q.r - h << " d inside a wall, above overlap_limit = " << s.overlap_limit;
+          bad(where, "[[body]] position", os.str());
+        }
+      }
+    }
+    for (std::size_t j = i + 1; j < bodies.size(); ++j) {
+      if (separation(s.bodies[i].position, s.bodies[j].position) > reach[i] + reach[j]) continue;
+      for (const auto& p : bodies[i])
+        for (const auto& q : bodies[j]) {
+          const double delta = p.r + q.r - separation(p.x, q.x);
+          if (delta > s.overlap_limit) {
+            std::ostringstream os;
+            os << "bodies " << i + 1 << " and " << j + 1 << " overlap by " << delta << " d at insertion, above overlap_limit = "
+               << s.overlap_limit << "; place them further apart";
+            bad(where, "[[body]] position", os.str());
+          }
+        }
+    }
+  }
+}
+
 double read_real(const toml::node& n, const std::string& where, const std::string& key) {
   if (auto v = n.as_floating_point()) return v->get();
   if (auto v = n.as_integer()) return static_cast<double>(v->get());
@@ -460,6 +559,8 @@ void validate(const Scene& s, const std::string& where) {
       bad(where, "[run] dt", os.str());
     }
   }
+  if (s.dt > 0) check_top_wall(s, where);
+  if (s.kind == Kind::kCustom) check_insertion(s, where);
 }
 
 Scene from_toml(const std::string& text, const std::string& where) {

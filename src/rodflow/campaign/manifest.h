@@ -1,0 +1,64 @@
+// Campaign manifest (issue 5 item 5; docs/campaign.md): the TOML file that lists the cases of a
+// reproduction campaign (paper Table 1, Sec. II-III and App. A: the R, mu_p, mu_w, L_y, M_tilde
+// series in the CS cell, SS at V_tilde = 0.1, 1, 10, SSH at psi = 42, 47, 52 deg):
+//   campaign = "quick"  title = "..."
+//   [defaults.scene] / [defaults.analysis] / [defaults.fit]   applied to every case
+//   [[case]] name = "..."  preset = "cs"|"ss"|"ssh"  [case.scene] key = value ...   (minimal_dem)
+//   [[case]] name = "..."  dumps = ["liggghts/.../dump.txt.gz"]  [case.import] ...  (shipped dump)
+//            fit = false (optional: the case is a row of the report but not in the fit of b)
+//            [case.analysis] ...
+// Scene keys are those of `rodflow scene --set` (DESIGN.md §8); analysis, import and fit keys are
+// the long options of `rodflow analyze`, `rodflow import liggghts` and `rodflow fit` without the
+// leading dashes (`-` or `_`). Unknown keys and wrong types are DataErrors naming the file and key.
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rodflow::campaign {
+
+// key = value text pairs, in key order within a table (defaults first, then the case) (value as `--set` / a command-line option takes it).
+using Options = std::vector<std::pair<std::string, std::string>>;
+
+struct Case {
+  std::string name;                         // file stem of the work files: [A-Za-z0-9_.-]+
+  bool simulated = true;                    // true: minimal_dem scene; false: shipped dump import
+  bool in_fit = true;                       // false: report row only
+  std::string preset;                       // simulated: cs | ss | ssh
+  Options scene;                            // simulated: defaults.scene then case.scene
+  std::vector<std::filesystem::path> dumps;  // shipped dumps, resolved to existing files
+  Options import;                           // `rodflow import liggghts` options
+  Options analysis;                         // defaults.analysis then case.analysis
+};
+
+struct Manifest {
+  std::filesystem::path path;
+  std::string sha256;  // of the file's bytes
+  std::string name;    // campaign
+  std::string title;
+  Options fit;         // defaults.fit
+  std::vector<Case> cases;
+};
+
+// Where shipped data and manifests live: $RODFLOW_DATA (a datasets directory, or a source tree
+// holding datasets/) when set, else <kSourceDir>/datasets.
+std::filesystem::path data_directory();
+
+// Reads and checks a manifest. Dump paths are taken relative to the manifest's folder when they
+// exist there, else to data_dir. Throws DataError "<file>: <where>: <what>".
+Manifest read_manifest(const std::filesystem::path& path, const std::filesystem::path& data_dir);
+
+// "quick" -> <data_dir>/campaigns/quick.toml; anything ending in .toml (or containing a '/') is a
+// path. Throws UsageError when the file does not exist.
+std::filesystem::path find_manifest(const std::string& campaign, const std::filesystem::path& data_dir);
+
+// Options as command-line arguments: {"strain_kinematic","2"} -> {"--strain-kinematic","2"};
+// a "true" flag option gives the flag alone, "false" nothing.
+std::vector<std::string> to_arguments(const Options& options);
+
+// Value for key (last one wins), or "" when absent.
+std::string option_value(const Options& options, const std::string& key);
+
+}  // namespace rodflow::campaign

@@ -1,0 +1,85 @@
+// Campaign plan: resolved scenes, costs, work files and trajectory reuse (see plan.h).
+#include "rodflow/campaign/plan.h"
+
+#include <cmath>
+
+#include "rodflow/common/error.h"
+#include "rodflow/common/sha256.h"
+#include "rodflow/geometry/clump_template.h"
+#include "rodflow/schema/h5md_file.h"
+#include "rodflow/scene/scene.h"
+
+namespace rodflow::campaign {
+namespace fs = std::filesystem;
+
+CasePlan plan_case(const Manifest& m, const Case& c, const fs::path& work_dir) {
+  CasePlan p;
+  p.spec = &c;
+  p.scene_file = work_dir / (c.name + ".scene.toml");
+  p.trajectory = work_dir / (c.name + ".h5");
+  p.analysis = work_dir / (c.name + ".analysis.h5");
+  if (!c.simulated) {
+    for (const auto& d : c.dumps) p.dump_bytes += fs::file_size(d);
+    return p;
+  }
+  scene::Scene s = scene::preset(scene::kind_from_string(c.preset));
+  try {
+    for (const auto& [k, v] : c.scene) scene::set(s, k, v);
+    s = scene::resolve(s);
+  } catch (const Error& e) {
+    throw DataError(m.path.string() + ": case '" + c.name + "': " + e.what());
+  }
+  p.scene_toml = scene::to_toml(s);
+  p.scene_sha256 = sha256_hex(p.scene_toml);
+  p.aspect_ratio = s.aspect_ratio;
+  p.bodies = s.n_particles;
+  p.spheres_per_body = geometry::make_clump_template(s.aspect_ratio, s.spheres_per_clump).spheres;
+  // As minimal_dem's Run counts them (minimal_dem/preparation.cpp): each stage rounded to steps.
+  auto steps = [&](double t) { return static_cast<std::int64_t>(std::llround(t / s.dt)); };
+  if (s.kind == scene::Kind::kCustom) p.steps = steps(s.settle_time + s.run_time);
+  else if (s.kind == scene::Kind::kSsh) p.steps = steps(s.settle_time) + steps(s.prep_time) + steps(s.run_time);
+  else p.steps = steps(s.settle_time) + steps(s.run_time);
+  // As `rodflow simulate` writes them: the initial frame, then one every output_interval (the
+  // last one at the end of the run).
+  const std::int64_t every = std::max<std::int64_t>(1, std::llround(s.output_interval / s.dt));
+  p.frames = 1 + (p.steps + every - 1) / every;
+  p.simulated_time = p.steps * s.dt;
+  p.cost = static_cast<double>(p.steps) * static_cast<double>(p.bodies * p.spheres_per_body);
+  return p;
+}
+
+ReuseCheck check_trajectory(const CasePlan& plan) {
+  ReuseCheck r;
+  std::error_code ec;
+  if (!fs::exists(plan.trajectory, ec)) return r;
+  try {
+    const schema::TrajectoryReader reader(plan.trajectory);
+    const auto& prov = reader.header().provenance;
+    if (prov.source != "minimal_dem") {
+      r.state = Reuse::kForeign;
+      r.reason = "its source is '" + prov.source + "', not minimal_dem";
+      return r;
+    }
+    if (prov.inputs.empty() || prov.inputs.front().sha256 != plan.scene_sha256) {
+      r.state = Reuse::kStale;
+      r.reason = "it was simulated from another scene (scene sha256 differs)";
+      return r;
+    }
+    const auto frames = static_cast<std::int64_t>(reader.frames());
+    const std::int64_t last = reader.steps().empty() ? -1 : reader.steps().back();
+    if (frames != plan.frames || last != plan.steps) {
+      r.state = Reuse::kStale;
+      r.reason = "it is incomplete (" + std::to_string(frames) + " of " + std::to_string(plan.frames) +
+                 " frames, last step " + std::to_string(last) + " of " + std::to_string(plan.steps) + ")";
+      return r;
+    }
+    r.state = Reuse::kReusable;
+    return r;
+  } catch (const Error& e) {
+    r.state = Reuse::kForeign;
+    r.reason = std::string("it does not read as a rodflow trajectory (") + e.what() + ")";
+    return r;
+  }
+}
+
+}  // namespace rodflow::campaign

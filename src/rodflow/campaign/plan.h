@@ -1,0 +1,45 @@
+// Campaign plan (issue 5 item 5): for each case of a manifest, the resolved scene (the same
+// library calls as `rodflow scene --preset P --set k=v ...`: scene::preset, scene::set,
+// scene::resolve, scene::to_toml), its cost in grain-sphere steps (minimal_dem's work measure:
+// steps x spheres), the frames its trajectory must hold, the work file names, and whether an
+// existing trajectory can be reused: a rodflow minimal_dem trajectory whose provenance records the
+// SHA-256 of the same scene text and which holds every frame of the run (DESIGN.md §4: a killed
+// run keeps its complete frames, so a short file is a run to redo).
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "rodflow/campaign/manifest.h"
+
+namespace rodflow::campaign {
+
+struct CasePlan {
+  const Case* spec = nullptr;
+  std::string scene_toml;            // simulated: the scene file's text
+  std::string scene_sha256;          // of scene_toml
+  double aspect_ratio = 0;           // simulated: R
+  std::int64_t bodies = 0;           // simulated: N_p
+  std::int64_t spheres_per_body = 0;
+  std::int64_t steps = 0;            // simulated: total steps (settle + prep + run)
+  std::int64_t frames = 0;           // simulated: frames the complete trajectory holds
+  double simulated_time = 0;         // simulated: settle + prep + run time
+  double cost = 0;                   // grain-sphere steps (0 for imports)
+  std::uintmax_t dump_bytes = 0;     // imports: the dumps' size
+  std::filesystem::path scene_file, trajectory, analysis;  // work files
+};
+
+// Throws DataError naming the manifest and case when the scene does not resolve.
+CasePlan plan_case(const Manifest& m, const Case& c, const std::filesystem::path& work_dir);
+
+enum class Reuse { kMissing, kReusable, kStale, kForeign };
+struct ReuseCheck {
+  Reuse state = Reuse::kMissing;
+  std::string reason;  // why it is stale or foreign
+};
+// kReusable: the trajectory matches the plan. kStale: a rodflow minimal_dem trajectory of another
+// scene, or incomplete: re-simulate over it. kForeign: not a minimal_dem trajectory (or unreadable):
+// not ours to overwrite.
+ReuseCheck check_trajectory(const CasePlan& plan);
+
+}  // namespace rodflow::campaign
