@@ -1,0 +1,18 @@
+# rodflow figure 'fig3a_inset_S_phi': data inline; render with gnuplot 5
+$data0 << EOD
+2 0.5387729545 0.00188257622
+2 0.4545512673 0.002111212934
+3 0.788131303 0.009110576072
+EOD
+$data1 << EOD
+2 0.4934701426
+2 0.4748429782
+3 0.4280865044
+EOD
+set title "S (planar) and phi vs aspect ratio (paper Fig. 3a inset)" noenhanced
+set xlabel "R" noenhanced
+set ylabel "S, phi" noenhanced
+set key outside right top box
+set grid
+plot $data0 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "S" noenhanced, \
+     $data1 using 1:2 with points pt 7 ps 0.8 title "phi" noenhanced
