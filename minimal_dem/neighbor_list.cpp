@@ -150,10 +150,12 @@ void NeighborList::transpose() {
   for (int j : col_) ++tr_start_[j + 1];
   std::partial_sum(tr_start_.begin(), tr_start_.end(), tr_start_.begin());
   tr_pair_.resize(col_.size());
+  tr_slot_.resize(col_.size());
   counts_.assign(n, 0);
   for (std::size_t p = 0; p < col_.size(); ++p) {
-    const int j = col_[p];
-    tr_pair_[tr_start_[j] + counts_[j]++] = static_cast<int>(p);
+    const int j = col_[p], k = tr_start_[j] + counts_[j]++;
+    tr_pair_[k] = static_cast<int>(p);
+    tr_slot_[p] = k;
   }
 }
 

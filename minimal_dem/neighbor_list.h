@@ -46,7 +46,7 @@ struct Domain {
   // Wraps x into the box on periodic axes; adds the crossings to image when given.
   Vec3 wrap(Vec3 x, std::array<int, 3>* image = nullptr) const {
     for (int a = 0; a < 3; ++a) {
-      if (!periodic[a]) continue;
+      if (!periodic[a] || (x[a] >= lo[a] && x[a] < hi[a])) continue;  // inside: k = 0
       const double k = std::floor((x[a] - lo[a]) / length(a));
       if (k != 0) {
         x[a] -= k * length(a);
@@ -74,6 +74,9 @@ class NeighborList {
   const std::vector<int>& col() const { return col_; }              // j of each pair
   const std::vector<int>& tr_start() const { return tr_start_; }    // n + 1
   const std::vector<int>& tr_pair() const { return tr_pair_; }      // pairs where the sphere is j
+  // Per pair p, its position in the transposed order (tr_pair()[tr_slot()[p]] == p): the j side
+  // of a pair is written there, so that each sphere's j sides are read contiguously.
+  const std::vector<int>& tr_slot() const { return tr_slot_; }
   // Per pair, the image shift to add to x_i - x_j: shifts()[shift_code()[p]]; kNoShift (the
   // zero shift) for pairs that do not cross a periodic boundary.
   static constexpr std::uint8_t kNoShift = 13;
@@ -100,7 +103,7 @@ class NeighborList {
   Domain domain_;  // of the last build (fixed by the setup)
   double skin_ = 0.3;
   std::size_t builds_ = 0;
-  std::vector<int> row_start_, col_, tr_start_, tr_pair_;
+  std::vector<int> row_start_, col_, tr_start_, tr_pair_, tr_slot_;
   std::vector<Vec3> history_;
   std::vector<Vec3> x_build_;
   std::vector<std::uint8_t> shift_code_;

@@ -32,12 +32,25 @@ constexpr std::int64_t kFirstGap = 256, kMaxGap = 65536;
 // omega = L/I_p + (1/I_a - 1/I_p)(L.a) a, i.e. a rotation at |L|/I_p about L (space frame)
 // composed with a spin (1/I_a - 1/I_p)(L.a) about the body axis. Both factors are unit
 // quaternions, so |q| = 1 is kept (renormalised against round-off).
+// Rotation by angle about a unit axis, as axis_angle (vec3.h), with sin and cos of the half angle
+// from their Taylor series when it is below 1e-2 (every step of a run: omega dt ~ 1e-4): the
+// first omitted terms, h^9/9! and h^10/10! < 3e-24, are far below one ulp, and the series costs a
+// fraction of a libm sincos.
+inline Quat rotation(Vec3 unit_axis, double angle) {
+  const double h = 0.5 * angle;
+  if (!(std::abs(h) < 1e-2)) return axis_angle(unit_axis, angle);
+  const double h2 = h * h;
+  const double s = h * (1 - h2 * (1.0 / 6) * (1 - h2 * (1.0 / 20) * (1 - h2 * (1.0 / 42))));
+  const double c = 1 - h2 * 0.5 * (1 - h2 * (1.0 / 12) * (1 - h2 * (1.0 / 30) * (1 - h2 * (1.0 / 56))));
+  return {c, s * unit_axis.x, s * unit_axis.y, s * unit_axis.z};
+}
+
 Quat free_rotor(Quat q, Vec3 L, double inv_ia, double inv_ip, double dt) {
   const double l = norm(L);
   if (l == 0) return q;
   const Vec3 a = body_x(q);
-  const Quat space = axis_angle((1.0 / l) * L, l * inv_ip * dt);
-  const Quat spin = axis_angle({1, 0, 0}, (inv_ia - inv_ip) * dot(L, a) * dt);
+  const Quat space = rotation((1.0 / l) * L, l * inv_ip * dt);
+  const Quat spin = rotation({1, 0, 0}, (inv_ia - inv_ip) * dot(L, a) * dt);
   return normalised(space * q * spin);
 }
 
@@ -63,9 +76,6 @@ System::System(const Setup& setup) : setup_(setup), dt_(setup.dt) {
   first_sphere_.resize(nb);
   sphere_count_.resize(nb);
   axis_.resize(nb);
-  w_half_.resize(nb);
-  v_pred_.resize(nb);
-  w_pred_.resize(nb);
   for (std::size_t b = 0; b < nb; ++b) {
     const BodySpec& s = setup_.bodies[b];
     if (s.species < 0 || s.species >= static_cast<int>(setup_.templates.size()))
@@ -188,9 +198,6 @@ void System::body_velocities(int b) {
     vp = v + (h * im) * f_[b];
     wp = dem::angular_velocity(L + h * t_[b], a, ia, ip);
   }
-  w_half_[b] = w;
-  v_pred_[b] = vp;
-  w_pred_[b] = wp;
   const double mu = setup_.mu;
   const int first = first_sphere_[b], last = first + sphere_count_[b];
   SphereKin* k = kin_.data();
@@ -238,42 +245,43 @@ void System::rebuild_list() {
 
 // ---- forces ----
 
-double System::plane_height(const Plane& pl, int s) const {
-  // Spheres are kept near their build position, possibly outside the box: a plane whose normal
-  // has a component along a periodic axis sees the wrapped position, as before.
-  return dot((pl.wrap ? setup_.domain.wrap(sx_[s]) : sx_[s]) - pl.spec.point, pl.spec.normal);
-}
-
 double System::pair_row(int i, bool fresh) {
   const ContactLaw& law = setup_.law;
   const bool point_mass = law.effective_mass == scene::EffectiveMass::kContactPoint;
   const double dt = dt_;
-  const auto& rows = nlist_.row_start();
-  const auto& col = nlist_.col();
-  const auto& code = nlist_.shift_code();
-  const auto& shifts = nlist_.shifts();
-  auto& hist = nlist_.history();
+  // Raw pointers: the stores below cannot alias the members, so nothing is reloaded per pair.
+  const int* __restrict col = nlist_.col().data();
+  const std::uint8_t* __restrict code = nlist_.shift_code().data();
+  const int* __restrict slot = nlist_.tr_slot().data();
+  const Vec3* __restrict shifts = nlist_.shifts().data();
+  const Vec3* __restrict x = sx_.data();
+  const double* __restrict radius = radius_.data();
+  const SphereKin* __restrict kin = kin_.data();
+  Vec3* __restrict hist = nlist_.history().data();
+  JSide* __restrict js = jside_.data();
+  double* __restrict pdelta = pdelta_.data();
+  const int p_end = nlist_.row_start()[i + 1];
   // Rotational part of the contact-point inverse mass of sphere s's body at lever r.
   auto rot = [&](int s, Vec3 r, Vec3 n) {
     const int g = group_[s];
     return g >= 0 ? rotational_inverse_mass(r, n, axis_[g], inv_ia_[g], inv_ip_[g]) : 0.0;
   };
-  const Vec3 xi = sx_[i];
-  const double ri = radius_[i];
-  const SphereKin& ki = kin_[i];
+  const Vec3 xi = x[i];
+  const double ri = radius[i];
+  const SphereKin ki = kin[i];
   Vec3 F, T;
   double maxd = 0;
-  for (int p = rows[i]; p < rows[i + 1]; ++p) {
+  for (int p = nlist_.row_start()[i]; p < p_end; ++p) {
     const int j = col[p];
-    Vec3 d = xi - sx_[j];
+    Vec3 d = xi - x[j];
     if (code[p] != NeighborList::kNoShift) d += shifts[code[p]];
-    const double rj = radius_[j], cut = ri + rj, d2 = dot(d, d);
+    const double rj = radius[j], cut = ri + rj, d2 = dot(d, d);
     if (d2 < cut * cut) {
       const double dist = std::sqrt(d2), delta = cut - dist;
       if (delta > 0) {
         const Vec3 n = (1.0 / dist) * d;  // from j to i
         const double ai = ri - 0.5 * delta, aj = rj - 0.5 * delta;
-        const SphereKin& kj = kin_[j];
+        const SphereKin& kj = kin[j];
         double inv_m = ki.inv_m + kj.inv_m;
         if (point_mass) inv_m += rot(i, lever_[i] - ai * n, n) + rot(j, lever_[j] + aj * n, n);
         // Normal: the rotation adds nothing to the normal relative velocity of two spheres.
@@ -286,25 +294,27 @@ double System::pair_row(int i, bool fresh) {
         const Vec3 c = cross(n, ft);  // n x F: torques about the sphere centres are -a_i c, -a_j c
         F += Fp;
         T -= ai * c;
-        pf_[p] = Fp;
-        ptj_[p] = (-aj) * c;
-        pdelta_[p] = delta;
+        js[slot[p]] = {-Fp, (-aj) * c};
+        pdelta[p] = delta;
         maxd = std::max(maxd, delta);
         continue;
       }
     }
     // Open: zero force, history reset (a pair that was open already holds zeros).
-    if (fresh || pdelta_[p] != 0) {
-      pf_[p] = ptj_[p] = hist[p] = Vec3{};
-      pdelta_[p] = 0;
+    if (fresh || pdelta[p] != 0) {
+      js[slot[p]] = JSide{};
+      hist[p] = Vec3{};
+      pdelta[p] = 0;
     }
   }
   if (!planes_.empty() && i < static_cast<int>(n_grain_spheres_)) {
     for (Plane& pl : planes_) {
-      const double h = plane_height(pl, i), delta = ri - h;
+      const double h = plane_height(pl, xi), delta = ri - h;
       if (delta <= 0) {
-        pl.history[i] = Vec3{};
-        pl.force[i] = Vec3{};
+        // Open: reset, unless already reset (a zero force implies a zero history: with F_n = 0
+        // the Coulomb cap truncates the spring to zero).
+        const Vec3 f = pl.force[i];
+        if (f.x != 0 || f.y != 0 || f.z != 0) pl.history[i] = pl.force[i] = Vec3{};
         continue;
       }
       const Vec3 n = pl.spec.normal;  // from the wall to the sphere
@@ -328,15 +338,14 @@ double System::pair_row(int i, bool fresh) {
 
 void System::sum_body(int b) {
   const auto& trs = nlist_.tr_start();
-  const auto& trp = nlist_.tr_pair();
+  const JSide* js = jside_.data();
   Vec3 F = mass_[b] * setup_.gravity, T;
   const int first = first_sphere_[b], last = first + sphere_count_[b];
   for (int s = first; s < last; ++s) {
     Vec3 Fs = sf_[s], Ts = st_[s];
     for (int k = trs[s]; k < trs[s + 1]; ++k) {
-      const int p = trp[k];
-      Fs -= pf_[p];
-      Ts += ptj_[p];
+      Fs += js[k].force;
+      Ts += js[k].torque;
     }
     F += Fs;
     T += clumps_ ? cross(lever_[s], Fs) + Ts : Ts;
@@ -347,12 +356,11 @@ void System::sum_body(int b) {
 
 void System::sum_walls() {
   const auto& trs = nlist_.tr_start();
-  const auto& trp = nlist_.tr_pair();
   for (Bumpy& w : bumpy_) {
     Vec3 F;
     for (int s = w.first; s < w.first + w.count; ++s) {
       Vec3 Fs = sf_[s];
-      for (int k = trs[s]; k < trs[s + 1]; ++k) Fs -= pf_[trp[k]];
+      for (int k = trs[s]; k < trs[s + 1]; ++k) Fs += jside_[k].force;
       F += Fs;
     }
     w.force = F;
@@ -362,8 +370,7 @@ void System::sum_walls() {
 void System::compute_forces() {
   const int ns = static_cast<int>(radius_.size()), nb = static_cast<int>(x_.size());
   const std::size_t np = nlist_.col().size();
-  pf_.resize(np);
-  ptj_.resize(np);
+  jside_.resize(np);
   pdelta_.resize(np);
   double maxd = 0;
 #pragma omp parallel if (ns > kParallelMin)
@@ -457,8 +464,7 @@ void System::step() {
         guard_rebuild_check();  // skin guard (checkpoint block)
         rebuild_list();
         guard_x_ = sx_;
-        pf_.resize(nlist_.col().size());
-        ptj_.resize(nlist_.col().size());
+        jside_.resize(nlist_.col().size());
         pdelta_.resize(nlist_.col().size());
       }
     }
@@ -640,7 +646,6 @@ System::State System::state() const {
   s.max_overlap = max_overlap_;
   s.gravity = setup_.gravity;
   s.x = x_, s.v = v_, s.L = L_, s.f = f_, s.t = t_;
-  s.w_half = w_half_, s.v_pred = v_pred_, s.w_pred = w_pred_;
   s.q = q_;
   s.image = image_;
   s.pair_delta = pdelta_;
@@ -667,7 +672,7 @@ void System::restore(const State& s) {
   auto need = [](bool ok, const std::string& what) {
     if (!ok) throw DataError("minimal_dem: the state to restore does not fit this system (" + what + ")");
   };
-  for (const auto* v : {&s.x, &s.v, &s.L, &s.f, &s.t, &s.w_half, &s.v_pred, &s.w_pred}) need(v->size() == nb, "bodies");
+  for (const auto* v : {&s.x, &s.v, &s.L, &s.f, &s.t}) need(v->size() == nb, "bodies");
   need(s.q.size() == nb && s.image.size() == nb, "bodies");
   need(s.plane_history.size() == npl && s.plane_force.size() == npl, "plane walls");
   need(s.wall_motion.size() == nw && s.wall_shift.size() == nw && s.wall_velocity.size() == nw &&
@@ -686,7 +691,6 @@ void System::restore(const State& s) {
   max_overlap_ = s.max_overlap;
   setup_.gravity = s.gravity;
   x_ = s.x, v_ = s.v, L_ = s.L, f_ = s.f, t_ = s.t;
-  w_half_ = s.w_half, v_pred_ = s.v_pred, w_pred_ = s.w_pred;
   q_ = s.q;
   image_ = s.image;
   for (std::size_t p = 0; p < planes_.size(); ++p) {
@@ -708,8 +712,7 @@ void System::restore(const State& s) {
   guard_ = s.guard;
   expand_spheres();  // sx_, lever_, axis_ from x_, q_ and the wall shifts
   pdelta_ = s.pair_delta;
-  pf_.assign(pdelta_.size(), Vec3{});
-  ptj_.assign(pdelta_.size(), Vec3{});
+  jside_.assign(pdelta_.size(), JSide{});
 }
 
 // ---- end of checkpoint state ----

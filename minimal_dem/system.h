@@ -161,13 +161,18 @@ class System {
   // The pieces of a step, each for one body, sphere row or all walls (system.cpp).
   void expand_body(int b);                    // axis, levers, sphere positions (not wrapped)
   double continue_spheres(int first, int last);  // nearest image to the build position; max d^2
-  void body_velocities(int b);                // w_half_, v_pred_, w_pred_, kin_ of its spheres
+  void body_velocities(int b);                // kin_ of its spheres
   void wall_spheres();
   void wall_velocities();
   void expand_spheres();
   void compute_velocities();
   void rebuild_list();
-  double plane_height(const Plane& pl, int s) const;
+  double plane_height(const Plane& pl, int s) const { return plane_height(pl, sx_[s]); }
+  double plane_height(const Plane& pl, Vec3 x) const {
+    // Spheres are kept near their build position, possibly outside the box: a plane whose normal
+    // has a component along a periodic axis sees the wrapped position.
+    return dot((pl.wrap ? setup_.domain.wrap(x) : x) - pl.spec.point, pl.spec.normal);
+  }
   double pair_row(int i, bool fresh);  // forces of the pairs of row i and the planes; max overlap
   void sum_body(int b);
   void sum_walls();
@@ -187,7 +192,7 @@ class System {
   std::vector<std::array<int, 3>> image_;
   std::vector<double> mass_, inv_mass_, inv_ia_, inv_ip_;
   std::vector<int> species_, first_sphere_, sphere_count_;
-  std::vector<Vec3> axis_, w_half_, v_pred_, w_pred_;
+  std::vector<Vec3> axis_;
   // spheres: grains first (by body), then the bumpy walls'
   std::size_t n_grain_spheres_ = 0;
   std::vector<Vec3> sx_, lever_, sf_, st_;
@@ -207,7 +212,13 @@ class System {
   Team team_;
   std::int64_t parallel_steps_ = 0;
   std::vector<SphereKin> kin_;  // per sphere
-  std::vector<Vec3> pf_, ptj_;  // per pair: force on i, torque on j about its centre (i's is summed at once)
+  // Per pair, its j side (force on j, torque on j about its centre; i's side is summed at once),
+  // stored in the transposed order of the list (NeighborList::tr_slot) so that each sphere reads
+  // its j sides contiguously: a scattered write in the pair loop instead of a scattered read.
+  struct JSide {
+    Vec3 force, torque;
+  };
+  std::vector<JSide> jside_;
   std::vector<double> pdelta_;
   double max_overlap_ = 0;
   std::vector<Plane> planes_;
@@ -219,7 +230,7 @@ class System {
   // (minimal_dem/checkpoint.h). Members not listed are either fixed by the Setup (masses,
   // inertia, radii, offsets, groups, wall base positions, wall specs except the motion) or
   // scratch recomputed before use in every step (sx_, lever_, axis_ are recomputed from x_, q_
-  // and the wall shifts by restore(); sf_, st_, kin_, pf_, ptj_ are rewritten by every step).
+  // and the wall shifts by restore(); sf_, st_, kin_, jside_ are rewritten by every step).
   // Whoever adds a member that persists between steps adds it here and in visit().
   struct SkinGuard {
     std::int64_t events = 0;        // rebuilds after which contacts may have been missed
@@ -233,7 +244,7 @@ class System {
     std::int64_t step = 0;
     double wall_work = 0, gravity_work = 0, max_overlap = 0;
     Vec3 gravity;
-    std::vector<Vec3> x, v, L, f, t, w_half, v_pred, w_pred;
+    std::vector<Vec3> x, v, L, f, t;
     std::vector<Quat> q;
     std::vector<std::array<int, 3>> image;
     std::vector<double> pair_delta;                  // pdelta_: contacts and elastic energy read it
@@ -253,7 +264,7 @@ class System {
     static void members(S& s, Op& op) {
       op("time", s.time); op("step", s.step); op("wall_work", s.wall_work); op("gravity_work", s.gravity_work);
       op("max_overlap", s.max_overlap); op("gravity", s.gravity); op("x", s.x); op("v", s.v); op("L", s.L); op("f", s.f);
-      op("t", s.t); op("w_half", s.w_half); op("v_pred", s.v_pred); op("w_pred", s.w_pred); op("q", s.q); op("image", s.image);
+      op("t", s.t); op("q", s.q); op("image", s.image);
       op("pair_delta", s.pair_delta); op("plane_history", s.plane_history); op("plane_force", s.plane_force);
       op("wall_motion", s.wall_motion); op("wall_shift", s.wall_shift); op("wall_velocity", s.wall_velocity);
       op("wall_velocity_pred", s.wall_velocity_pred); op("wall_force", s.wall_force); op("wall_inv_mass", s.wall_inv_mass);

@@ -102,7 +102,7 @@ struct Scene {
   double output_interval = 0.5;
   std::int64_t seed = 1;
   int threads = 0;  // 0: all cores
-  double skin = 0.3;            // Verlet skin, d
+  double skin = 0.15;           // Verlet skin, d (0.15: 7% faster than 0.3 on the dense CS bench bed)
   double overlap_limit = 0.05;  // stop when an overlap exceeds this, d
   // [box], [[wall]], [[body]] (custom scenes only)
   Box box;
