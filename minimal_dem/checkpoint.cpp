@@ -10,6 +10,7 @@
 
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/error.h"
+#include "rodflow/common/hdf5_handle.h"
 #include "rodflow/common/sha256.h"
 #include "rodflow/version.h"
 
@@ -18,22 +19,7 @@ namespace {
 
 constexpr const char* kFormat = "rodflow-checkpoint";
 
-// One HDF5 identifier, closed at scope exit.
-class Id {
- public:
-  Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Id() {
-    if (id_ >= 0) close_(id_);
-  }
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-  hid_t get() const { return id_; }
-  bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
+using Id = hdf5::Handle;
 
 // Element types: the scalar each is made of and how many.
 template <class T>
@@ -116,15 +102,15 @@ class Writer {
     const hsize_t dims[1] = {static_cast<hsize_t>(count) * E::n};
     Id space(count ? H5Screate_simple(1, dims, nullptr) : H5Screate(H5S_NULL), H5Sclose);
     Id lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
-    if (!space.ok() || !lcpl.ok()) fail(path, "cannot create a dataspace");
+    if (!space.valid() || !lcpl.valid()) fail(path, "cannot create a dataspace");
     H5Pset_create_intermediate_group(lcpl.get(), 1);
     Id set(H5Dcreate2(file_, path.c_str(), E::type(), space.get(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-    if (!set.ok()) fail(path, "cannot create the dataset");
+    if (!set.valid()) fail(path, "cannot create the dataset");
     if (count && H5Dwrite(set.get(), E::type(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) fail(path, "write failed");
     const int components = E::n;
     Id aspace(H5Screate(H5S_SCALAR), H5Sclose);
     Id attr(H5Acreate2(set.get(), "components", H5T_NATIVE_INT, aspace.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    if (!attr.ok() || H5Awrite(attr.get(), H5T_NATIVE_INT, &components) < 0) fail(path, "cannot write its attribute");
+    if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_INT, &components) < 0) fail(path, "cannot write its attribute");
     if (hashed) append_bytes(bytes_, path, data, count);
   }
   [[noreturn]] void fail(const std::string& path, const std::string& what) const {
@@ -164,16 +150,16 @@ class Reader {
         H5Lexists(file_, path.c_str(), H5P_DEFAULT) <= 0)
       fail(path, "missing (not written by this version of rodflow?)");
     Id set(H5Dopen2(file_, path.c_str(), H5P_DEFAULT), H5Dclose);
-    if (!set.ok()) fail(path, "cannot open the dataset");
+    if (!set.valid()) fail(path, "cannot open the dataset");
     Id type(H5Dget_type(set.get()), H5Tclose);
-    if (!type.ok() || H5Tget_class(type.get()) != H5Tget_class(E::type()) || H5Tget_size(type.get()) != sizeof(typename E::S))
+    if (!type.valid() || H5Tget_class(type.get()) != H5Tget_class(E::type()) || H5Tget_size(type.get()) != sizeof(typename E::S))
       fail(path, "unexpected element type");
     int components = 0;
     Id attr(H5Aopen(set.get(), "components", H5P_DEFAULT), H5Aclose);
-    if (!attr.ok() || H5Aread(attr.get(), H5T_NATIVE_INT, &components) < 0 || components != E::n)
+    if (!attr.valid() || H5Aread(attr.get(), H5T_NATIVE_INT, &components) < 0 || components != E::n)
       fail(path, "unexpected number of components");
     Id space(H5Dget_space(set.get()), H5Sclose);
-    if (!space.ok()) fail(path, "cannot read the dataspace");
+    if (!space.valid()) fail(path, "cannot read the dataspace");
     hsize_t values = 0;
     if (H5Sget_simple_extent_type(space.get()) == H5S_SIMPLE) {
       if (H5Sget_simple_extent_ndims(space.get()) != 1) fail(path, "not one-dimensional");
@@ -222,7 +208,7 @@ struct GetAll {
 void write_root_attr(hid_t file, const std::string& where, const char* name, int value) {
   Id space(H5Screate(H5S_SCALAR), H5Sclose);
   Id attr(H5Acreate2(file, name, H5T_NATIVE_INT, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!attr.ok() || H5Awrite(attr.get(), H5T_NATIVE_INT, &value) < 0)
+  if (!attr.valid() || H5Awrite(attr.get(), H5T_NATIVE_INT, &value) < 0)
     throw DataError(where + ": cannot write attribute " + name);
 }
 
@@ -232,7 +218,7 @@ void write_root_attr(hid_t file, const std::string& where, const char* name, con
   H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
   Id space(H5Screate(H5S_SCALAR), H5Sclose);
   Id attr(H5Acreate2(file, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!attr.ok() || H5Awrite(attr.get(), type.get(), value.c_str()) < 0)
+  if (!attr.valid() || H5Awrite(attr.get(), type.get(), value.c_str()) < 0)
     throw DataError(where + ": cannot write attribute " + name);
 }
 
@@ -240,7 +226,7 @@ bool read_root_attr(hid_t file, const char* name, std::string& value) {
   if (H5Aexists(file, name) <= 0) return false;
   Id attr(H5Aopen(file, name, H5P_DEFAULT), H5Aclose);
   Id type(H5Aget_type(attr.get()), H5Tclose);
-  if (!type.ok() || H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0) return false;
+  if (!type.valid() || H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0) return false;
   std::vector<char> buf(H5Tget_size(type.get()) + 1, '\0');
   if (H5Aread(attr.get(), type.get(), buf.data()) < 0) return false;
   value = buf.data();
@@ -250,18 +236,18 @@ bool read_root_attr(hid_t file, const char* name, std::string& value) {
 bool read_root_attr(hid_t file, const char* name, int& value) {
   if (H5Aexists(file, name) <= 0) return false;
   Id attr(H5Aopen(file, name, H5P_DEFAULT), H5Aclose);
-  return attr.ok() && H5Aread(attr.get(), H5T_NATIVE_INT, &value) >= 0;
+  return attr.valid() && H5Aread(attr.get(), H5T_NATIVE_INT, &value) >= 0;
 }
 
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  hdf5::silence_errors();
   const std::string where = path.string();
   AtomicOutput out(path);
   {
     Id file(H5Fcreate(out.temporary_path().c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!file.ok()) throw DataError(where + ": cannot create the checkpoint file");
+    if (!file.valid()) throw DataError(where + ": cannot create the checkpoint file");
     write_root_attr(file.get(), where, "format", std::string(kFormat));
     write_root_attr(file.get(), where, "version", kCheckpointVersion);
     write_root_attr(file.get(), where, "code_version", std::string("rodflow ") + kVersion);
@@ -277,12 +263,12 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c) {
 }
 
 Checkpoint read_checkpoint(const std::filesystem::path& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  hdf5::silence_errors();
   const std::string where = path.string();
   if (!std::filesystem::exists(path)) throw DataError(where + ": no such checkpoint file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw DataError(where + ": not a checkpoint (not an HDF5 file, or damaged)");
   Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) throw DataError(where + ": cannot open the checkpoint (damaged file?)");
+  if (!file.valid()) throw DataError(where + ": cannot open the checkpoint (damaged file?)");
   std::string format;
   int version = -1;
   if (!read_root_attr(file.get(), "format", format) || format != kFormat)

@@ -23,7 +23,7 @@
 
 namespace rodflow::dem {
 
-inline constexpr int kCheckpointVersion = 2;  // 2: the scratch velocities w_half, v_pred, w_pred are no longer stored
+inline constexpr int kCheckpointVersion = 2;  // 2: no scratch velocities (w_half, v_pred, w_pred); the list's build count
 
 struct Checkpoint {
   std::string scene_toml;     // the scene file's text

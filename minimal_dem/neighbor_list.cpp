@@ -178,6 +178,7 @@ void NeighborList::restore(const State& s) {
   history_ = s.history;
   x_build_ = s.x_at_build;
   skin_ = s.skin;
+  builds_ = static_cast<std::size_t>(s.builds);
   transpose();
   compute_shifts();
 }

@@ -93,8 +93,9 @@ class NeighborList {
     std::vector<int> row_start, col;
     std::vector<Vec3> history, x_at_build;
     double skin = 0;
+    std::int64_t builds = 0;  // builds since the start of the run
   };
-  State state() const { return {row_start_, col_, history_, x_build_, skin_}; }
+  State state() const { return {row_start_, col_, history_, x_build_, skin_, static_cast<std::int64_t>(builds_)}; }
   void restore(const State& s);
 
  private:

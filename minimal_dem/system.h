@@ -269,7 +269,7 @@ class System {
       op("wall_motion", s.wall_motion); op("wall_shift", s.wall_shift); op("wall_velocity", s.wall_velocity);
       op("wall_velocity_pred", s.wall_velocity_pred); op("wall_force", s.wall_force); op("wall_inv_mass", s.wall_inv_mass);
       op("nlist.row_start", s.nlist.row_start); op("nlist.col", s.nlist.col); op("nlist.history", s.nlist.history);
-      op("nlist.x_at_build", s.nlist.x_at_build); op("nlist.skin", s.nlist.skin); op("guard_x", s.guard_x);
+      op("nlist.x_at_build", s.nlist.x_at_build); op("nlist.skin", s.nlist.skin); op("nlist.builds", s.nlist.builds); op("guard_x", s.guard_x);
       op("guard.events", s.guard.events); op("guard.first_time", s.guard.first_time);
       op("guard.first_displacement", s.guard.first_displacement); op("guard.first_step_bound", s.guard.first_step_bound);
       op("guard.worst_displacement", s.guard.worst_displacement);

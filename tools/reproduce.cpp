@@ -49,7 +49,7 @@ struct Options {
   std::string output;  // default reports/<campaign>
   std::string work;    // default runs/<campaign>
   int threads = -1;
-  double rate = 1.2e7;  // grain-sphere steps per second before any run is measured
+  double rate = 4e6;  // grain-sphere steps per second before any run is measured (dense CS beds, 2 cores)
   bool dry_run = false;
   bool resimulate = false;
   bool json = false;

@@ -1,13 +1,13 @@
 # rodflow figure 'fig3a_inset_S_phi': data inline; render with gnuplot 5
 $data0 << EOD
+1.8 0.6173870576 0.02157123401
 2 0.5387729545 0.00188257622
 2 0.4545512673 0.002111212934
-3 0.788131303 0.009110576072
 EOD
 $data1 << EOD
+1.8 0.4660622526
 2 0.4934701426
 2 0.4748429782
-3 0.4280865044
 EOD
 set title "S (planar) and phi vs aspect ratio (paper Fig. 3a inset)" noenhanced
 set xlabel "R" noenhanced

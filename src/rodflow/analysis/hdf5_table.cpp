@@ -3,44 +3,20 @@
 #include <hdf5.h>
 
 #include "rodflow/common/error.h"
+#include "rodflow/common/hdf5_handle.h"
 
 namespace rodflow::analysis {
 
 namespace {
 
 struct Silence {
-  Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  Silence() { hdf5::silence_errors(); }
 };
 
-class Id {
- public:
-  Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  ~Id() {
-    if (id_ >= 0) close_(id_);
-  }
-  Id(const Id&) = delete;
-  Id& operator=(const Id&) = delete;
-  hid_t get() const { return id_; }
-  bool ok() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
+using Id = hdf5::Handle;
+using hdf5::link_exists;
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) { throw DataError(file + ": " + what); }
-
-bool link_exists(hid_t file, const std::string& path) {
-  if (path == "/") return true;
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t next = path.find('/', pos + 1);
-    const std::string part = path.substr(0, next);
-    if (!part.empty() && part != "/" && H5Lexists(file, part.c_str(), H5P_DEFAULT) <= 0) return false;
-    if (next == std::string::npos) return true;
-    pos = next;
-  }
-}
 
 std::string parent_of(const std::string& path) {
   const auto p = path.find_last_of('/');
@@ -72,7 +48,7 @@ void Hdf5Writer::group(const std::string& path) {
   if (link_exists(f, path)) return;
   group(parent_of(path));
   Id g(H5Gcreate2(f, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-  if (!g.ok()) fail(name_, "cannot create group " + path);
+  if (!g.valid()) fail(name_, "cannot create group " + path);
 }
 
 namespace {
@@ -81,7 +57,7 @@ void write_1d(hid_t f, const std::string& file, const std::string& path, hid_t t
   const hsize_t dims[1] = {static_cast<hsize_t>(v.size())};
   Id space(H5Screate_simple(1, dims, nullptr), H5Sclose);
   Id d(H5Dcreate2(f, path.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
-  if (!d.ok()) fail(file, "cannot create dataset " + path);
+  if (!d.valid()) fail(file, "cannot create dataset " + path);
   if (!v.empty() && H5Dwrite(d.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     fail(file, "cannot write dataset " + path);
 }
@@ -104,7 +80,7 @@ void Hdf5Writer::scalar(const std::string& path, double value) {
   Id d(H5Dcreate2(static_cast<hid_t>(file_), path.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
                   H5P_DEFAULT),
        H5Dclose);
-  if (!d.ok() || H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
+  if (!d.valid() || H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &value) < 0)
     fail(name_, "cannot write dataset " + path);
 }
 
@@ -114,7 +90,7 @@ void Hdf5Writer::attribute(const std::string& object, const std::string& name, d
   Id a(H5Acreate_by_name(static_cast<hid_t>(file_), object.c_str(), name.c_str(), H5T_NATIVE_DOUBLE, space.get(),
                          H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
        H5Aclose);
-  if (!a.ok() || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value) < 0)
+  if (!a.valid() || H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value) < 0)
     fail(name_, "cannot write attribute " + object + "/" + name);
 }
 
@@ -129,7 +105,7 @@ void Hdf5Writer::attribute(const std::string& object, const std::string& name, c
                          H5P_DEFAULT, H5P_DEFAULT),
        H5Aclose);
   std::string buf = value.empty() ? std::string(1, '\0') : value;
-  if (!a.ok() || H5Awrite(a.get(), type.get(), buf.data()) < 0)
+  if (!a.valid() || H5Awrite(a.get(), type.get(), buf.data()) < 0)
     fail(name_, "cannot write attribute " + object + "/" + name);
 }
 
@@ -148,7 +124,7 @@ bool Hdf5Reader::exists(const std::string& path) const { return link_exists(stat
 std::vector<double> Hdf5Reader::dataset(const std::string& path) const {
   if (!exists(path)) fail(name_, "missing dataset " + path);
   Id d(H5Dopen2(static_cast<hid_t>(file_), path.c_str(), H5P_DEFAULT), H5Dclose);
-  if (!d.ok()) fail(name_, "cannot open dataset " + path);
+  if (!d.valid()) fail(name_, "cannot open dataset " + path);
   Id space(H5Dget_space(d.get()), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   std::vector<double> v(static_cast<std::size_t>(std::max<hssize_t>(n, 0)));
@@ -165,7 +141,7 @@ double Hdf5Reader::scalar(const std::string& path) const {
 
 double Hdf5Reader::attribute(const std::string& object, const std::string& name) const {
   Id a(H5Aopen_by_name(static_cast<hid_t>(file_), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!a.ok()) fail(name_, "missing attribute " + object + "/" + name);
+  if (!a.valid()) fail(name_, "missing attribute " + object + "/" + name);
   double v = 0;
   if (H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v) < 0) fail(name_, "cannot read attribute " + object + "/" + name);
   return v;
@@ -173,7 +149,7 @@ double Hdf5Reader::attribute(const std::string& object, const std::string& name)
 
 std::string Hdf5Reader::string_attribute(const std::string& object, const std::string& name) const {
   Id a(H5Aopen_by_name(static_cast<hid_t>(file_), object.c_str(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  if (!a.ok()) fail(name_, "missing attribute " + object + "/" + name);
+  if (!a.valid()) fail(name_, "missing attribute " + object + "/" + name);
   Id type(H5Aget_type(a.get()), H5Tclose);
   if (H5Tget_class(type.get()) != H5T_STRING) fail(name_, "attribute " + object + "/" + name + " is not a string");
   if (H5Tis_variable_str(type.get()) > 0) {

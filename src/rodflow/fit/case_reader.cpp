@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "rodflow/common/error.h"
+#include "rodflow/common/hdf5_handle.h"
 
 namespace rodflow::fit {
 namespace {
@@ -19,21 +20,8 @@ namespace {
 constexpr double kNaN = CaseProfile::kUnknown;
 
 // ------------------------------------------------------------------ HDF5
-class H5Handle {
- public:
-  H5Handle(hid_t id, herr_t (*closer)(hid_t)) : id_(id), closer_(closer) {}
-  ~H5Handle() {
-    if (id_ >= 0) closer_(id_);
-  }
-  H5Handle(const H5Handle&) = delete;
-  H5Handle& operator=(const H5Handle&) = delete;
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
- private:
-  hid_t id_;
-  herr_t (*closer_)(hid_t);
-};
+using H5Handle = hdf5::Handle;
+using hdf5::link_exists;
 
 // HDF5 prints its error stack on stderr unless told not to; the errors here become DataError.
 class QuietHdf5 {
@@ -50,18 +38,6 @@ class QuietHdf5 {
   H5E_auto2_t func_ = nullptr;
   void* data_ = nullptr;
 };
-
-bool link_exists(hid_t loc, const std::string& path) {
-  std::string part;
-  std::size_t pos = 0;
-  while (pos != std::string::npos) {
-    const std::size_t next = path.find('/', pos + 1);
-    part = path.substr(0, next);
-    if (!part.empty() && part != "/" && H5Lexists(loc, part.c_str(), H5P_DEFAULT) <= 0) return false;
-    pos = next;
-  }
-  return true;
-}
 
 struct H5Reader {
   std::string file;

@@ -7,43 +7,17 @@
 #include <optional>
 
 #include "rodflow/common/error.h"
+#include "rodflow/common/hdf5_handle.h"
 #include "rodflow/version.h"
 
 namespace rodflow::schema {
 namespace {
 
 // ---------------------------------------------------------------- RAII handles and errors
-class Handle {
- public:
-  Handle() = default;
-  Handle(hid_t id, herr_t (*closer)(hid_t)) : id_(id), closer_(closer) {}
-  ~Handle() { reset(); }
-  Handle(Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
-  Handle& operator=(Handle&& o) noexcept {
-    if (this != &o) {
-      reset();
-      id_ = o.id_;
-      closer_ = o.closer_;
-      o.id_ = -1;
-    }
-    return *this;
-  }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-  void reset() {
-    if (id_ >= 0 && closer_) closer_(id_);
-    id_ = -1;
-  }
+using hdf5::Handle;
 
- private:
-  hid_t id_ = -1;
-  herr_t (*closer_)(hid_t) = nullptr;
-};
-
-struct Silence {  // HDF5 prints its own error stack unless told not to
-  Silence() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+struct Silence {
+  Silence() { hdf5::silence_errors(); }
 };
 const Silence kSilence;
 
