@@ -1,16 +1,24 @@
 # rodflow figure 'fig4_collapse_log': data inline; render with gnuplot 5
 $data0 << EOD
-0.2404531128 0.1202265564
+0.2410013488 0.1161866555
+0.2128526407 0.1116337264
 EOD
 $data1 << EOD
-0.07269139617 0.02718892673
-0.143450698 0.07482335662
-0.2162707511 0.1138500079
+0.2363450699 0.1109546005
+0.1606275805 0.08242863958
 EOD
 $data2 << EOD
-0.04145512813 0.02030060584
-0.1296158626 0.05340863122
-0.3926257154 0.1526884665
+0.2835306367 0.1435498055
+EOD
+$data3 << EOD
+0.07269139617 0.02859740452
+0.143450698 0.07832501955
+0.2162707511 0.1210969949
+EOD
+$data4 << EOD
+0.04145512813 0.02127572221
+0.1296158626 0.05535065326
+0.3926257154 0.1577105416
 EOD
 set title "|omega_paper/alpha| vs gdot, log-log (paper Fig. 4 inset)" noenhanced
 set xlabel "gdot [sqrt(g/d)]" noenhanced
@@ -20,6 +28,8 @@ set grid
 set logscale x
 set logscale y
 plot $data0 using 1:2 with points pt 7 ps 0.8 title "cs_R1.8 (R = 1.8)" noenhanced, \
-     $data1 using 1:2 with points pt 7 ps 0.8 title "liggghts_cs_R2 (R = 2)" noenhanced, \
-     $data2 using 1:2 with points pt 7 ps 0.8 title "liggghts_ss_R2 (R = 2)" noenhanced, \
+     $data1 using 1:2 with points pt 7 ps 0.8 title "cs_R2 (R = 2)" noenhanced, \
+     $data2 using 1:2 with points pt 7 ps 0.8 title "cs_R3 (R = 3)" noenhanced, \
+     $data3 using 1:2 with points pt 7 ps 0.8 title "liggghts_cs_R2 (R = 2)" noenhanced, \
+     $data4 using 1:2 with points pt 7 ps 0.8 title "liggghts_ss_R2 (R = 2)" noenhanced, \
      0.5*x with lines dt 2 lw 2 title "gdot/2" noenhanced
