@@ -3,7 +3,7 @@
 // sphere positions (kept at the image nearest to their list-build position, so that each pair's
 // periodic shift is fixed at the build) and the velocities the contacts need, packed per sphere;
 // per row of the half list, the pair forces (a squared-distance test first), summed at once for
-// the row's sphere i and stored for j; per body, the sums over its spheres' transposed pairs,
+// the row's sphere i and stored for j in the list's transposed order; per body, the sums over its spheres' transposed pairs,
 // gravity and the second half-kick. Every sum runs in a fixed order: results are bit-identical
 // for any thread count, and the team size (one thread or all) is chosen by timing the steps.
 #include "minimal_dem/system.h"
@@ -28,10 +28,6 @@ constexpr int kRowChunk = 64;
 constexpr int kTrialSteps = 16;
 constexpr std::int64_t kFirstGap = 256, kMaxGap = 65536;
 
-// Free rotation of an axisymmetric rigid body over dt, exact: with L fixed in space and axis a,
-// omega = L/I_p + (1/I_a - 1/I_p)(L.a) a, i.e. a rotation at |L|/I_p about L (space frame)
-// composed with a spin (1/I_a - 1/I_p)(L.a) about the body axis. Both factors are unit
-// quaternions, so |q| = 1 is kept (renormalised against round-off).
 // Rotation by angle about a unit axis, as axis_angle (vec3.h), with sin and cos of the half angle
 // from their Taylor series when it is below 1e-2 (every step of a run: omega dt ~ 1e-4): the
 // first omitted terms, h^9/9! and h^10/10! < 3e-24, are far below one ulp, and the series costs a
@@ -45,6 +41,10 @@ inline Quat rotation(Vec3 unit_axis, double angle) {
   return {c, s * unit_axis.x, s * unit_axis.y, s * unit_axis.z};
 }
 
+// Free rotation of an axisymmetric rigid body over dt, exact: with L fixed in space and axis a,
+// omega = L/I_p + (1/I_a - 1/I_p)(L.a) a, i.e. a rotation at |L|/I_p about L (space frame)
+// composed with a spin (1/I_a - 1/I_p)(L.a) about the body axis. Both factors are unit
+// quaternions, so |q| = 1 is kept (renormalised against round-off).
 Quat free_rotor(Quat q, Vec3 L, double inv_ia, double inv_ip, double dt) {
   const double l = norm(L);
   if (l == 0) return q;

@@ -1,5 +1,7 @@
 // rodflow inspect: what a trajectory file holds (source, frames, time span, bodies, R, box,
-// walls, schema version), as text or JSON.
+// walls, schema version), as text or JSON; with --observables also the per-frame observables
+// (kinetic energy, energy ledger, max overlap, contacts, top wall, ...) and the mean grain
+// velocity, so that a user sees whether a run reached a steady or a flowing state.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -12,12 +14,14 @@ namespace rodflow::tools {
 void register_inspect(CLI::App& root) {
   struct Options {
     std::string path;
-    bool json = false;
+    bool json = false, observables = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand("inspect", "Summarise a rodflow trajectory file");
   cmd->add_option("trajectory", opt->path, "trajectory .h5")->required();
   cmd->add_flag("--json", opt->json, "print JSON");
+  cmd->add_flag("--observables", opt->observables,
+                "also print the per-frame observables and the mean grain velocity (CSV table; JSON: \"per_frame\")");
   cmd->callback([opt] {
     schema::TrajectoryReader reader(opt->path);
     const auto& h = reader.header();
@@ -57,6 +61,31 @@ void register_inspect(CLI::App& root) {
     j["inputs"] = nlohmann::ordered_json::array();
     for (const auto& in : h.provenance.inputs) j["inputs"].push_back({{"path", in.path}, {"sha256", in.sha256}});
     j["notes"] = h.provenance.notes;
+    // Per frame: time, the header's observables, and the mean body velocity (vx, vy, vz).
+    std::vector<std::string> columns{"time"};
+    columns.insert(columns.end(), h.observables.begin(), h.observables.end());
+    for (const char* c : {"mean_vx", "mean_vy", "mean_vz"}) columns.push_back(c);
+    std::vector<std::vector<double>> rows;
+    if (opt->observables)
+      reader.for_each(0, frames, [&](const schema::Frame& f) {
+        std::vector<double> row{f.time};
+        row.insert(row.end(), f.observables.begin(), f.observables.end());
+        double v[3] = {0, 0, 0};
+        const std::size_t n = f.bodies();
+        for (std::size_t b = 0; b < n; ++b)
+          for (int a = 0; a < 3; ++a) v[a] += f.velocity[3 * b + a];
+        for (double c : v) row.push_back(n ? c / static_cast<double>(n) : 0.0);
+        rows.push_back(std::move(row));
+      });
+    if (opt->observables) {
+      auto table = nlohmann::ordered_json::array();
+      for (const auto& row : rows) {
+        nlohmann::ordered_json r;
+        for (std::size_t c = 0; c < columns.size(); ++c) r[columns[c]] = row[c];
+        table.push_back(r);
+      }
+      j["per_frame"] = table;
+    }
     if (opt->json) {
       std::cout << j.dump(2) << "\n";
       return;
@@ -75,6 +104,13 @@ void register_inspect(CLI::App& root) {
       std::printf("wall %s (%s)%s\n", h.walls[w].name.c_str(), h.walls[w].kind.c_str(),
                   frames ? (", z at last frame " + std::to_string(last.walls[w].position[2])).c_str() : "");
     for (const auto& n : h.provenance.notes) std::printf("note: %s\n", n.c_str());
+    if (!opt->observables) return;
+    for (std::size_t c = 0; c < columns.size(); ++c) std::printf("%s%s", c ? "," : "", columns[c].c_str());
+    std::printf("\n");
+    for (const auto& row : rows) {
+      for (std::size_t c = 0; c < row.size(); ++c) std::printf("%s%.8g", c ? "," : "", row[c]);
+      std::printf("\n");
+    }
   });
 }
 

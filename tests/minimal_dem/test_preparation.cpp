@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 #include "rodflow/schema/h5md_file.h"
 #include "test_util.h"
@@ -137,6 +138,19 @@ TEST(Simulate, WritesATrajectoryThatReadsBack) {
   const auto last = r.read(r.frames() - 1);
   EXPECT_EQ(last.walls[0].velocity[0], 1.0);  // bottom driven at V
   EXPECT_EQ(test::run_rodflow("inspect " + (dir / "t.h5").string(), &out), 0) << out;
+  // --observables: a header line and one CSV row per frame, the last with the reader's values.
+  ASSERT_EQ(test::run_rodflow("inspect --observables " + (dir / "t.h5").string(), &out), 0) << out;
+  const std::size_t head = out.find("time,kinetic_energy,");
+  ASSERT_NE(head, std::string::npos) << out;
+  std::istringstream table(out.substr(head));
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(table, line))
+    if (!line.empty()) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 1 + r.frames()) << out;
+  const double ke = std::stod(lines.back().substr(lines.back().find(',') + 1));
+  EXPECT_NEAR(ke, last.observables[0], 1e-7 * std::max(1.0, std::abs(last.observables[0])));
+  EXPECT_EQ(r.header().observables[0], "kinetic_energy");
 }
 
 TEST(Simulate, OverlapGuardStopsAndKeepsFrames) {

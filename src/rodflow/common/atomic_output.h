@@ -2,9 +2,13 @@
 // over the final path only when commit() is called. If the object is destroyed without commit
 // (an exception, an early return), the temporary is removed and any existing file at the final
 // path is left untouched.
+// A process killed with SIGKILL cannot remove its temporary: temporaries are named
+// <final>.tmp.<host>.<pid>.<random>, and a new AtomicOutput for the same final path removes those
+// of this host whose process no longer exists (those of live processes and other hosts stay).
 #pragma once
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rodflow {
 
@@ -26,6 +30,9 @@ class AtomicOutput {
   std::filesystem::path temporary_;
   bool committed_ = false;
 };
+
+// Removes the temporaries of final_path left by dead processes of this host; returns them.
+std::vector<std::filesystem::path> remove_stale_temporaries(const std::filesystem::path& final_path);
 
 // Writes text to path atomically.
 void write_text_atomically(const std::filesystem::path& path, const std::string& text);
