@@ -1,8 +1,11 @@
 // Preset scenes: walls, insertion, and the stage schedule (see preparation.h).
 #include "minimal_dem/preparation.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 #include "minimal_dem/setup.h"
 #include "rodflow/common/error.h"
@@ -18,6 +21,17 @@ constexpr double kParkGap = 4.0;  // the parked top wall above the insertion lat
 Vec3 slope_gravity(double psi_deg) {
   const double psi = psi_deg * kPi / 180.0;
   return {std::sin(psi), 0, -std::cos(psi)};
+}
+
+// Interleaves the bits of three lattice indices (21 bits each): the Z-order (Morton) key.
+std::uint64_t morton_key(std::int64_t x, std::int64_t y, std::int64_t z) {
+  auto spread = [](std::uint64_t v) {
+    std::uint64_t r = 0;
+    for (int bit = 0; bit < 21; ++bit) r |= ((v >> bit) & 1u) << (3 * bit);
+    return r;
+  };
+  return spread(static_cast<std::uint64_t>(x)) | spread(static_cast<std::uint64_t>(y)) << 1 |
+         spread(static_cast<std::uint64_t>(z)) << 2;
 }
 
 }  // namespace
@@ -59,6 +73,7 @@ Setup preset_setup(const scene::Scene& s) {
   std::uniform_real_distribution<double> u(0, 1);
   std::normal_distribution<double> g(0, 1);
   const double z0 = 0.5 + 0.5 * cyz + 0.2;  // above the bumps (their tops are at z = 0.5)
+  std::vector<std::uint64_t> lattice_key;
   for (std::int64_t i = 0; i < s.n_particles; ++i) {
     const std::int64_t layer = i / per_layer, k = i % per_layer;
     const int ix = static_cast<int>(k % nx), iy = static_cast<int>(k / nx);
@@ -77,7 +92,18 @@ Setup preset_setup(const scene::Scene& s) {
     }
     b.velocity = {0, 0, -0.5};
     setup.bodies.push_back(b);
+    lattice_key.push_back(morton_key(ix, iy, layer));
   }
+  // Bodies in Z order of their lattice cells rather than layer by layer: neighbours in the
+  // deposit are near each other in memory (a long cell's layer holds hundreds of bodies), which
+  // keeps the pair loop's reads local for large beds. The positions do not change.
+  std::vector<std::size_t> order(setup.bodies.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return lattice_key[a] < lattice_key[b]; });
+  std::vector<BodySpec> sorted;
+  sorted.reserve(order.size());
+  for (std::size_t k : order) sorted.push_back(setup.bodies[k]);
+  setup.bodies.swap(sorted);
   const double z_top_lattice = z0 + (s.n_particles > 0 ? (s.n_particles - 1) / per_layer : 0) * cyz + 0.5 * cyz;
   if (s.has_top_wall()) {
     BumpyWallSpec top;

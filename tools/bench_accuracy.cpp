@@ -185,7 +185,7 @@ void stats_study(const Options& o, const fs::path& work, report::DirectoryOutput
       std::error_code ec;
       if (!fs::is_directory(dir, ec)) continue;
       for (const auto& e : fs::directory_iterator(dir))
-        if (e.path().extension() == ".h5") trajs.push_back(e.path().string());
+        if (e.path().extension() == ".h5" && e.path().stem().extension() != ".analysis") trajs.push_back(e.path().string());
       if (!trajs.empty()) {
         origin = "the quick campaign (" + dir.string() + ")";
         break;
@@ -267,9 +267,11 @@ void stats_study(const Options& o, const fs::path& work, report::DirectoryOutput
   report::Figure f;
   f.name = "statistics_errors";
   f.title = "Statistical error against run cost";
-  bool wall_known = !cases.empty();
+  // The figure's axis is wall time when every case with one has it (imported dumps have none and
+  // are left out of the figure then); the table gives each row's own.
+  bool wall_known = false;
   for (const auto& c : cases)
-    for (const auto& r : c) wall_known = wall_known && std::isfinite(r.wall_seconds);
+    for (const auto& r : c) wall_known = wall_known || std::isfinite(r.wall_seconds);
   f.x_label = wall_known ? "wall seconds of the run" : "simulated time of the run (wall time not recorded in the trajectories)";
   f.y_label = "standard error";
   f.log_x = f.log_y = true;
@@ -285,12 +287,12 @@ void stats_study(const Options& o, const fs::path& work, report::DirectoryOutput
       const auto& g = r.global;
       t.rows.push_back({r.case_name, format_value(r.fraction, 3),
                         format_value(r.window_start, 4) + "–" + format_value(r.window_end, 4), std::to_string(r.frames),
-                        format_value(r.run_time_needed, 4), wall_known ? format_value(r.wall_seconds, 3) : "n/a",
+                        format_value(r.run_time_needed, 4), std::isfinite(r.wall_seconds) ? format_value(r.wall_seconds, 3) : "n/a",
                         fe(g.S, g.S_err), fe(g.theta_bar, g.theta_bar_err), fe(g.k, g.k_err),
                         std::to_string(g.kinematic_slices), format_value(r.analysis_seconds, 3), bcell});
-      const double x = wall_known ? r.wall_seconds : r.run_time_needed;
+      const double x = wall_known ? r.wall_seconds : r.run_time_needed;  // NaN: not plotted
       auto push = [&](report::Series& s, double y) {
-        if (std::isfinite(y) && y > 0) {
+        if (std::isfinite(x) && std::isfinite(y) && y > 0) {
           s.x.push_back(x);
           s.y.push_back(y);
         }

@@ -1,15 +1,15 @@
 # rodflow figure 'crosscheck_S': data inline; render with gnuplot 5
 $data0 << EOD
-0.95 0.5103452017 0.007063741143
-2.95 0.5745441279 0.005884153125
-4.95 0.5560138426 0.00630516011
+0.95 0.5371448544 0.007547661989
+2.95 0.5850803688 0.006408659405
+4.95 0.6658234716 0.0137656768
 EOD
 $data1 << EOD
-1.05 0.6245345045 0.002619642279
-3.05 0.4939823726 0.03136652786
-5.05 0.5549959481 0.008002409801
+1.05 0.6661320296 0.00330669223
+3.05 0.5891949718 0.01795130738
+5.05 0.641824619 0.01369214139
 EOD
-set title "S by slice: minimal_dem and LIGGGHTS, window t >= 10" noenhanced
+set title "S by slice: minimal_dem and LIGGGHTS, window t >= 22" noenhanced
 set xlabel "z (d above the bottom bumps' centres)" noenhanced
 set ylabel "S" noenhanced
 set key outside right top box

@@ -1,15 +1,15 @@
 # rodflow figure 'crosscheck_gdot': data inline; render with gnuplot 5
 $data0 << EOD
-0.95 0.06599819897 0.005630470566
-2.95 0.1825219585 0.009483996331
-4.95 0.2737980839 0.008548724984
+0.95 0.06866374593 0.00332140437
+2.95 0.1342020743 0.0107202878
+4.95 0.2571815781 0.009992753277
 EOD
 $data1 << EOD
-1.05 0.06707248709 0.003034112755
-3.05 0.130638344 0.004715995758
-5.05 0.2513710788 0.01108628396
+1.05 0.0717726176 0.008741188393
+3.05 0.1309077391 0.00347094205
+5.05 0.2512733785 0.01015178563
 EOD
-set title "gdot (sqrt(g/d)) by slice: minimal_dem and LIGGGHTS, window t >= 10" noenhanced
+set title "gdot (sqrt(g/d)) by slice: minimal_dem and LIGGGHTS, window t >= 22" noenhanced
 set xlabel "z (d above the bottom bumps' centres)" noenhanced
 set ylabel "gdot (sqrt(g/d))" noenhanced
 set key outside right top box

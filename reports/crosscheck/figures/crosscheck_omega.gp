@@ -1,15 +1,15 @@
 # rodflow figure 'crosscheck_omega': data inline; render with gnuplot 5
 $data0 << EOD
-0.95 -0.02674677313 0.0026315714
-2.95 -0.09023367906 0.004830107826
-4.95 -0.09713689217 0.005539329434
+0.95 -0.02602065954 0.003046577822
+2.95 -0.05101642963 0.005365042126
+4.95 -0.08935047031 0.004978199719
 EOD
 $data1 << EOD
-1.05 -0.01763909616 0.001531105983
-3.05 -0.06228449503 0.003360933873
-5.05 -0.1044334098 0.003828547984
+1.05 -0.02171104035 0.002614665092
+3.05 -0.05120023152 0.002387755794
+5.05 -0.08477745132 0.00387646791
 EOD
-set title "omega_paper (sqrt(g/d)) by slice: minimal_dem and LIGGGHTS, window t >= 10" noenhanced
+set title "omega_paper (sqrt(g/d)) by slice: minimal_dem and LIGGGHTS, window t >= 22" noenhanced
 set xlabel "z (d above the bottom bumps' centres)" noenhanced
 set ylabel "omega_paper (sqrt(g/d))" noenhanced
 set key outside right top box

@@ -1,15 +1,15 @@
 # rodflow figure 'crosscheck_theta_bar': data inline; render with gnuplot 5
 $data0 << EOD
-0.95 -5.733142337 1.34383695
-2.95 -13.94283327 0.9200377148
-4.95 -8.758956124 1.076339416
+0.95 -13.14091089 1.148340665
+2.95 -19.13243082 0.9895229369
+4.95 -11.8690267 1.10565925
 EOD
 $data1 << EOD
-1.05 -10.06085045 0.2936529951
-3.05 -33.46998566 1.394251232
-5.05 -13.61656706 1.058666957
+1.05 -13.39738112 0.8385103295
+3.05 -21.78791411 0.7035334694
+5.05 -11.19617631 0.7750235833
 EOD
-set title "theta_bar (deg) by slice: minimal_dem and LIGGGHTS, window t >= 10" noenhanced
+set title "theta_bar (deg) by slice: minimal_dem and LIGGGHTS, window t >= 22" noenhanced
 set xlabel "z (d above the bottom bumps' centres)" noenhanced
 set ylabel "theta_bar (deg)" noenhanced
 set key outside right top box

@@ -1,15 +1,15 @@
 # rodflow figure 'crosscheck_v': data inline; render with gnuplot 5
 $data0 << EOD
-0.95 0.9574903863 0.004304482871
-2.95 0.7080398764 0.009734580105
-4.95 0.3510144423 0.01384266245
+0.95 0.9508846591 0.002311194455
+2.95 0.7663746154 0.01316758754
+4.95 0.4628273362 0.02154615178
 EOD
 $data1 << EOD
-1.05 0.957845105 0.002307380609
-3.05 0.7724225303 0.008433250805
-5.05 0.4792140755 0.01519107372
+1.05 0.9430152209 0.007099149787
+3.05 0.74306568 0.01715112725
+5.05 0.436973737 0.02118777888
 EOD
-set title "v_x (sqrt(g d)) by slice: minimal_dem and LIGGGHTS, window t >= 10" noenhanced
+set title "v_x (sqrt(g d)) by slice: minimal_dem and LIGGGHTS, window t >= 22" noenhanced
 set xlabel "z (d above the bottom bumps' centres)" noenhanced
 set ylabel "v_x (sqrt(g d))" noenhanced
 set key outside right top box
