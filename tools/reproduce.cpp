@@ -18,6 +18,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -334,13 +335,51 @@ void run_reproduce(const Options& opt) {
   const auto fit_extra = campaign::to_arguments(m.fit);
   fit_args.insert(fit_args.end(), fit_extra.begin(), fit_extra.end());
   run_self(fit_args, work / "fit.out", m.path.string() + ": fit");
-  const double fit_seconds = fit_clock.seconds();
   const ordered_json fit = read_json(fit_json, "rodflow fit");
+  // The systematic uncertainty of b from the shear-rate derivative (paper: not stated): the fit
+  // cases analysed again with each other --derivative method and fitted alike; the report puts
+  // these b beside the main one.
+  std::string main_method = "inslice";
+  for (std::size_t i = 0; i < plans.size(); ++i)
+    if (plans[i].spec->in_fit && runs[i].analysis.contains("derivative") && runs[i].analysis["derivative"].is_string()) {
+      main_method = runs[i].analysis["derivative"].get<std::string>();
+      break;
+    }
+  std::vector<std::string> derivative_fits;
+  for (const char* method : {"inslice", "central", "spline"}) {
+    if (method == main_method || std::none_of(plans.begin(), plans.end(), [](const auto& p) { return p.spec->in_fit; }))
+      continue;
+    std::fprintf(stderr, "[reproduce] b with --derivative %s  elapsed %s\n", method, hms(clock.seconds()).c_str());
+    std::vector<std::string> args{"fit"};
+    for (const auto& p : plans) {
+      if (!p.spec->in_fit) continue;
+      const fs::path out = work / (p.spec->name + "." + method + ".analysis.h5");
+      std::vector<std::string> a{"analyze", p.trajectory.string(), "-o", out.string(), "--json"};
+      const auto extra = campaign::to_arguments(p.spec->analysis);
+      for (std::size_t k = 0; k < extra.size(); ++k) {
+        if (extra[k] == "--derivative") {  // replaced by this method
+          ++k;
+          continue;
+        }
+        a.push_back(extra[k]);
+      }
+      a.insert(a.end(), {"--derivative", method});
+      run_self(a, work / (p.spec->name + "." + method + ".analyze.json"), p.spec->name + ": analyze --derivative " + method);
+      args.push_back(out.string());
+    }
+    const fs::path out = work / (std::string("fit.") + method + ".json");
+    args.insert(args.end(), {"-o", out.string()});
+    args.insert(args.end(), fit_extra.begin(), fit_extra.end());
+    run_self(args, work / (std::string("fit.") + method + ".out"), m.path.string() + ": fit --derivative " + method);
+    derivative_fits.push_back(std::string(method) + "=" + out.string());
+  }
+  const double fit_seconds = fit_clock.seconds();
 
   const Stopwatch report_clock;
   const fs::path staged = work / "report";
   std::vector<std::string> report_args{"report", "--fit", fit_json.string()};
   for (const auto& p : plans) report_args.push_back(p.analysis.string());
+  for (const auto& d : derivative_fits) report_args.insert(report_args.end(), {"--fit-derivative", d});
   report_args.insert(report_args.end(), {"-o", staged.string(), "--title", m.title, "--json"});
   run_self(report_args, work / "report.json", m.path.string() + ": report");
   const ordered_json report_summary = read_json(work / "report.json", "rodflow report --json");

@@ -194,6 +194,11 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
   EXPECT_NE(md.find(fit_line), std::string::npos) << "the fit line, as rodflow fit printed it";
   EXPECT_NE(md.find("## Cases"), std::string::npos);
   EXPECT_NE(md.find("## Campaign"), std::string::npos);
+  // The systematic table: b refitted with the two other shear-rate derivative methods.
+  EXPECT_NE(md.find("b by shear-rate derivative method"), std::string::npos) << md;
+  EXPECT_TRUE(fs::exists(dir / "work" / "fit.central.json"));
+  EXPECT_TRUE(fs::exists(dir / "work" / "fit.spline.json"));
+  EXPECT_TRUE(fs::exists(report / "b_by_derivative.csv"));
   EXPECT_NE(md.find(sha256_file(dir / "tiny.toml")), std::string::npos) << "the manifest hash";
   // The case table has one row per case, in manifest order.
   const std::string cases = read(report / "cases.csv");

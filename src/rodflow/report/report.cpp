@@ -136,7 +136,7 @@ ReportSummary write_report(const ReportOptions& options) {
     if (!c.fit)
       summary.notices.push_back("case " + c.name + " (" + p.string() + ") is not in " + options.fit.string() +
                                 ": its k is the analysis file's");
-    if (!fit.inputs.empty() && std::none_of(fit.inputs.begin(), fit.inputs.end(),
+    if (c.fit && !fit.inputs.empty() && std::none_of(fit.inputs.begin(), fit.inputs.end(),
                                             [&](const FitInputFile& in) { return in.sha256 == c.sha256; }))
       summary.notices.push_back(p.string() + " is not one of the files " + options.fit.string() +
                                 " was fitted on (sha256 differs): the tables mix two states");
