@@ -70,7 +70,8 @@ TEST(AtomicOutput, RemovesTemporariesOfDeadProcessesOnly) {
   const fs::path live = dir / (prefix + std::to_string(getppid()) + ".7");  // a live process
   const fs::path other_host = dir / ("ck.h5.tmp.some-other-host." + std::to_string(dead_pid()) + ".1");
   const fs::path other_file = dir / (std::string("other.h5.tmp.") + prefix.substr(10) + std::to_string(dead_pid()) + ".3");
-  for (const auto& p : {stale, live, other_host, other_file}) write(p, "x");
+  const fs::path not_a_pid = dir / (prefix + "123456789012345678901234.5");  // ignored, no throw
+  for (const auto& p : {stale, live, other_host, other_file, not_a_pid}) write(p, "x");
   const std::vector<fs::path> removed = remove_stale_temporaries(target);
   ASSERT_EQ(removed.size(), 1u);
   EXPECT_EQ(removed[0], stale);
@@ -78,6 +79,7 @@ TEST(AtomicOutput, RemovesTemporariesOfDeadProcessesOnly) {
   EXPECT_TRUE(fs::exists(live));
   EXPECT_TRUE(fs::exists(other_host));
   EXPECT_TRUE(fs::exists(other_file));
+  EXPECT_TRUE(fs::exists(not_a_pid));
   // A new output to the same path does the same on its own.
   write(stale, "x");
   write_text_atomically(target, "done");

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-
 #include <fstream>
 #include <random>
 
@@ -38,7 +37,7 @@ std::vector<fs::path> remove_stale_temporaries(const fs::path& final_path) {
     // <prefix><pid>.<random>: the process must be gone (kill(pid, 0) fails with ESRCH).
     const std::string rest = name.substr(prefix.size());
     const std::size_t dot = rest.find('.');
-    if (dot == 0 || dot == std::string::npos || rest.find_first_not_of("0123456789") != dot) continue;
+    if (dot == 0 || dot > 9 || dot == std::string::npos || rest.find_first_not_of("0123456789") != dot) continue;
     const long pid = std::stol(rest.substr(0, dot));
     if (pid <= 0 || pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
     std::error_code rm;
