@@ -10,6 +10,12 @@ endif()
 
 option(RODFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RODFLOW_TESTS "Build the GoogleTest suite" ON)
+# The DEM engine (minimal_dem/) built for the CPU of the build machine, with fused multiply-add
+# (-march=native -ffp-contract=fast): about 20% faster per step. Turn off for binaries that must
+# run on other machines (packages). Results stay bit-identical for any thread count and across
+# restarts either way (the same binary computes every path); they differ from an OFF build by
+# round-off.
+option(RODFLOW_NATIVE "Build the DEM engine for this machine's CPU (-march=native, FMA)" ON)
 
 add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12

@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 
@@ -28,30 +29,60 @@ constexpr int kRowChunk = 64;
 constexpr int kTrialSteps = 16;
 constexpr std::int64_t kFirstGap = 256, kMaxGap = 65536;
 
-// Rotation by angle about a unit axis, as axis_angle (vec3.h), with sin and cos of the half angle
-// from their Taylor series when it is below 1e-2 (every step of a run: omega dt ~ 1e-4): the
-// first omitted terms, h^9/9! and h^10/10! < 3e-24, are far below one ulp, and the series costs a
-// fraction of a libm sincos.
-inline Quat rotation(Vec3 unit_axis, double angle) {
-  const double h = 0.5 * angle;
-  if (!(std::abs(h) < 1e-2)) return axis_angle(unit_axis, angle);
-  const double h2 = h * h;
-  const double s = h * (1 - h2 * (1.0 / 6) * (1 - h2 * (1.0 / 20) * (1 - h2 * (1.0 / 42))));
-  const double c = 1 - h2 * 0.5 * (1 - h2 * (1.0 / 12) * (1 - h2 * (1.0 / 30) * (1 - h2 * (1.0 / 56))));
-  return {c, s * unit_axis.x, s * unit_axis.y, s * unit_axis.z};
+// sin(h)/h and cos(h) from h^2, by their Taylor series, for h^2 < 1e-4 (every step of a run:
+// omega dt ~ 1e-4): the first omitted terms, h^8/9! < 3e-22 and h^10/10! < 3e-27, are far below one
+// ulp, and the series costs a fraction of a libm sincos (and needs no sqrt for h).
+constexpr double kSeriesMaxH2 = 1e-4;
+inline double sinc_series(double h2) { return 1 - h2 * (1.0 / 6) * (1 - h2 * (1.0 / 20) * (1 - h2 * (1.0 / 42))); }
+inline double cos_series(double h2) {
+  return 1 - h2 * 0.5 * (1 - h2 * (1.0 / 12) * (1 - h2 * (1.0 / 30) * (1 - h2 * (1.0 / 56))));
+}
+
+// q times the rotation by angle about the body x axis, (cos h, sin h, 0, 0) with h = angle/2:
+// the quaternion product with the zero terms left out.
+inline Quat times_x_rotation(Quat q, double angle) {
+  const double h = 0.5 * angle, h2 = h * h;
+  double s, c;
+  if (h2 < kSeriesMaxH2) {
+    s = h * sinc_series(h2);
+    c = cos_series(h2);
+  } else {
+    s = std::sin(h);
+    c = std::cos(h);
+  }
+  return {q.w * c - q.x * s, q.w * s + q.x * c, q.y * c + q.z * s, q.z * c - q.y * s};
+}
+
+// Unit quaternion q(1 + eps), renormalised: one Newton step for 1/sqrt(|q|^2) while |eps| is
+// at round-off level (error O(eps^2)), the exact division otherwise.
+inline Quat renormalised(Quat q) {
+  const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  const double f = std::abs(n2 - 1) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
+  return {q.w * f, q.x * f, q.y * f, q.z * f};
 }
 
 // Free rotation of an axisymmetric rigid body over dt, exact: with L fixed in space and axis a,
 // omega = L/I_p + (1/I_a - 1/I_p)(L.a) a, i.e. a rotation at |L|/I_p about L (space frame)
 // composed with a spin (1/I_a - 1/I_p)(L.a) about the body axis. Both factors are unit
-// quaternions, so |q| = 1 is kept (renormalised against round-off).
+// quaternions, so |q| = 1 is kept (renormalised against round-off). The space factor is
+// (cos h, sin(h) L/|L|) with h = |L| dt / (2 I_p): for small h, sin(h)/|L| = dt/(2 I_p) sinc(h),
+// so neither |L| nor a division is needed.
 Quat free_rotor(Quat q, Vec3 L, double inv_ia, double inv_ip, double dt) {
-  const double l = norm(L);
-  if (l == 0) return q;
+  const double l2 = dot(L, L);
+  if (l2 == 0) return q;
+  const double hdt = 0.5 * inv_ip * dt, h2 = l2 * hdt * hdt;
+  double s_over_l, c;
+  if (h2 < kSeriesMaxH2) {
+    s_over_l = hdt * sinc_series(h2);
+    c = cos_series(h2);
+  } else {
+    const double l = std::sqrt(l2), h = l * hdt;
+    s_over_l = std::sin(h) / l;
+    c = std::cos(h);
+  }
+  const Quat space{c, s_over_l * L.x, s_over_l * L.y, s_over_l * L.z};
   const Vec3 a = body_x(q);
-  const Quat space = rotation((1.0 / l) * L, l * inv_ip * dt);
-  const Quat spin = rotation({1, 0, 0}, (inv_ia - inv_ip) * dot(L, a) * dt);
-  return normalised(space * q * spin);
+  return renormalised(times_x_rotation(space * q, (inv_ia - inv_ip) * dot(L, a) * dt));
 }
 
 }  // namespace
@@ -137,16 +168,19 @@ System::System(const Setup& setup) : setup_(setup), dt_(setup.dt) {
     plane.force.assign(n_grain_spheres_, Vec3{});
     planes_.push_back(std::move(plane));
   }
+  if (planes_.size() > 32) throw UsageError("minimal_dem: at most 32 flat walls (got " + std::to_string(planes_.size()) + ")");
   const std::size_t ns = radius_.size();
   sx_.resize(ns);
   lever_.assign(ns, Vec3{});
+  sphere_image_.assign(n_grain_spheres_, {0, 0, 0});
+  sphere_shift_.assign(n_grain_spheres_, Vec3{});
   sf_.assign(ns, Vec3{});
   st_.assign(ns, Vec3{});
   kin_.resize(ns);
   expand_spheres();
   rebuild_list();
   guard_x_ = sx_;  // skin guard reference
-  compute_velocities();
+  wall_velocities();
   compute_forces();
 }
 
@@ -161,17 +195,68 @@ Vec3 System::unwrapped_position(std::size_t b) const {
 
 // ---- sphere positions and velocities ----
 
-void System::expand_body(int b) {
-  const Vec3 a = body_x(q_[b]);
+double System::place_body(int b) {
+  const bool predicted = setup_.law.damping_velocity == scene::DampingVelocity::kPredicted;
+  const Vec3 a = body_x(q_[b]), L = L_[b], v = v_[b], xb = x_[b];
   axis_[b] = a;
+  const double ia = inv_ia_[b], ip = inv_ip_[b], im = inv_mass_[b], h = 0.5 * dt_;
+  const Vec3 w = dem::angular_velocity(L, a, ia, ip);
+  Vec3 vp = v, wp = w;
+  if (predicted) {
+    vp = v + (h * im) * f_[b];
+    wp = dem::angular_velocity(L + h * t_[b], a, ia, ip);
+  }
+  const double mu = setup_.mu;
   const int first = first_sphere_[b], last = first + sphere_count_[b];
-  if (clumps_) {
-    for (int s = first; s < last; ++s) {
-      lever_[s] = offset_[s] * a;
-      sx_[s] = x_[b] + lever_[s];
+  const bool continued = !nlist_.x_at_build().empty();
+  const Vec3* ref = nlist_.x_at_build().data();
+  const Vec3* shift = sphere_shift_.data();
+  const double* offset = offset_.data();
+  Vec3* lever = lever_.data();
+  Vec3* x = sx_.data();
+  SphereKin* k = kin_.data();
+  double d2max = 0;
+  for (int s = first; s < last; ++s) {
+    if (clumps_) {
+      const Vec3 l = offset[s] * a;
+      lever[s] = l;
+      x[s] = xb + l + shift[s];
+      k[s] = SphereKin{v + cross(w, l), w, vp + cross(wp, l), im, mu};
+    } else {  // sphere = body
+      x[s] = xb + shift[s];
+      k[s] = SphereKin{v, w, vp, im, mu};
     }
-  } else {
-    sx_[first] = x_[b];  // sphere = body
+    if (continued) {
+      const Vec3 d = x[s] - ref[s];
+      const double d2 = dot(d, d);
+      d2max = d2 > d2max || d2 != d2 ? d2 : d2max;  // a NaN wins (it is reported, not missed)
+    }
+  }
+  return d2max;
+}
+
+void System::follow_wrap(int b, const std::array<int, 3>& image_before) {
+  const Domain& dom = setup_.domain;
+  for (int s = first_sphere_[b]; s < first_sphere_[b] + sphere_count_[b]; ++s)
+    for (int a = 0; a < 3; ++a) {
+      sphere_image_[s][a] += image_[b][a] - image_before[a];
+      sphere_shift_[s][a] = sphere_image_[s][a] * dom.length(a);
+    }
+}
+
+void System::match_images() {
+  const Domain& dom = setup_.domain;
+  const std::vector<Vec3>& ref = nlist_.x_at_build();
+  for (std::size_t b = 0; b < x_.size(); ++b) {
+    const Vec3 a = body_x(q_[b]);
+    for (int s = first_sphere_[b]; s < first_sphere_[b] + sphere_count_[b]; ++s) {
+      const Vec3 raw = x_[b] + (clumps_ ? offset_[s] * a : Vec3{});
+      for (int k = 0; k < 3; ++k) {
+        const bool periodic = dom.periodic[k] && !ref.empty();
+        sphere_image_[s][k] = periodic ? static_cast<int>(std::nearbyint((ref[s][k] - raw[k]) / dom.length(k))) : 0;
+        sphere_shift_[s][k] = sphere_image_[s][k] * dom.length(k);
+      }
+    }
   }
 }
 
@@ -186,26 +271,6 @@ double System::continue_spheres(int first, int last) {
     d2max = d2 > d2max || d2 != d2 ? d2 : d2max;  // a NaN wins (it is reported, not missed)
   }
   return d2max;
-}
-
-void System::body_velocities(int b) {
-  const bool predicted = setup_.law.damping_velocity == scene::DampingVelocity::kPredicted;
-  const Vec3 a = axis_[b], L = L_[b], v = v_[b];
-  const double ia = inv_ia_[b], ip = inv_ip_[b], im = inv_mass_[b], h = 0.5 * dt_;
-  const Vec3 w = dem::angular_velocity(L, a, ia, ip);
-  Vec3 vp = v, wp = w;
-  if (predicted) {
-    vp = v + (h * im) * f_[b];
-    wp = dem::angular_velocity(L + h * t_[b], a, ia, ip);
-  }
-  const double mu = setup_.mu;
-  const int first = first_sphere_[b], last = first + sphere_count_[b];
-  SphereKin* k = kin_.data();
-  const Vec3* lever = lever_.data();
-  for (int s = first; s < last; ++s) {
-    const Vec3 l = lever[s];
-    k[s] = SphereKin{v + cross(w, l), w, vp + cross(wp, l), im, mu};
-  }
 }
 
 void System::wall_spheres() {
@@ -226,21 +291,33 @@ void System::wall_velocities() {
 
 void System::expand_spheres() {
   const int nb = static_cast<int>(x_.size()), ns = static_cast<int>(sx_.size());
-  for (int b = 0; b < nb; ++b) expand_body(b);
+  // Every sphere continued from its build position (the pair shifts of the list stay valid).
+  match_images();
+  for (int b = 0; b < nb; ++b) place_body(b);
   wall_spheres();
-  // Continue every sphere from its build position (the pair shifts of the list stay valid).
-  if (nlist_.x_at_build().size() == sx_.size()) continue_spheres(0, ns);
-}
-
-void System::compute_velocities() {
-  const int nb = static_cast<int>(x_.size());
-  for (int b = 0; b < nb; ++b) body_velocities(b);
-  wall_velocities();
+  if (nlist_.x_at_build().size() == sx_.size()) continue_spheres(static_cast<int>(n_grain_spheres_), ns);
 }
 
 void System::rebuild_list() {
   nlist_.build(setup_.domain, sx_, radius_, group_, setup_.skin);
   expand_spheres();  // continued from the new build positions
+  mark_plane_candidates();
+}
+
+void System::mark_plane_candidates() {
+  if (planes_.empty()) return;
+  const std::vector<Vec3>& xb = nlist_.x_at_build();
+  plane_near_.assign(n_grain_spheres_, 0);
+  for (std::size_t k = 0; k < planes_.size(); ++k) {
+    Plane& pl = planes_[k];
+    for (std::size_t s = 0; s < n_grain_spheres_; ++s) {
+      if (plane_height(pl, xb[s]) < radius_[s] + setup_.skin) {
+        plane_near_[s] |= std::uint32_t{1} << k;
+      } else if (pl.force[s].x != 0 || pl.force[s].y != 0 || pl.force[s].z != 0) {
+        pl.history[s] = pl.force[s] = Vec3{};  // out of reach until the next build: open
+      }
+    }
+  }
 }
 
 // ---- forces ----
@@ -255,6 +332,8 @@ double System::pair_row(int i, bool fresh) {
   const int* __restrict slot = nlist_.tr_slot().data();
   const Vec3* __restrict shifts = nlist_.shifts().data();
   const Vec3* __restrict x = sx_.data();
+  const Vec3* __restrict lever = lever_.data();
+  const bool clumps = clumps_;
   const double* __restrict radius = radius_.data();
   const SphereKin* __restrict kin = kin_.data();
   Vec3* __restrict hist = nlist_.history().data();
@@ -294,7 +373,8 @@ double System::pair_row(int i, bool fresh) {
         const Vec3 c = cross(n, ft);  // n x F: torques about the sphere centres are -a_i c, -a_j c
         F += Fp;
         T -= ai * c;
-        js[slot[p]] = {-Fp, (-aj) * c};
+        // j's side, its torque about its body's centre: (lever_j + a_j n) x (-F).
+        js[slot[p]] = {-Fp, clumps ? -(cross(lever[j], Fp) + aj * c) : (-aj) * c};
         pdelta[p] = delta;
         maxd = std::max(maxd, delta);
         continue;
@@ -308,7 +388,8 @@ double System::pair_row(int i, bool fresh) {
     }
   }
   if (!planes_.empty() && i < static_cast<int>(n_grain_spheres_)) {
-    for (Plane& pl : planes_) {
+    for (std::uint32_t near = plane_near_[i]; near != 0; near &= near - 1) {
+      Plane& pl = planes_[std::countr_zero(near)];
       const double h = plane_height(pl, xi), delta = ri - h;
       if (delta <= 0) {
         // Open: reset, unless already reset (a zero force implies a zero history: with F_n = 0
@@ -332,37 +413,35 @@ double System::pair_row(int i, bool fresh) {
     }
   }
   sf_[i] = F;
-  st_[i] = T;
+  st_[i] = clumps ? T + cross(lever[i], F) : T;  // about the body's centre
   return maxd;
 }
 
 void System::sum_body(int b) {
-  const auto& trs = nlist_.tr_start();
+  // Every term is a torque about the body's centre already (pair_row): the body's spheres and
+  // their j sides are each one contiguous range.
+  const int* trs = nlist_.tr_start().data();
   const JSide* js = jside_.data();
   Vec3 F = mass_[b] * setup_.gravity, T;
   const int first = first_sphere_[b], last = first + sphere_count_[b];
   for (int s = first; s < last; ++s) {
-    Vec3 Fs = sf_[s], Ts = st_[s];
-    for (int k = trs[s]; k < trs[s + 1]; ++k) {
-      Fs += js[k].force;
-      Ts += js[k].torque;
-    }
-    F += Fs;
-    T += clumps_ ? cross(lever_[s], Fs) + Ts : Ts;
+    F += sf_[s];
+    T += st_[s];
+  }
+  for (int k = trs[first]; k < trs[last]; ++k) {
+    F += js[k].force;
+    T += js[k].torque;
   }
   f_[b] = F;
   t_[b] = T;
 }
 
 void System::sum_walls() {
-  const auto& trs = nlist_.tr_start();
+  const int* trs = nlist_.tr_start().data();
   for (Bumpy& w : bumpy_) {
     Vec3 F;
-    for (int s = w.first; s < w.first + w.count; ++s) {
-      Vec3 Fs = sf_[s];
-      for (int k = trs[s]; k < trs[s + 1]; ++k) Fs += jside_[k].force;
-      F += Fs;
-    }
+    for (int s = w.first; s < w.first + w.count; ++s) F += sf_[s];
+    for (int k = trs[w.first]; k < trs[w.first + w.count]; ++k) F += jside_[k].force;
     w.force = F;
   }
 }
@@ -447,12 +526,12 @@ void System::step() {
     for (int b = 0; b < nb; ++b) {
       v_[b] += (h * inv_mass_[b]) * f_[b];
       L_[b] += h * t_[b];
+      const std::array<int, 3> image_before = image_[b];
       x_[b] = dom.wrap(x_[b] + dt * v_[b], &image_[b]);
+      if (image_[b] != image_before) follow_wrap(b, image_before);
       q_[b] = free_rotor(q_[b], L_[b], inv_ia_[b], inv_ip_[b], dt);
-      expand_body(b);
-      const double d2 = continue_spheres(first_sphere_[b], first_sphere_[b] + sphere_count_[b]);
+      const double d2 = place_body(b);
       moved2 = d2 == d2 ? std::max(moved2, d2) : HUGE_VAL;
-      body_velocities(b);
     }
     // Every thread takes the same decision from the reduced values.
     const double moved = std::max(moved2, wall_moved2 == wall_moved2 ? wall_moved2 : HUGE_VAL);
@@ -517,7 +596,7 @@ void System::shift_wall(std::size_t w, Vec3 shift) {
   expand_spheres();
   rebuild_list();
   guard_x_ = sx_;
-  compute_velocities();
+  wall_velocities();
   compute_forces();
 }
 
@@ -708,9 +787,10 @@ void System::restore(const State& s) {
     b.inv_mass = s.wall_inv_mass[w];
   }
   nlist_.restore(s.nlist);
+  mark_plane_candidates();  // from the restored build positions, as at the build
   guard_x_ = s.guard_x;
   guard_ = s.guard;
-  expand_spheres();  // sx_, lever_, axis_ from x_, q_ and the wall shifts
+  expand_spheres();  // sx_, lever_, axis_, the sphere images from x_, q_, the wall shifts and the list
   pdelta_ = s.pair_delta;
   jside_.assign(pdelta_.size(), JSide{});
 }

@@ -159,14 +159,20 @@ class System {
   };
 
   // The pieces of a step, each for one body, sphere row or all walls (system.cpp).
-  void expand_body(int b);                    // axis, levers, sphere positions (not wrapped)
-  double continue_spheres(int first, int last);  // nearest image to the build position; max d^2
-  void body_velocities(int b);                // kin_ of its spheres
+  // Body b's axis, levers, sphere positions (x_b + lever + sphere_shift_: the continuation of
+  // the list-build positions) and kin_; returns the largest squared displacement of its spheres
+  // since the build (0 before the first build).
+  double place_body(int b);
+  void follow_wrap(int b, const std::array<int, 3>& image_before);  // body b wrapped: shifts follow
+  void match_images();  // sphere_image_ from the build positions (after a build or a restore)
+  double continue_spheres(int first, int last);  // wall spheres: nearest image to the build position; max d^2
   void wall_spheres();
   void wall_velocities();
   void expand_spheres();
-  void compute_velocities();
   void rebuild_list();
+  // Per grain sphere, the planes it can reach before the next build (height at the build
+  // below radius + skin): the others are not visited by pair_row.
+  void mark_plane_candidates();
   double plane_height(const Plane& pl, int s) const { return plane_height(pl, sx_[s]); }
   double plane_height(const Plane& pl, Vec3 x) const {
     // Spheres are kept near their build position, possibly outside the box: a plane whose normal
@@ -198,6 +204,11 @@ class System {
   std::vector<Vec3> sx_, lever_, sf_, st_;
   std::vector<double> radius_, offset_;  // offset along the body axis (scaled)
   std::vector<int> group_;               // body index, or -(wall + 1)
+  // Per grain sphere: the multiple of the box lengths that continues x_b + lever from the
+  // sphere's list-build position (x_b itself is wrapped every step); changes with the build
+  // and when the body wraps (follow_wrap), so no sphere needs a nearest-image search per step.
+  std::vector<std::array<int, 3>> sphere_image_;
+  std::vector<Vec3> sphere_shift_;
   std::vector<Vec3> wall_base_;          // creation position of wall spheres (index - n_grain)
   // pairs
   NeighborList nlist_;
@@ -222,6 +233,7 @@ class System {
   std::vector<double> pdelta_;
   double max_overlap_ = 0;
   std::vector<Plane> planes_;
+  std::vector<std::uint32_t> plane_near_;  // per grain sphere: bit k for plane k (mark_plane_candidates)
   std::vector<Bumpy> bumpy_;
 
  public:
@@ -230,7 +242,8 @@ class System {
   // (minimal_dem/checkpoint.h). Members not listed are either fixed by the Setup (masses,
   // inertia, radii, offsets, groups, wall base positions, wall specs except the motion) or
   // scratch recomputed before use in every step (sx_, lever_, axis_ are recomputed from x_, q_
-  // and the wall shifts by restore(); sf_, st_, kin_, jside_ are rewritten by every step).
+  // and the wall shifts by restore(), plane_near_ from the list's build positions; sf_, st_, kin_, jside_
+  // are rewritten by every step).
   // Whoever adds a member that persists between steps adds it here and in visit().
   struct SkinGuard {
     std::int64_t events = 0;        // rebuilds after which contacts may have been missed

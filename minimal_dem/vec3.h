@@ -32,11 +32,6 @@ inline Quat normalised(Quat q) {
   const double inv = 1.0 / std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   return {q.w * inv, q.x * inv, q.y * inv, q.z * inv};
 }
-// Rotation by angle about a unit axis.
-inline Quat axis_angle(Vec3 unit_axis, double angle) {
-  const double s = std::sin(0.5 * angle);
-  return {std::cos(0.5 * angle), s * unit_axis.x, s * unit_axis.y, s * unit_axis.z};
-}
 // q v q^-1 for a unit q.
 inline Vec3 rotate(Quat q, Vec3 v) {
   const Vec3 u{q.x, q.y, q.z};

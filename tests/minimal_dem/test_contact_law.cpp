@@ -123,6 +123,45 @@ TEST(ContactLaw, SphereWallRestitutionAndContactTime) {
   EXPECT_NEAR(r.contact_time, tc, 2 * tc / 50);
 }
 
+// A sphere that starts far from the walls (many skins away): the engine visits a flat wall only
+// for the spheres within reach of it at the last list build, so the wall must be found at a
+// rebuild on the way down, and the sidewall the sphere never nears must stay silent.
+TEST(ContactLaw, SphereFarFromAWallFindsItAtARebuild) {
+  const double tc = oscillator_tc(5e6, 1.0, 0.7);
+  System sys = make(R"(
+[scene]
+kind = "custom"
+aspect_ratio = 1.0
+gravity = false
+[run]
+skin = 0.1
+[box]
+lo = [-2.0, -2.0, -0.5]
+hi = [2.0, 2.0, 6.0]
+periodic = [false, false, false]
+[[wall]]
+point = [0.0, 0.0, 0.0]
+normal = [0.0, 0.0, 1.0]
+mu = 0.0
+[[wall]]
+point = [0.0, -2.0, 0.0]
+normal = [0.0, 1.0, 0.0]
+mu = 0.5
+[[body]]
+position = [0.0, 0.0, 5.0]
+velocity = [0.0, 0.0, -2.0]
+)");
+  const std::size_t builds0 = sys.neighbor_builds();
+  const Impact r = run_impact(sys, {0, 0, 1}, 4.0);
+  // 4.5 d of travel with skin 0.1: a rebuild every 0.05 d, about 90 of them before the contact.
+  EXPECT_GT(sys.neighbor_builds() - builds0, 80u);
+  EXPECT_TRUE(test::near_relative(-r.v_out / r.v_in, 0.7, 0.002)) << -r.v_out / r.v_in;  // as above: 0.2%
+  EXPECT_NEAR(r.contact_time, tc, 2 * tc / 50);
+  EXPECT_EQ(sys.velocity()[0].x, 0.0);  // no sidewall force
+  EXPECT_EQ(sys.velocity()[0].y, 0.0);
+  EXPECT_EQ(sys.plane_report(1).force.y, 0.0);
+}
+
 // Where the contact starts between two steps (the phase) changes e: the last step of the
 // contact, at a tiny overlap, carries a full dt of dashpot pull. With the half-step velocity
 // (LIGGGHTS) e moves between -0.4% and +1.1% at t_c/50 (derived: a scalar Verlet model of the
