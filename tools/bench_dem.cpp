@@ -13,6 +13,9 @@
 // temporary folder with the same settle and shear steps, and reads LIGGGHTS's own
 // "Loop time of X on P procs for N steps" of the shear run. Engines run one after the other,
 // never at the same time. The load average before and after is printed: the machine is shared.
+// --repeat N runs N rounds (each: the LIGGGHTS run, then every minimal_dem row from the same
+// settled state), alternating the engines so that both sample the same spells of a noisy host;
+// each row keeps its best round (noise only ever slows a run down) and prints the spread.
 #include <omp.h>
 #include <sys/resource.h>
 #include <time.h>
@@ -24,6 +27,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <random>
 #include <regex>
@@ -55,6 +59,7 @@ struct Row {
   double cpu_s_per_step = 0;                   // CPU seconds per step (all threads; liggghts: see cpu_share)
   double cpu_share = 0;                        // CPU seconds over wall seconds (below the workers: a loaded machine)
   std::int64_t builds = 0;
+  std::vector<double> round_s_per_step;        // every round's s/step (--repeat); the row is the best
   double rate() const { return grain_spheres / s_per_step; }
   double cost() const { return s_per_step / grain_spheres; }  // s per grain-sphere step
 };
@@ -118,58 +123,83 @@ bool on_path(const std::string& program) {
   return false;
 }
 
-// minimal_dem rows for one clump count: settle once, then time the shear from that state with
-// each thread count.
-std::vector<Row> run_minimal_dem(int clumps, double settle, std::int64_t shear_steps, const std::vector<int>& threads) {
-  const scene::Scene s = bench_scene(clumps, settle, shear_steps);
+// minimal_dem for one clump count: settled once, then the shear segment timed from that state.
+struct SettledBed {
+  scene::Scene scene;
+  std::unique_ptr<dem::Run> run;
+  dem::Run::State settled;
+  std::int64_t settle_steps = 0;
+  double settle_seconds = 0;
+};
+
+SettledBed settle_bed(int clumps, double settle, std::int64_t shear_steps) {
+  SettledBed bed;
+  bed.scene = bench_scene(clumps, settle, shear_steps);
   Stopwatch settle_clock;
-  dem::Run run(s);
-  const std::int64_t settle_steps = std::llround(s.settle_time / s.dt);
-  run.advance(settle_steps);
-  const dem::Run::State settled = run.state();
-  const double settle_seconds = settle_clock.seconds();
-  std::vector<Row> rows;
-  for (int t : threads) {
-    omp_set_num_threads(t);
-    run.restore(settled);
-    const std::int64_t builds0 = static_cast<std::int64_t>(run.system().neighbor_builds());
-    const std::int64_t par0 = run.system().parallel_steps();
-    Stopwatch clock;
-    const double cpu0 = process_cpu_seconds();
-    std::vector<double> per_step;
-    std::int64_t done = 0;
-    for (int k = 0; k < kBlocks; ++k) {
-      const std::int64_t n = shear_steps * (k + 1) / kBlocks - done;
-      if (n <= 0) continue;
-      Stopwatch block;
-      run.advance(n);
-      per_step.push_back(block.seconds() / static_cast<double>(n));
-      done += n;
-    }
-    Row r;
-    r.engine = "minimal_dem";
-    r.clumps = clumps;
-    r.workers = t;
-    r.grain_spheres = static_cast<double>(run.system().grain_spheres());
-    r.settle_steps = settle_steps;
-    r.shear_steps = shear_steps;
-    const double seconds = clock.seconds(), cpu = process_cpu_seconds() - cpu0;
-    r.s_per_step = seconds / static_cast<double>(shear_steps);
-    r.cpu_s_per_step = cpu / static_cast<double>(shear_steps);
-    r.cpu_share = cpu / seconds;
-    if (per_step.size() > 1) {
-      double m = 0, v = 0;
-      for (double x : per_step) m += x;
-      m /= static_cast<double>(per_step.size());
-      for (double x : per_step) v += (x - m) * (x - m);
-      r.s_per_step_err = std::sqrt(v / static_cast<double>(per_step.size() - 1) / static_cast<double>(per_step.size()));
-    }
-    r.wall_seconds = seconds + settle_seconds / static_cast<double>(threads.size());
-    r.parallel_fraction = static_cast<double>(run.system().parallel_steps() - par0) / static_cast<double>(shear_steps);
-    r.builds = static_cast<std::int64_t>(run.system().neighbor_builds()) - builds0;
-    rows.push_back(r);
+  bed.run = std::make_unique<dem::Run>(bed.scene);
+  bed.settle_steps = std::llround(bed.scene.settle_time / bed.scene.dt);
+  bed.run->advance(bed.settle_steps);
+  bed.settled = bed.run->state();
+  bed.settle_seconds = settle_clock.seconds();
+  return bed;
+}
+
+Row time_minimal_dem(SettledBed& bed, int clumps, std::int64_t shear_steps, int threads) {
+  dem::Run& run = *bed.run;
+  omp_set_num_threads(threads);
+  run.restore(bed.settled);
+  const std::int64_t builds0 = static_cast<std::int64_t>(run.system().neighbor_builds());
+  const std::int64_t par0 = run.system().parallel_steps();
+  Stopwatch clock;
+  const double cpu0 = process_cpu_seconds();
+  std::vector<double> per_step;
+  std::int64_t done = 0;
+  for (int k = 0; k < kBlocks; ++k) {
+    const std::int64_t n = shear_steps * (k + 1) / kBlocks - done;
+    if (n <= 0) continue;
+    Stopwatch block;
+    run.advance(n);
+    per_step.push_back(block.seconds() / static_cast<double>(n));
+    done += n;
   }
-  return rows;
+  Row r;
+  r.engine = "minimal_dem";
+  r.clumps = clumps;
+  r.workers = threads;
+  r.grain_spheres = static_cast<double>(run.system().grain_spheres());
+  r.settle_steps = bed.settle_steps;
+  r.shear_steps = shear_steps;
+  const double seconds = clock.seconds(), cpu = process_cpu_seconds() - cpu0;
+  r.s_per_step = seconds / static_cast<double>(shear_steps);
+  r.cpu_s_per_step = cpu / static_cast<double>(shear_steps);
+  r.cpu_share = cpu / seconds;
+  if (per_step.size() > 1) {
+    double m = 0, v = 0;
+    for (double x : per_step) m += x;
+    m /= static_cast<double>(per_step.size());
+    for (double x : per_step) v += (x - m) * (x - m);
+    r.s_per_step_err = std::sqrt(v / static_cast<double>(per_step.size() - 1) / static_cast<double>(per_step.size()));
+  }
+  r.wall_seconds = seconds;
+  r.parallel_fraction = static_cast<double>(run.system().parallel_steps() - par0) / static_cast<double>(shear_steps);
+  r.builds = static_cast<std::int64_t>(run.system().neighbor_builds()) - builds0;
+  return r;
+}
+
+// Keeps the best round of each row (same engine, size and workers) and every round's s/step.
+void add_round(std::vector<Row>& rows, Row r) {
+  for (Row& x : rows)
+    if (x.engine == r.engine && x.clumps == r.clumps && x.workers == r.workers) {
+      std::vector<double> rounds = x.round_s_per_step;
+      rounds.push_back(r.s_per_step);
+      const double wall = x.wall_seconds + r.wall_seconds;
+      if (r.s_per_step < x.s_per_step) x = r;
+      x.round_s_per_step = rounds;
+      x.wall_seconds = wall;
+      return;
+    }
+  r.round_s_per_step = {r.s_per_step};
+  rows.push_back(r);
 }
 
 // A LIGGGHTS row: the same scene through the deck writer, run in a temporary folder.
@@ -244,6 +274,7 @@ void register_bench_dem(CLI::App& bench) {
     std::string ranks = "1";
     bool keep = false;
     bool json = false;
+    int repeat = 1;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = bench.add_subcommand("dem", "minimal_dem speed on the downscaled CS scene (grain-sphere-steps/s), optionally against LIGGGHTS");
@@ -253,6 +284,7 @@ void register_bench_dem(CLI::App& bench) {
   cmd->add_option("--threads", opt->threads, "OpenMP thread counts, e.g. 1,2 (0 = all cores)");
   cmd->add_flag("--vs-liggghts", opt->vs_liggghts, "also run the same scene with LIGGGHTS (deck writer) and print the ratio");
   cmd->add_option("--ranks", opt->ranks, "LIGGGHTS MPI ranks, 1 or 2 (e.g. 1,2)");
+  cmd->add_option("--repeat", opt->repeat, "rounds of every row, the engines alternating; each row keeps its best round");
   cmd->add_flag("--keep", opt->keep, "keep the LIGGGHTS run folder");
   cmd->add_flag("--json", opt->json, "print JSON");
   cmd->callback([opt] {
@@ -263,6 +295,7 @@ void register_bench_dem(CLI::App& bench) {
     for (int r : ranks)
       if (r < 1 || r > 2) throw UsageError("bench dem: --ranks must be 1 or 2");
     if (!(o.settle > 0) || o.shear_steps < kBlocks) throw UsageError("bench dem: --settle must be > 0 and --shear-steps >= 10");
+    if (o.repeat < 1) throw UsageError("bench dem: --repeat must be >= 1");
     std::vector<int> threads;
     for (int t : int_list(o.threads, "--threads")) {
       if (t < 0) throw UsageError("bench dem: --threads must be >= 0");
@@ -274,9 +307,17 @@ void register_bench_dem(CLI::App& bench) {
     const std::string load_before = load_average();
     std::vector<Row> rows;
     for (int c : clumps) {
-      if (o.vs_liggghts)
-        for (int r : ranks) rows.push_back(run_liggghts(c, o.settle, o.shear_steps, r, o.keep));
-      for (Row& r : run_minimal_dem(c, o.settle, o.shear_steps, threads)) rows.push_back(r);
+      SettledBed bed = settle_bed(c, o.settle, o.shear_steps);
+      for (int round = 0; round < o.repeat; ++round) {
+        if (o.vs_liggghts)
+          for (int r : ranks) add_round(rows, run_liggghts(c, o.settle, o.shear_steps, r, o.keep));
+        for (int t : threads) {
+          Row r = time_minimal_dem(bed, c, o.shear_steps, t);
+          // The settling is shared by the rows of this size: each carries its share once.
+          if (round == 0) r.wall_seconds += bed.settle_seconds / static_cast<double>(threads.size());
+          add_round(rows, r);
+        }
+      }
     }
     const std::string load_after = load_average();
     // Ratios: against the best LIGGGHTS row of the same clump count; cost against the first
@@ -297,6 +338,7 @@ void register_bench_dem(CLI::App& bench) {
       j["scene"] = "cs, R = 2, Lx = 21 per 500 clumps, Ly = 10, kn = 5e6, dt = 2e-5, mu = 0.3";
       j["settle_time"] = o.settle;
       j["shear_steps"] = o.shear_steps;
+      j["rounds"] = o.repeat;
       j["load_average_before"] = load_before;
       j["load_average_after"] = load_after;
       j["cores"] = omp_get_num_procs();
@@ -311,6 +353,7 @@ void register_bench_dem(CLI::App& bench) {
         x["shear_steps"] = r.shear_steps;
         x["seconds_per_step"] = r.s_per_step;
         x["seconds_per_step_err"] = r.s_per_step_err;
+        x["seconds_per_step_rounds"] = r.round_s_per_step;
         x["grain_sphere_steps_per_second"] = r.rate();
         x["seconds_per_grain_sphere_step"] = r.cost();
         x["cpu_seconds_per_step"] = r.cpu_s_per_step;
@@ -327,9 +370,9 @@ void register_bench_dem(CLI::App& bench) {
       std::cout << j.dump(2) << "\n";
       return;
     }
-    std::printf("bench dem: CS scene, R = 2, settle %g (%lld steps), shear %lld steps; load average %s before, %s after\n",
-                o.settle, static_cast<long long>(std::llround(o.settle / 2e-5)), static_cast<long long>(o.shear_steps),
-                load_before.c_str(), load_after.c_str());
+    std::printf("bench dem: CS scene, R = 2, settle %g (%lld steps), shear %lld steps, %d round%s; load average %s before, %s after\n",
+                o.settle, static_cast<long long>(std::llround(o.settle / 2e-5)), static_cast<long long>(o.shear_steps), o.repeat,
+                o.repeat > 1 ? "s (each row: its best)" : "", load_before.c_str(), load_after.c_str());
     std::printf("%-11s %6s %7s %8s %21s %14s %17s %11s %8s %12s %9s %9s\n", "engine", "clumps", "workers", "spheres", "s/step",
                 "sphere-steps/s", "s/sphere-step", "vs first N", "ratio", "cpu s/step", "cpu/wall", "wall s");
     for (const Row& r : rows) {
@@ -343,6 +386,11 @@ void register_bench_dem(CLI::App& bench) {
       std::printf("%-11s %6d %7s %8.0f %12.3e%-9s %14.3e %17.3e %11.2f %8s %12.3e %9.2f %9.1f\n", r.engine.c_str(), r.clumps,
                   workers, r.grain_spheres, r.s_per_step, err, r.rate(), r.cost(), r.cost() / base_cost(r), ratio,
                   r.cpu_s_per_step, r.cpu_share, r.wall_seconds);
+      if (r.round_s_per_step.size() > 1) {
+        std::printf("            (best of %zu rounds; s/step of the rounds:", r.round_s_per_step.size());
+        for (double x : r.round_s_per_step) std::printf(" %.3e", x);
+        std::printf(")\n");
+      }
       if (r.parallel_fraction >= 0 && r.workers > 1 && r.parallel_fraction < 0.999)
         std::printf("            (%d threads used on %.0f%% of the steps: one thread timed faster on the others)\n", r.workers,
                     100 * r.parallel_fraction);
