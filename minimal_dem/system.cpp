@@ -528,7 +528,8 @@ void System::step() {
       L_[b] += h * t_[b];
       const std::array<int, 3> image_before = image_[b];
       x_[b] = dom.wrap(x_[b] + dt * v_[b], &image_[b]);
-      if (image_[b] != image_before) follow_wrap(b, image_before);
+      const std::array<int, 3>& image = image_[b];  // compared by component: no memcmp call per body
+      if (image[0] != image_before[0] || image[1] != image_before[1] || image[2] != image_before[2]) follow_wrap(b, image_before);
       q_[b] = free_rotor(q_[b], L_[b], inv_ia_[b], inv_ip_[b], dt);
       const double d2 = place_body(b);
       moved2 = d2 == d2 ? std::max(moved2, d2) : HUGE_VAL;
