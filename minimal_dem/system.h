@@ -241,9 +241,9 @@ class System {
   // Everything that persists from one step to the next, for bit-identical restarts
   // (minimal_dem/checkpoint.h). Members not listed are either fixed by the Setup (masses,
   // inertia, radii, offsets, groups, wall base positions, wall specs except the motion) or
-  // scratch recomputed before use in every step (sx_, lever_, axis_ are recomputed from x_, q_
-  // and the wall shifts by restore(), plane_near_ from the list's build positions; sf_, st_, kin_, jside_
-  // are rewritten by every step).
+  // scratch recomputed before use in every step, or derived: restore() recomputes sx_, lever_,
+  // axis_ from x_, q_ and the wall shifts, and sphere_image_, sphere_shift_, plane_near_ from
+  // the list's build positions; sf_, st_, kin_, jside_ are rewritten by every step.
   // Whoever adds a member that persists between steps adds it here and in visit().
   struct SkinGuard {
     std::int64_t events = 0;        // rebuilds after which contacts may have been missed
