@@ -11,7 +11,7 @@ endif()
 option(RODFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RODFLOW_TESTS "Build the GoogleTest suite" ON)
 # The DEM engine (minimal_dem/) built for the CPU of the build machine, with fused multiply-add
-# (-march=native -ffp-contract=fast): about 20% faster per step. Turn off for binaries that must
+# (-march=native -ffp-contract=fast): about 10% faster per step. Turn off for binaries that must
 # run on other machines (packages). Results stay bit-identical for any thread count and across
 # restarts either way (the same binary computes every path); they differ from an OFF build by
 # round-off.
