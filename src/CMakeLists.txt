@@ -14,7 +14,7 @@ function(rodflow_module name)
   target_link_libraries(rodflow_${name} ${scope} ${M_DEPS})
 endfunction()
 
-rodflow_module(common)
+rodflow_module(common DEPS nlohmann_json::nlohmann_json)
 rodflow_module(geometry DEPS rodflow_common)
 rodflow_module(schema DEPS rodflow_geometry Eigen3::Eigen)
 target_include_directories(rodflow_schema PUBLIC ${HDF5_INCLUDE_DIRS})
