@@ -6,7 +6,7 @@ namespace rodflow::dem {
 ContactLaw ContactLaw::from_scene(const scene::Scene& s) {
   ContactLaw law;
   law.normal.kn = s.kn;
-  law.normal.zeta = scene::damping_ratio(s.restitution);
+  law.normal.zeta = physics::damping_ratio(s.restitution);
   law.normal.rate = s.gamman_rate;
   law.tangential.kt = s.kt_over_kn * s.kn;
   law.effective_mass = s.effective_mass;

@@ -4,7 +4,8 @@
 //               positive, the dashpot opposes the relative normal motion. The paper writes
 //               F_n = k_n delta - gamma_n delta_dot with delta_dot the separation rate.)
 //   damping     gamma_n = 2 zeta sqrt(m_eff k_n), zeta = -ln e / sqrt(pi^2 + ln^2 e), or
-//               LIGGGHTS hooke/stiffness: gamma_n = m_eff * gamman_rate
+//               LIGGGHTS hooke/stiffness: gamma_n = m_eff * gamman_rate (one implementation,
+//               physics/linear_contact.h, shared with the scene's dt limits)
 //   tangential  linear history spring F_t = -k_t xi, k_t = 2 k_n / 7, |F_t| <= mu |F_n| with the
 //               spring truncated while sliding (xi = -F_t/k_t), no tangential dashpot; xi is
 //               rotated into the current tangent plane (length kept) before each increment.
@@ -13,6 +14,7 @@
 //               Technol. 416 (2023) 118209).
 #pragma once
 #include "minimal_dem/vec3.h"
+#include "rodflow/physics/linear_contact.h"
 #include "rodflow/scene/scene.h"
 
 namespace rodflow::dem {
@@ -21,7 +23,7 @@ struct NormalSpringDashpot {
   double kn = 5e6;
   double zeta = 0.0;         // damping ratio from e (used when rate == 0)
   double rate = 0.0;         // LIGGGHTS gamman (1/time), used when > 0
-  double gamma(double m_eff) const { return rate > 0 ? m_eff * rate : 2.0 * zeta * std::sqrt(m_eff * kn); }
+  double gamma(double m_eff) const { return physics::normal_damping(m_eff, kn, zeta, rate); }
   // Scalar normal force along n (positive = repulsive); delta > 0 overlap, vn = relative
   // normal velocity (v_i - v_j) . n with n pointing from j to i (vn < 0 approaching).
   double force(double delta, double vn, double m_eff) const { return kn * delta - gamma(m_eff) * vn; }

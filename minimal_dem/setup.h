@@ -1,4 +1,4 @@
-// From a scene file (rodflow::scene::Scene, DESIGN.md §8) to the engine's Setup: templates,
+// From a scene file (rodflow::scene::Scene, docs/scene-file.md) to the engine's Setup: templates,
 // bodies, walls and the contact law. Custom scenes map one to one; the bumpy lattice of the
 // paper's walls (fixed d = 1 spheres on a triangular lattice of spacing 1.5d, Sec. II) is built
 // here for the presets.

@@ -2,9 +2,9 @@
 // integrated with velocity Verlet for translation and, for rotation, the space-frame angular
 // momentum L kicked by the torque around an exact torque-free rotation of the symmetric top
 // (kick - free rotor - kick, the splitting of NO_SQUISH, Miller et al., J. Chem. Phys. 116
-// (2002) 8649, with its free-rotor sub-steps replaced by the closed-form rotation: every clump
-// here is axisymmetric). The quaternion is advanced by products of unit quaternions
-// (norm-preserving). Contact law: contact_law.h (paper Sec. II).
+// (2002) 8649, with its free-rotor sub-steps replaced by the closed-form rotation of
+// rigid_rotation.h: every clump here is axisymmetric). The quaternion is advanced by products
+// of unit quaternions (norm-preserving). Contact law: contact_law.h (paper Sec. II).
 //
 // Step n -> n+1:
 //   v += dt/2 F/M, L += dt/2 T; x += dt v; q <- free rotor(L, dt); walls move;
@@ -27,6 +27,7 @@
 
 #include "minimal_dem/contact_law.h"
 #include "minimal_dem/neighbor_list.h"
+#include "minimal_dem/thread_team.h"
 #include "minimal_dem/vec3.h"
 #include "rodflow/geometry/clump_template.h"
 
@@ -158,7 +159,8 @@ class System {
     double inv_m, mu;
   };
 
-  // The pieces of a step, each for one body, sphere row or all walls (system.cpp).
+  // The pieces of a step, each for one body, sphere row or all walls (sphere_images.cpp,
+  // contact_forces.cpp; the step itself in step.cpp).
   // Body b's axis, levers, sphere positions (x_b + lever + sphere_shift_: the continuation of
   // the list-build positions) and kin_; returns the largest squared displacement of its spheres
   // since the build (0 before the first build).
@@ -183,7 +185,6 @@ class System {
   void sum_body(int b);
   void sum_walls();
   void compute_forces();
-  void choose_team(int choice, double seconds);  // after a step that took seconds with team choice
 
   Setup setup_;
   double dt_;
@@ -212,15 +213,7 @@ class System {
   std::vector<Vec3> wall_base_;          // creation position of wall spheres (index - n_grain)
   // pairs
   NeighborList nlist_;
-  // Team size of the steps (not state: results do not depend on it), see parallel_steps().
-  struct Team {
-    int best = 1;                 // 0: one thread, 1: all threads
-    double pace[2] = {0, 0};      // seconds per step measured with each (0: not yet)
-    int probe_left = 0;           // steps left in a trial of the other choice
-    double probe_seconds = 0;
-    std::int64_t next_probe = 0, gap = 0;
-  };
-  Team team_;
+  ThreadTeam team_;  // team size of the steps (not state: results do not depend on it)
   std::int64_t parallel_steps_ = 0;
   std::vector<SphereKin> kin_;  // per sphere
   // Per pair, its j side (force on j, torque on j about its centre; i's side is summed at once),

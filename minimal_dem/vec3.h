@@ -1,6 +1,6 @@
 // Small fixed-size vector and unit-quaternion algebra for the engine (header only).
 // Quaternions are scalar first (w, x, y, z) and rotate body-frame vectors into the space frame,
-// as in the trajectory schema (DESIGN.md §4).
+// as in the trajectory schema (docs/trajectory-schema.md).
 #pragma once
 #include <cmath>
 

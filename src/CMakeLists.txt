@@ -19,7 +19,9 @@ rodflow_module(geometry DEPS rodflow_common)
 rodflow_module(schema DEPS rodflow_geometry Eigen3::Eigen)
 target_include_directories(rodflow_schema PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rodflow_schema PUBLIC ${HDF5_LIBRARIES})
-rodflow_module(scene DEPS rodflow_geometry tomlplusplus::tomlplusplus)
+# physics: the contact law's damping and contact time (used by scene validation and minimal_dem).
+rodflow_module(physics DEPS rodflow_common)
+rodflow_module(scene DEPS rodflow_geometry rodflow_physics tomlplusplus::tomlplusplus)
 rodflow_module(io DEPS rodflow_schema rodflow_scene ZLIB::ZLIB tomlplusplus::tomlplusplus)
 rodflow_module(analysis DEPS rodflow_schema GSL::gsl Eigen3::Eigen)
 rodflow_module(fit DEPS rodflow_common rodflow_schema GSL::gsl Ceres::ceres Eigen3::Eigen)
@@ -29,5 +31,5 @@ rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report minimal_de
 rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene tomlplusplus::tomlplusplus)
 
 add_library(rodflow_core INTERFACE)
-target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io
+target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_physics rodflow_schema rodflow_scene rodflow_io
                       rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_bench)

@@ -12,6 +12,7 @@
 #include "rodflow/analysis/analysis_file.h"
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
+#include "rodflow/scene/scene.h"
 #include "rodflow/schema/h5md_file.h"
 #include "rodflow/version.h"
 
@@ -94,6 +95,7 @@ void register_analyze(CLI::App& root) {
     }
     std::string why;
     if (!o.IsValid(&why)) throw UsageError(why);
+    if (!opt->scene.empty()) (void)scene::load_file(opt->scene);  // validated exactly as simulate validates it
     schema::TrajectoryReader reader(opt->trajectory);
     schema::TrajectoryHeader header = reader.header();
     if (!opt->scene.empty()) apply_scene_file(opt->scene, header.scene);

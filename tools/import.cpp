@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "rodflow/common/error.h"
 #include "rodflow/io/liggghts_import.h"
+#include "rodflow/scene/scene.h"
 
 namespace rodflow::tools {
 namespace {
@@ -76,6 +77,7 @@ void register_import(CLI::App& root) {
     for (const auto& p : opt->inputs) o.inputs.emplace_back(p);
     o.output = opt->output;
     if (opt->dt != 0.0) o.dt = opt->dt;
+    if (!opt->scene.empty()) (void)scene::load_file(opt->scene);  // validated exactly as simulate validates it
     if (!opt->scene.empty()) o.scene = opt->scene;
     o.clumps.spheres_per_clump = opt->spheres_per_clump;
     o.clumps.grain_types = opt->grain_types;

@@ -9,24 +9,27 @@
 namespace rodflow::geometry {
 namespace {
 
+constexpr double kDeckDigits = 1e-6;  // the decks print 7 digits
+constexpr double kRoundOff = 1e-12;   // lattice positions: a few products of O(10) doubles
+
 TEST(BumpLattice, ConfinedShearCell) {
   const auto b = make_bump_lattice(21.0, 10.0, false);
   EXPECT_EQ(b.per_row, 14);
   EXPECT_EQ(b.rows, 7);
   ASSERT_EQ(b.x.size(), 98u);
-  EXPECT_NEAR(b.y[0], 1.102886, 1e-6);  // the decks print 7 digits
-  EXPECT_NEAR(b.y[14], 2.401924, 1e-6);
-  EXPECT_NEAR(b.x[14], 0.75, 1e-12);    // odd rows shifted by half a spacing
-  EXPECT_NEAR(b.x[13], 19.5, 1e-12);
+  EXPECT_NEAR(b.y[0], 1.102886, kDeckDigits);
+  EXPECT_NEAR(b.y[14], 2.401924, kDeckDigits);
+  EXPECT_NEAR(b.x[14], 0.75, kRoundOff);    // odd rows shifted by half a spacing
+  EXPECT_NEAR(b.x[13], 19.5, kRoundOff);
 }
 
 TEST(BumpLattice, PeriodicY) {
   const auto b = make_bump_lattice(21.0, 8 * kBumpRowSpacing, true);
   EXPECT_EQ(b.rows, 8);
   EXPECT_EQ(b.x.size(), 112u);
-  EXPECT_NEAR(b.y[0], 0.649519, 1e-6);
+  EXPECT_NEAR(b.y[0], 0.649519, kDeckDigits);
   // The periodic image of the last row continues the lattice: spacing across the boundary.
-  EXPECT_NEAR(b.y[0] + 8 * kBumpRowSpacing - b.y.back(), kBumpRowSpacing, 1e-12);
+  EXPECT_NEAR(b.y[0] + 8 * kBumpRowSpacing - b.y.back(), kBumpRowSpacing, kRoundOff);
 }
 
 TEST(BumpLattice, RefusesCellsThatBreakThePeriod) {

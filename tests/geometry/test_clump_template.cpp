@@ -10,6 +10,10 @@
 namespace rodflow::geometry {
 namespace {
 
+constexpr double kRoundOff = 1e-14;        // one sphere's closed forms, a few operations
+constexpr double kSumRoundOff = 1e-13;     // the union's piecewise sums, tens of operations
+constexpr double kLengthRoundOff = 1e-12;  // offsets and centres of several spheres, relative to d
+
 // Volume and inertia by a fine midpoint rule on the radius profile max_i sqrt(r^2 - (x-c_i)^2).
 // 2e6 cells over a few d: the error of the midpoint rule on the sqrt end-singularities is
 // well below 1e-8, so 1e-8 relative is a meaningful tolerance for exact formulas.
@@ -38,8 +42,8 @@ UnionProperties numeric_union(const std::vector<double>& c, double r) {
 TEST(ClumpTemplate, SingleSphereIsTwoFifthsMR2) {
   const auto t = make_clump_template(1.0);
   EXPECT_EQ(t.spheres, 1);
-  EXPECT_NEAR(t.mass, 1.0, 1e-14);  // rho = 6/pi makes a d = 1 sphere weigh m = 1
-  for (double i : t.inertia) EXPECT_NEAR(i, 0.4 * 1.0 * 0.25, 1e-14);  // 0.4 m r^2, r = 1/2
+  EXPECT_NEAR(t.mass, 1.0, kRoundOff);  // rho = 6/pi makes a d = 1 sphere weigh m = 1
+  for (double i : t.inertia) EXPECT_NEAR(i, 0.4 * 1.0 * 0.25, kRoundOff);  // 0.4 m r^2, r = 1/2
 }
 
 TEST(ClumpTemplate, TableOneMassRatios) {
@@ -53,7 +57,7 @@ TEST(ClumpTemplate, TableOneMassRatios) {
     EXPECT_LE(std::abs(t.mass_ratio - mp[i]), 0.005 + 1e-12) << "R = " << R[i] << ": " << t.mass_ratio;
   }
   // REFERENCE-VALUES.md: R = 2 with 3 spheres is exactly 2.375 (19/8).
-  EXPECT_NEAR(make_clump_template(2.0).mass_ratio, 2.375, 1e-13);
+  EXPECT_NEAR(make_clump_template(2.0).mass_ratio, 2.375, kSumRoundOff);
 }
 
 TEST(ClumpTemplate, TwoSphereLensFormula) {
@@ -62,7 +66,7 @@ TEST(ClumpTemplate, TwoSphereLensFormula) {
     const auto t = make_clump_template(1.0 + s, 2);
     const double r = 0.5;
     const double exact = 2 * 4.0 / 3.0 * kPi * r * r * r - kPi * (4 * r + s) * (2 * r - s) * (2 * r - s) / 12;
-    EXPECT_NEAR(t.volume, exact, 1e-13) << "s = " << s;
+    EXPECT_NEAR(t.volume, exact, kSumRoundOff) << "s = " << s;
   }
 }
 
@@ -74,11 +78,11 @@ TEST(ClumpTemplate, AgreesWithNumericalIntegration) {
     const auto exact = union_of_collinear_spheres(c, 0.5);
     const auto num = numeric_union(c, 0.5);
     EXPECT_TRUE(test::near_relative(exact.volume, num.volume, 1e-8)) << R;
-    EXPECT_NEAR(exact.centre, 0.3, 1e-12) << R;
+    EXPECT_NEAR(exact.centre, 0.3, kLengthRoundOff) << R;
     EXPECT_TRUE(test::near_relative(exact.centre, num.centre, 1e-8)) << R;
     EXPECT_TRUE(test::near_relative(exact.inertia_axial, num.inertia_axial, 1e-8)) << R;
     EXPECT_TRUE(test::near_relative(exact.inertia_transverse, num.inertia_transverse, 1e-8)) << R;
-    EXPECT_NEAR(t.volume, exact.volume, 1e-13);
+    EXPECT_NEAR(t.volume, exact.volume, kSumRoundOff);
   }
 }
 
@@ -88,7 +92,7 @@ TEST(ClumpTemplate, DefaultCountKeepsSpacingAtMostHalfD) {
     ASSERT_GE(t.spheres, 2) << R;
     const double spacing = (R - 1.0) / (t.spheres - 1);
     EXPECT_LE(spacing, 0.5 + 1e-12) << R;
-    EXPECT_NEAR(t.offsets.back() - t.offsets.front() + 1.0, R, 1e-12);  // tip to tip = a
+    EXPECT_NEAR(t.offsets.back() - t.offsets.front() + 1.0, R, kLengthRoundOff);  // tip to tip = a
     EXPECT_GT(t.inertia[1], t.inertia[0]);  // a rod is easier to spin about its axis
   }
 }
@@ -99,6 +103,27 @@ TEST(ClumpTemplate, RejectsImpossibleTemplates) {
   EXPECT_THROW(make_clump_template(1.0, 3), UsageError);
   EXPECT_THROW(make_clump_template(4.0, 2), UsageError);  // spacing 3 d: spheres do not touch
   EXPECT_THROW(make_clump_template(std::nan("")), UsageError);
+}
+
+// Issue 17: R = 1e10 converted a double out of int range (undefined behaviour) and reported
+// "sphere count must be >= 1"; the count is now checked as a double first.
+TEST(ClumpTemplate, HugeAspectRatioIsRefusedByName) {
+  for (double R : {1e10, 1e308}) {
+    try {
+      (void)default_sphere_count(R);
+      FAIL() << "no error for R = " << R;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("aspect ratio"), std::string::npos) << e.what();
+    }
+    try {
+      (void)make_clump_template(R);
+      FAIL() << "no error for R = " << R;
+    } catch (const UsageError& e) {
+      EXPECT_EQ(std::string(e.what()).find("sphere count must be"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(make_clump_template(2.0, kMaxTemplateSpheres + 1), UsageError);
+  EXPECT_EQ(default_sphere_count(20.0), 39);  // within the guard: (20 - 1) / 0.5 + 1
 }
 
 TEST(ClumpTemplate, CommandLineJson) {

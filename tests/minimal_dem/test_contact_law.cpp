@@ -14,6 +14,17 @@
 namespace rodflow::dem {
 namespace {
 
+constexpr double kFiveDigits = 5e-6;       // zeta(0.7) = 0.11281 is quoted to five digits
+constexpr double kQuotedTc1 = 1e-6;        // t_c = 1.414e-3 quoted to four digits
+constexpr double kQuotedTc05 = 1e-7;       // t_c = 9.998e-4 quoted to four digits
+constexpr double kRoundOff = 1e-15;        // one spring update, a few operations on O(1) doubles
+constexpr double kDtRoundOff = 1e-12;      // dt of order 1e-5 computed from t_c
+constexpr double kMomentumRoundOff = 1e-13;  // sums over a few thousand steps of O(1) impulses
+constexpr double kStepsInContact = 2;      // a contact measured in whole steps: within 2 dt
+constexpr double kNormalReboundShare = 0.003;  // of v_n: the rebound's start and end fall between steps
+constexpr double kSlidingShare = 1e-3;     // of the friction impulse: the time discretisation (e = 1)
+constexpr double kLeverBound = 5e-4;       // see the comment at its use
+
 constexpr double kPi = 3.14159265358979323846;
 
 System make(const std::string& toml) {
@@ -86,10 +97,10 @@ std::string format(const char* fmt, const char* a, double b) {
 }
 
 TEST(ContactLaw, DampingRatioAndContactTime) {
-  // REFERENCE-VALUES.md: zeta(0.7) = 0.11281; t_c = 1.006424 pi sqrt(m/kn).
-  EXPECT_NEAR(scene::damping_ratio(0.7), 0.11281, 5e-6);
-  EXPECT_NEAR(oscillator_tc(5e6, 1.0, 0.7), 1.414e-3, 1e-6);
-  EXPECT_NEAR(oscillator_tc(5e6, 0.5, 0.7), 9.998e-4, 1e-7);
+  // zeta(0.7) = 0.11281; t_c = 1.006424 pi sqrt(m/kn).
+  EXPECT_NEAR(scene::damping_ratio(0.7), 0.11281, kFiveDigits);
+  EXPECT_NEAR(oscillator_tc(5e6, 1.0, 0.7), 1.414e-3, kQuotedTc1);
+  EXPECT_NEAR(oscillator_tc(5e6, 0.5, 0.7), 9.998e-4, kQuotedTc05);
   EXPECT_DOUBLE_EQ(scene::damping_ratio(1.0), 0.0);
 }
 
@@ -98,17 +109,17 @@ TEST(ContactLaw, TangentialSpringCapsAndRotates) {
   Vec3 xi{0.1, 0, 0};
   // Elastic: F = -kt (xi + vt dt).
   Vec3 f = t.update(xi, {0, 0, 1}, {0.1, 0, 0}, 1.0, 10.0, 1.0);
-  EXPECT_NEAR(f.x, -0.4, 1e-15);
+  EXPECT_NEAR(f.x, -0.4, kRoundOff);
   // Sliding: |F| = mu |F_n| and the spring is truncated to F/kt.
   f = t.update(xi, {0, 0, 1}, {1.0, 0, 0}, 1.0, 0.5, 1.0);
-  EXPECT_NEAR(norm(f), 0.5, 1e-15);
-  EXPECT_NEAR(xi.x, 0.25, 1e-15);
+  EXPECT_NEAR(norm(f), 0.5, kRoundOff);
+  EXPECT_NEAR(xi.x, 0.25, kRoundOff);
   // A tilted normal: xi is projected into the new tangent plane with its length kept.
   Vec3 xi2{1, 0, 0};
   const Vec3 n = {std::sin(0.3), 0, std::cos(0.3)};
   t.update(xi2, n, {0, 0, 0}, 1.0, 100.0, 100.0);
-  EXPECT_NEAR(dot(xi2, n), 0, 1e-15);
-  EXPECT_NEAR(norm(xi2), 1.0, 1e-15);
+  EXPECT_NEAR(dot(xi2, n), 0, kRoundOff);
+  EXPECT_NEAR(norm(xi2), 1.0, kRoundOff);
 }
 
 TEST(ContactLaw, SphereWallRestitutionAndContactTime) {
@@ -116,11 +127,11 @@ TEST(ContactLaw, SphereWallRestitutionAndContactTime) {
   const double tc = oscillator_tc(5e6, 1.0, 0.7);
   System sys = make(format(kSphereWall, "predicted", tc / 50));
   const Impact r = run_impact(sys, {0, 0, 1}, 0.2);
-  // Predicted damping velocity: -0.08% at t_c/50 (REFERENCE-VALUES.md); 0.2% leaves room for
+  // Predicted damping velocity: -0.08% at t_c/50; 0.2% leaves room for
   // the contact start and end falling between steps.
   EXPECT_TRUE(test::near_relative(-r.v_out / r.v_in, 0.7, 0.002)) << -r.v_out / r.v_in;
   // Contact time measured in whole steps: within 2 dt.
-  EXPECT_NEAR(r.contact_time, tc, 2 * tc / 50);
+  EXPECT_NEAR(r.contact_time, tc, kStepsInContact * tc / 50);
 }
 
 // A sphere that starts far from the walls (many skins away): the engine visits a flat wall only
@@ -156,7 +167,7 @@ velocity = [0.0, 0.0, -2.0]
   // 4.5 d of travel with skin 0.1: a rebuild every 0.05 d, about 90 of them before the contact.
   EXPECT_GT(sys.neighbor_builds() - builds0, 80u);
   EXPECT_TRUE(test::near_relative(-r.v_out / r.v_in, 0.7, 0.002)) << -r.v_out / r.v_in;  // as above: 0.2%
-  EXPECT_NEAR(r.contact_time, tc, 2 * tc / 50);
+  EXPECT_NEAR(r.contact_time, tc, kStepsInContact * tc / 50);
   EXPECT_EQ(sys.velocity()[0].x, 0.0);  // no sidewall force
   EXPECT_EQ(sys.velocity()[0].y, 0.0);
   EXPECT_EQ(sys.plane_report(1).force.y, 0.0);
@@ -205,13 +216,13 @@ velocity = [0.0, 0.0, -1.0]
 [[body]]
 position = [0.0, 0.0, 0.0]
 )");
-  EXPECT_NEAR(sys.dt(), tc / 50, 1e-12);  // the default dt rule at m_eff = 1/2
+  EXPECT_NEAR(sys.dt(), tc / 50, kDtRoundOff);  // the default dt rule at m_eff = 1/2
   const Impact r = run_impact(sys, {0, 0, 1}, 0.2);
   const double vrel = sys.velocity()[0].z - sys.velocity()[1].z;
   EXPECT_TRUE(test::near_relative(vrel, 0.7, 0.002)) << vrel;  // as above: 0.2%
-  EXPECT_NEAR(r.contact_time, tc, 2 * sys.dt());
+  EXPECT_NEAR(r.contact_time, tc, kStepsInContact * sys.dt());
   // Momentum is conserved exactly by the pair force (round-off only).
-  EXPECT_NEAR(sys.total_momentum().z, -1.0, 1e-13);
+  EXPECT_NEAR(sys.total_momentum().z, -1.0, kMomentumRoundOff);
 }
 
 // A clump falling axis-vertical onto a wall: one tip contact. With the contact-point mass the
@@ -313,7 +324,7 @@ TEST(ContactLaw, ObliqueImpactSlidingLimit) {
     EXPECT_NEAR(r.v_after.x, vt - dv, tol * dv) << "e = " << e;
     // omega_y > 0 rolls a sphere towards +x on a floor below it: R omega_y -> 2.5 mu (1+e) v_n.
     EXPECT_NEAR(R * r.w_after.y, 2.5 * dv, 2.5 * tol * dv) << "e = " << e;
-    EXPECT_NEAR(r.v_after.z, e * vn, 0.003 * vn);
+    EXPECT_NEAR(r.v_after.z, e * vn, kNormalReboundShare * vn);
   }
 }
 
@@ -323,7 +334,7 @@ TEST(ContactLaw, SpinningSphereSlidingLimitAndContactAngularMomentum) {
   const double mu = 0.3, R = 0.5, e = 1.0, vn = 1.0;
   const double w0 = 3.0 * 3.5 * mu * (1 + e) * vn / R;
   const Impact slide = oblique(e, 0.0, vn, -w0);  // omega_y < 0: contact point moves +x, friction pushes -x
-  EXPECT_NEAR(std::abs(slide.v_after.x), mu * (1 + e) * vn, 1e-3 * mu * (1 + e) * vn);
+  EXPECT_NEAR(std::abs(slide.v_after.x), mu * (1 + e) * vn, kSlidingShare * mu * (1 + e) * vn);
   // In every regime, the angular momentum about the contact point is conserved (both forces
   // act at that point): m v_x h + I omega_y is constant (I = m R^2 2/5, h = R - delta the
   // lever; floor below the sphere). Sticking impact: small spin, angle 20 deg.
@@ -334,7 +345,7 @@ TEST(ContactLaw, SpinningSphereSlidingLimitAndContactAngularMomentum) {
     const double after = r.v_after.x * R + 0.4 * R * R * r.w_after.y;
     // The lever is h = R - delta, not R: it varies by delta_max / R ~ 1e-3 during the contact,
     // times a tangential impulse <= mu (1+e) v_n = 0.5: 5e-4 bounds the error.
-    EXPECT_NEAR(after, before, 5e-4) << "omega0 = " << w;
+    EXPECT_NEAR(after, before, kLeverBound) << "omega0 = " << w;
   }
 }
 

@@ -12,6 +12,8 @@
 namespace rodflow::dem {
 namespace {
 
+constexpr double kRoundOff = 1e-12;  // periodic shifts: sums of box lengths of order 10
+
 TEST(NeighborList, MatchesBruteForceWithPeriodicImagesAndExclusions) {
   Domain dom;
   dom.lo = {0, 0, -3};
@@ -139,8 +141,8 @@ TEST(NeighborList, PairShiftsGiveTheMinimumImageOfContinuedPositions) {
       if (list.shift_code()[p] != NeighborList::kNoShift) {
         got += list.shifts()[list.shift_code()[p]];
         ++crossing;
-        EXPECT_NEAR(got.x, want.x, 1e-12);
-        EXPECT_NEAR(got.y, want.y, 1e-12);
+        EXPECT_NEAR(got.x, want.x, kRoundOff);
+        EXPECT_NEAR(got.y, want.y, kRoundOff);
       } else {
         EXPECT_EQ(got.x, want.x);
         EXPECT_EQ(got.y, want.y);

@@ -14,6 +14,11 @@
 namespace rodflow::dem {
 namespace {
 
+constexpr double kRoundOff = 1e-12;      // a few operations on O(1) doubles
+constexpr double kMassRoundOff = 1e-9;   // a wall mass of order 1e3 from sums
+constexpr double kOneStepMove = 1e-3;    // the wall moved by at most one step since its placement
+constexpr double kCsvDigits = 1e-7;      // relative: the energy printed as CSV text and read back
+
 scene::Scene small(scene::Kind kind, int n) {
   scene::Scene s = scene::preset(kind);
   s.lx = 21;
@@ -34,7 +39,7 @@ TEST(Preparation, ConfinedShearCell) {
   ASSERT_EQ(sys.bumpy_walls(), 2u);
   EXPECT_EQ(sys.setup().bumpy[0].spheres.size(), 98u);  // 14 x 7, as the LIGGGHTS deck
   EXPECT_EQ(sys.planes(), 2u);                          // sidewalls
-  EXPECT_NEAR(sys.setup().bumpy[1].mass, 1.2 * 300 * 2.375, 1e-9);
+  EXPECT_NEAR(sys.setup().bumpy[1].mass, 1.2 * 300 * 2.375, kMassRoundOff);
   EXPECT_EQ(sys.max_overlap(), 0.0);  // insertion without overlaps (walls included)
   EXPECT_EQ(run.walls().size(), 4u);
   EXPECT_EQ(run.stage(), "settle");
@@ -43,13 +48,13 @@ TEST(Preparation, ConfinedShearCell) {
   double zmax = -1e9;
   for (std::size_t b = 0; b < sys.bodies(); ++b)
     zmax = std::max(zmax, sys.position()[b].z + 0.5 * std::abs(body_x(sys.orientation()[b]).z));
-  EXPECT_NEAR(sys.bumpy_report(1).position.z, zmax + 1.2, 1e-3);  // moved by at most one step since
+  EXPECT_NEAR(sys.bumpy_report(1).position.z, zmax + 1.2, kOneStepMove);  // moved by at most one step since
   EXPECT_EQ(sys.bumpy_report(0).velocity.x, 1.0);
   EXPECT_GT(run.settle_kinetic_energy(), 0);
   run.advance(10);
   EXPECT_LT(sys.bumpy_report(1).velocity.z, 0);  // free in z, falling under its weight
   EXPECT_EQ(sys.bumpy_report(1).velocity.x, 0.0);
-  EXPECT_NEAR(run.shear_start(), 0.004, 1e-12);
+  EXPECT_NEAR(run.shear_start(), 0.004, kRoundOff);
 }
 
 TEST(Preparation, SimpleShearAndHeap) {
@@ -65,13 +70,13 @@ TEST(Preparation, SimpleShearAndHeap) {
   scene::Scene h = small(scene::Kind::kSsh, 200);
   dem::Run b(h);
   EXPECT_EQ(b.system().bumpy_walls(), 1u);  // no top wall
-  for (std::size_t i = 0; i < b.system().bodies(); ++i) EXPECT_NEAR(body_x(b.system().orientation()[i]).x, 1.0, 1e-12);
+  for (std::size_t i = 0; i < b.system().bodies(); ++i) EXPECT_NEAR(body_x(b.system().orientation()[i]).x, 1.0, kRoundOff);
   b.advance(200);  // end of settling: the preparation slope
   EXPECT_EQ(b.stage(), "prep");
-  EXPECT_NEAR(b.system().setup().gravity.x, std::sin(60 * geometry::kPi / 180), 1e-12);
+  EXPECT_NEAR(b.system().setup().gravity.x, std::sin(60 * geometry::kPi / 180), kRoundOff);
   b.advance(100);
   EXPECT_EQ(b.stage(), "drive");
-  EXPECT_NEAR(b.system().setup().gravity.x, std::sin(42 * geometry::kPi / 180), 1e-12);
+  EXPECT_NEAR(b.system().setup().gravity.x, std::sin(42 * geometry::kPi / 180), kRoundOff);
 }
 
 TEST(Preparation, EnergyLedgerClosesAcrossSlopeChanges) {
@@ -132,7 +137,7 @@ TEST(Simulate, WritesATrajectoryThatReadsBack) {
   EXPECT_EQ(r.header().bodies(), 100u);
   EXPECT_EQ(r.header().scene.string("drive", ""), "bottom");
   EXPECT_EQ(r.header().scene.number("sidewalls", -1), 1.0);
-  EXPECT_NEAR(r.header().scene.number("shear_start", -1), 0.004, 1e-12);
+  EXPECT_NEAR(r.header().scene.number("shear_start", -1), 0.004, kRoundOff);
   ASSERT_EQ(r.header().walls.size(), 4u);
   EXPECT_EQ(r.header().walls[1].name, "top");
   const auto last = r.read(r.frames() - 1);
@@ -149,7 +154,7 @@ TEST(Simulate, WritesATrajectoryThatReadsBack) {
     if (!line.empty()) lines.push_back(line);
   ASSERT_EQ(lines.size(), 1 + r.frames()) << out;
   const double ke = std::stod(lines.back().substr(lines.back().find(',') + 1));
-  EXPECT_NEAR(ke, last.observables[0], 1e-7 * std::max(1.0, std::abs(last.observables[0])));
+  EXPECT_TRUE(test::near_relative(ke, last.observables[0], kCsvDigits));
   EXPECT_EQ(r.header().observables[0], "kinetic_energy");
 }
 

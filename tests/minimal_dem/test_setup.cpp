@@ -13,18 +13,22 @@
 namespace rodflow::dem {
 namespace {
 
+constexpr double kDeckDigits = 1e-6;   // the LIGGGHTS decks print 7 digits
+constexpr double kRoundOff = 1e-15;    // a lattice position of order 1
+constexpr double kReboundDigits = 1e-5;  // the rebound ratio from whole steps of a t_c/50 run
+
 TEST(Setup, BumpLatticeMatchesTheLiggghtsDecks) {
   // CS deck: Lx = 21, Ly = 10: 14 per row, 7 rows at y = 1.102886 + j 1.299038, centred.
   const auto cs = bump_lattice(21.0, 10.0, 0.0, false);
   ASSERT_EQ(cs.size(), 98u);
-  EXPECT_NEAR(cs[0].y, 1.102886, 1e-6);
-  EXPECT_NEAR(cs[14].y - cs[0].y, 1.299038, 1e-6);
-  EXPECT_NEAR(cs[14].x, 0.75, 1e-15);  // odd rows shifted by half a spacing
+  EXPECT_NEAR(cs[0].y, 1.102886, kDeckDigits);
+  EXPECT_NEAR(cs[14].y - cs[0].y, 1.299038, kDeckDigits);
+  EXPECT_NEAR(cs[14].x, 0.75, kRoundOff);  // odd rows shifted by half a spacing
   // SS deck: Ly = 8 rows, periodic: 112 spheres, rows at 0.649519 + j 1.299038.
   const double ly = 8 * 1.5 * std::sqrt(3.0) / 2;
   const auto ss = bump_lattice(21.0, ly, 0.0, true);
   ASSERT_EQ(ss.size(), 112u);
-  EXPECT_NEAR(ss[0].y, 0.649519, 1e-6);
+  EXPECT_NEAR(ss[0].y, 0.649519, kDeckDigits);
   // Every sphere has 6 neighbours at 1.5 in the periodic lattice.
   for (std::size_t i = 0; i < ss.size(); i += 17) {
     int near = 0;
@@ -89,7 +93,7 @@ position = [0.0, 0.0, 0.6]
 velocity = [0.0, 0.0, -1.0]
 )") + kLiggghtsContact;
   System sys(custom_setup(scene::resolve(scene::from_toml(text, "val_a"))));
-  EXPECT_NEAR(rebound_ratio(sys, 0, 0.4), 0.7004931574, 1e-5);
+  EXPECT_NEAR(rebound_ratio(sys, 0, 0.4), 0.7004931574, kReboundDigits);
 }
 
 TEST(Setup, LiggghtsClumpAxisVerticalOnWall) {

@@ -17,6 +17,10 @@
 namespace rodflow::dem {
 namespace {
 
+constexpr double kRoundOff = 1e-12;      // a few thousand steps of O(1) rotations or sums
+constexpr double kAngleRoundOff = 1e-9;  // a rotation angle accumulated over many steps
+constexpr double kPathRoundOff = 1e-9;   // a displacement of order 1 summed over ~1e3 steps
+
 constexpr double kPi = 3.14159265358979323846;
 
 scene::Scene custom(const std::string& toml) { return scene::resolve(scene::from_toml(toml, "test scene")); }
@@ -62,13 +66,13 @@ angular_velocity = [3.0, 1.0, 0.0]
   const Vec3 wb = rotate(qi, sys.angular_velocity(0));
   const double t = steps * setup.dt;
   const double phi = (I.x - I.y) / I.y * 3.0 * t;
-  EXPECT_NEAR(wb.x, 3.0, 1e-12);
+  EXPECT_NEAR(wb.x, 3.0, kRoundOff);
   // (omega_y + i omega_z) = (1 + 0 i) exp(i phi) (REFERENCE-VALUES.md; Euler's equations
   // d omega_y/dt = -Omega omega_z, d omega_z/dt = Omega omega_y, Omega = (I_x - I_p)/I_p omega_x).
-  EXPECT_NEAR(std::hypot(wb.y, wb.z), 1.0, 1e-12);
+  EXPECT_NEAR(std::hypot(wb.y, wb.z), 1.0, kRoundOff);
   const double got = std::atan2(wb.z, wb.y);
   const double want = std::remainder(phi, 2 * kPi);
-  EXPECT_NEAR(std::remainder(got - want, 2 * kPi), 0.0, 1e-9) << "phi = " << phi;
+  EXPECT_NEAR(std::remainder(got - want, 2 * kPi), 0.0, kAngleRoundOff) << "phi = " << phi;
 }
 
 // A sphere resting on a plane z = 0 under gravity tilted by psi (x down the slope).
@@ -285,10 +289,10 @@ TEST(System, SkinGuardFlagsAStaleVerletList) {
   sys.run(steps);
   const auto& g = sys.skin_guard();
   EXPECT_EQ(g.events, steps / k);
-  EXPECT_NEAR(g.first_time, k * s.dt, 1e-12);
-  EXPECT_NEAR(g.first_displacement, k * step_move, 1e-9);  // straight lines, exact up to rounding
-  EXPECT_NEAR(g.first_step_bound, step_move, 1e-12);
-  EXPECT_NEAR(g.worst_displacement, k * step_move, 1e-9);
+  EXPECT_NEAR(g.first_time, k * s.dt, kRoundOff);
+  EXPECT_NEAR(g.first_displacement, k * step_move, kPathRoundOff);  // straight lines
+  EXPECT_NEAR(g.first_step_bound, step_move, kRoundOff);
+  EXPECT_NEAR(g.worst_displacement, k * step_move, kPathRoundOff);
   EXPECT_THROW(sys.set_neighbor_check_every(0), rodflow::UsageError);
 }
 
@@ -311,8 +315,8 @@ position = [1.5, 0.5, 2.0]
   const double psi = 30 * kPi / 180;
   sys.set_gravity({std::sin(psi), 0, -std::cos(psi)});
   const double want = -m * (std::sin(psi) * 1.5 + (1 - std::cos(psi)) * 2.0);  // -M (g_new - g_old) . x
-  EXPECT_NEAR(sys.gravity_work(), want, 1e-12);
-  EXPECT_NEAR(sys.potential_energy() - e_before, sys.gravity_work(), 1e-12);
+  EXPECT_NEAR(sys.gravity_work(), want, kRoundOff);
+  EXPECT_NEAR(sys.potential_energy() - e_before, sys.gravity_work(), kRoundOff);
 }
 
 }  // namespace

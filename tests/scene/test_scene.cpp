@@ -7,10 +7,15 @@
 
 #include "rodflow/common/error.h"
 #include "rodflow/geometry/clump_template.h"
+#include "rodflow/scene/limits.h"
 #include "test_util.h"
 
 namespace rodflow::scene {
 namespace {
+
+constexpr double kRoundOff = 1e-12;         // a few operations on doubles of order 1 to 10
+constexpr double kQuotedTcDigits = 2e-9;    // t_c quoted to 4 digits: 1e-4 of dt = 2e-5
+constexpr double kQuotedRatioDigits = 5e-4;  // the ratio 1.810 is quoted to 3 decimals
 
 TEST(Scene, TableOneParticleCounts) {
   // Paper Table 1 (N_p rounded to tens by the authors): the exact rule must land within +-15.
@@ -31,15 +36,15 @@ TEST(Scene, DerivedLxAndDt) {
   // 20a = 40 -> 26.67 periods of 1.5 -> 27 -> 40.5.
   EXPECT_DOUBLE_EQ(cs.lx, 40.5);
   // dt = t_c/50 at m_eff = m_p/2 = 1.1875 (translational, R = 2):
-  // t_c = 1.006424 pi sqrt(1.1875/5e6) = 1.5409e-3 (REFERENCE-VALUES.md factor) -> 3.0818e-5.
+  // t_c = 1.006424 pi sqrt(1.1875/5e6) = 1.5409e-3 -> 3.0818e-5.
   EXPECT_TRUE(test::near_relative(cs.dt / 1e-5, 1.006424 * geometry::kPi * std::sqrt(1.1875 / 5e6) / 50 / 1e-5, 1e-6));
   Scene sph = preset(Kind::kCs);
   sph.aspect_ratio = 1.0;
-  // spheres: t_c = 9.998e-4 (REFERENCE-VALUES.md) -> dt = 2.0e-5 to 4 digits.
-  EXPECT_NEAR(resolve(sph).dt, 9.998e-4 / 50, 2e-9);
+  // spheres: t_c = 9.998e-4 -> dt = 2.0e-5 to 4 digits.
+  EXPECT_NEAR(resolve(sph).dt, 9.998e-4 / 50, kQuotedTcDigits);
   // SS: Ly rounded to an even number of lattice rows: 8 x 1.299038 = 10.392305 (as the LIGGGHTS deck).
   const Scene ss = resolve(preset(Kind::kSs));
-  EXPECT_NEAR(ss.ly, 8 * 1.5 * std::sqrt(3.0) / 2, 1e-12);
+  EXPECT_NEAR(ss.ly, 8 * 1.5 * std::sqrt(3.0) / 2, kRoundOff);
   EXPECT_DOUBLE_EQ(ss.lx, 40.5);
   EXPECT_EQ(resolve(preset(Kind::kSsh)).n_particles, 6000);
   // resolve is idempotent: a written scene is a fixed point.
@@ -54,11 +59,11 @@ TEST(Scene, ContactPointMassGivesSmallerDt) {
   s.effective_mass = EffectiveMass::kContactPoint;
   // Tip sphere (offset o = 0.5) with the normal across the axis: |r x n| = o, so per body
   // m = 1/(1/M + o^2/I_perp) = 1/(1/2.375 + 0.25/0.733203) = M/1.810 (I_perp from `rodflow clump -R 2`;
-  // REFERENCE-VALUES.md quotes M/2.30, which needs |r x n| = 0.63 > o: not reachable on a sphere
+  // An earlier estimate quoted M/2.30, which needs |r x n| = 0.63 > o: not reachable on a sphere
   // of this clump). Two such bodies: half of it.
   const auto t = geometry::make_clump_template(2.0);
-  EXPECT_NEAR(smallest_effective_mass(s), 0.5 / (1 / t.mass + 0.25 / t.inertia[1]), 1e-12);
-  EXPECT_NEAR(t.mass / (2 * smallest_effective_mass(s)), 1.810, 5e-4);
+  EXPECT_NEAR(smallest_effective_mass(s), 0.5 / (1 / t.mass + 0.25 / t.inertia[1]), kRoundOff);
+  EXPECT_NEAR(t.mass / (2 * smallest_effective_mass(s)), 1.810, kQuotedRatioDigits);
   EXPECT_LT(resolve(s).dt, resolve(preset(Kind::kCs)).dt);
 }
 
@@ -139,6 +144,122 @@ TEST(SceneCommand, WritesPresetAndRejectsUnknownKey) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.toml"));
   ASSERT_EQ(test::run_rodflow("scene --preset ssh --json -o " + (dir / "ssh.toml").string(), &out), 0) << out;
   EXPECT_NE(out.find("\"n_particles\": 6000"), std::string::npos) << out;
+}
+
+// Issue 17: an empty file, or one without [scene], ran the default 4211-body scene.
+TEST(Scene, EmptyTextOrNoSceneTableIsRefused) {
+  for (const char* text : {"", "\n# a comment only\n", "[run]\nseed = 3\n"}) {
+    try {
+      from_toml(text, "empty.toml");
+      FAIL() << "no error for '" << text << "'";
+    } catch (const DataError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("empty.toml"), std::string::npos) << m;
+      EXPECT_NE(m.find("[scene]"), std::string::npos) << m;
+    }
+  }
+}
+
+TEST(Scene, ReadRefusesDirectoryAndMissingFile) {
+  test::TempDir dir;
+  for (const auto& path : {dir.path(), dir / "missing.toml"}) {
+    try {
+      (void)read(path);
+      FAIL() << "no error for " << path;
+    } catch (const DataError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.find(path.string()), 0u) << m;  // the message starts with the user's path
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    }
+  }
+  try {
+    (void)load_file(dir.path());
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Scene, LoadFileValidatesAndResolvesAsSimulateDoes) {
+  test::TempDir dir;
+  const Scene cs = resolve(preset(Kind::kCs));
+  {
+    std::ofstream(dir / "cs.toml") << to_toml(cs);
+    std::ofstream(dir / "typo.toml") << "[scene]\naspect_ratoi = 2.0\n";
+    std::ofstream(dir / "type.toml") << "[scene]\nly = \"wide\"\n";
+    std::ofstream(dir / "dt.toml") << "[scene]\n[run]\ndt = -1e-5\n";
+    std::ofstream(dir / "nan.toml") << "[scene]\nly = nan\n";
+    std::ofstream(dir / "preset.toml") << "[scene]\nkind = \"cs2\"\n";
+  }
+  EXPECT_EQ(to_toml(load_file(dir / "cs.toml")), to_toml(cs));
+  const std::pair<const char*, const char*> bad[] = {{"typo.toml", "[scene] aspect_ratoi"}, {"type.toml", "[scene] ly"},
+                                                     {"dt.toml", "[run] dt"},                {"nan.toml", "[scene] ly"},
+                                                     {"preset.toml", "[scene] kind"}};
+  for (const auto& [file, key] : bad) {
+    try {
+      (void)load_file(dir / file);
+      FAIL() << file << ": no error";
+    } catch (const DataError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(file), std::string::npos) << m;
+      EXPECT_NE(m.find(key), std::string::npos) << m;
+    }
+  }
+}
+
+// Issue 17: limits that follow from physics (limits.h, docs/limits.md), checked with the key
+// named, before anything is built from the value.
+TEST(Scene, LimitsAreCheckedWithTheKeyNamed) {
+  struct Case {
+    const char* key;
+    const char* value;
+    const char* named;
+  };
+  const Case cases[] = {
+      {"aspect_ratio", "25", "[scene] aspect_ratio"},    {"aspect_ratio", "1e10", "[scene] aspect_ratio"},
+      {"spheres_per_clump", "100", "[scene] spheres_per_clump"}, {"n_particles", "2000000", "[scene] n_particles"},
+      {"lx", "5000", "[scene] lx"},                       {"ly", "5000", "[scene] ly"},
+      {"skin", "5", "[run] skin"},
+  };
+  for (const Case& c : cases) {
+    Scene s = preset(Kind::kCs);
+    set(s, c.key, c.value);
+    try {
+      validate(s, "limits.toml");
+      FAIL() << c.key << " = " << c.value << ": no error";
+    } catch (const DataError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(c.named), std::string::npos) << m;
+      EXPECT_NE(m.find("docs/limits.md"), std::string::npos) << m;
+    }
+  }
+  // n_particles within its own limit but too many spheres in all (64 per clump).
+  Scene many = preset(Kind::kCs);
+  many.aspect_ratio = 20;
+  many.spheres_per_clump = 64;
+  many.n_particles = 500000;
+  EXPECT_THROW(validate(many, "spheres.toml"), DataError);
+  // The largest values within the limits still validate.
+  Scene edge = preset(Kind::kCs);
+  edge.aspect_ratio = limits::kMaxAspectRatio;
+  edge.spheres_per_clump = limits::kMaxSpheresPerClump;
+  EXPECT_NO_THROW(validate(edge, "edge.toml"));
+}
+
+TEST(Scene, CustomBodyAndWallLimits) {
+  // Issue 17: a custom body's aspect ratio of 1e308 converted a double out of int range.
+  try {
+    from_toml("[scene]\nkind = \"custom\"\n[[body]]\nposition = [5.0, 5.0, 5.0]\naspect_ratio = 1e308\n", "body.toml");
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("[[body]] aspect_ratio"), std::string::npos) << m;
+    EXPECT_EQ(m.find("sphere count"), std::string::npos) << m;
+  }
+  std::string walls = "[scene]\nkind = \"custom\"\n";
+  for (int i = 0; i < 33; ++i) walls += "[[wall]]\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n";
+  EXPECT_THROW(from_toml(walls, "walls.toml"), DataError);
+  EXPECT_THROW(from_toml("[scene]\nkind = \"custom\"\n[box]\nhi = [2000.0, 10.0, 10.0]\n", "box.toml"), DataError);
 }
 
 }  // namespace

@@ -1,3 +1,5 @@
+// Clump templates: sphere counts, offsets and the exact mass properties of the union
+// (clump_template.h; paper Sec. II and Table 1).
 #include "rodflow/geometry/clump_template.h"
 
 #include <algorithm>
@@ -69,7 +71,15 @@ int default_sphere_count(double R) {
   if (R == 1.0) return 1;
   for (const auto& pc : kPaperCounts)
     if (std::abs(R - pc.aspect_ratio) < 1e-9) return pc.spheres;
-  return static_cast<int>(std::ceil((R - 1.0) / 0.5 - 1e-12)) + 1;
+  // The count as a double first: converting an out-of-range double to int is undefined.
+  const double count = std::ceil((R - 1.0) / 0.5 - 1e-12) + 1;
+  if (!(count <= kMaxTemplateSpheres)) {
+    std::ostringstream m;
+    m << "clump: aspect ratio " << R << " would need " << count << " spheres, more than a template holds ("
+      << kMaxTemplateSpheres << ")";
+    throw UsageError(m.str());
+  }
+  return static_cast<int>(count);
 }
 
 ClumpTemplate make_clump_template(double R, int spheres, double diameter) {
@@ -93,6 +103,9 @@ ClumpTemplate make_clump_template(double R, int spheres, double diameter) {
     t.rule = "user count";
   }
   if (spheres < 1) throw UsageError("clump: sphere count must be >= 1");
+  if (spheres > kMaxTemplateSpheres)
+    throw UsageError("clump: " + std::to_string(spheres) + " spheres, more than a template holds (" +
+                     std::to_string(kMaxTemplateSpheres) + ")");
   if (spheres == 1 && R != 1.0) throw UsageError("clump: one sphere can only make R = 1");
   if (spheres > 1 && R == 1.0) throw UsageError("clump: R = 1 is a single sphere (got " + std::to_string(spheres) + " spheres)");
   const double length = (R - 1.0) * diameter;

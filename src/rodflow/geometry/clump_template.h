@@ -44,13 +44,18 @@ struct UnionProperties {
 UnionProperties union_of_collinear_spheres(std::span<const double> centres, double radius,
                                            double density = kDensity);
 
+// The most spheres a template holds: a guard of the arithmetic (the scene's own, physical limit
+// is far lower: scene/limits.h, docs/limits.md).
+inline constexpr int kMaxTemplateSpheres = 1 << 20;
+
 // The default sphere count for aspect ratio R: the paper's counts at its six aspect ratios
 // (pinned by Table 1's m_p/m and N_p: 3, 4, 3, 3, 5, 7 for R = 1.2, 1.5, 1.8, 2, 3, 4), otherwise
 // the smallest count whose centre spacing is at most d/2 (the paper's minimum overlap); 1 at R = 1.
+// Throws UsageError for R < 1 or a count above kMaxTemplateSpheres (an R of about 5e5).
 int default_sphere_count(double aspect_ratio);
 
 // Builds the template. spheres = 0 picks default_sphere_count(R). Throws UsageError for R < 1,
-// a count < 1, a single sphere with R != 1, or a spacing >= d (spheres would not touch).
+// a count < 1 or above kMaxTemplateSpheres, a single sphere with R != 1, or a spacing >= d (spheres would not touch).
 ClumpTemplate make_clump_template(double aspect_ratio, int spheres = 0, double diameter = 1.0);
 
 }  // namespace rodflow::geometry

@@ -1,5 +1,7 @@
-// The scene file (DESIGN.md §8): everything a minimal_dem run needs, as one plain struct with
-// the paper's values as defaults, read from and written to TOML (toml++).
+// The scene file (docs/scene-file.md): everything a minimal_dem run needs, as one plain struct
+// with the paper's values as defaults, read from and written to TOML (toml++). Files:
+// scene.cpp (enums, presets), key_table.cpp (the keys), toml_file.cpp (reading, writing),
+// validation.cpp (checks and the limits of limits.h, docs/limits.md), derived.cpp (resolve()).
 //
 // Paper: Pol, Artoni, Richard, "Collective alignment controls rotation frustration in granular
 // flows of elongated particles", Sec. II (CS cell, contact law, Table 1) and App. B (SS, SSH).
@@ -28,6 +30,8 @@
 #include <string>
 #include <vector>
 
+#include "rodflow/physics/linear_contact.h"
+
 namespace rodflow::scene {
 
 enum class Kind { kCs, kSs, kSsh, kCustom };
@@ -36,7 +40,7 @@ enum class Kind { kCs, kSs, kSsh, kCustom };
 //   kContactPoint: 1/(sum_b 1/M_b + (r_b x n) . I_b^-1 (r_b x n)), rotation included.
 enum class EffectiveMass { kTranslational, kContactPoint };
 // Velocity the normal dashpot sees: kPredicted v* = v(n+1/2) + dt/2 a(n) (e within 0.1% at
-// t_c/50, REFERENCE-VALUES.md), or kHalfStep v(n+1/2) as LIGGGHTS does (+1% at t_c/50).
+// t_c/50), or kHalfStep v(n+1/2) as LIGGGHTS does (+1% at t_c/50).
 enum class DampingVelocity { kPredicted, kHalfStep };
 enum class Alignment { kRandom, kAligned };
 
@@ -89,7 +93,7 @@ struct Scene {
   Alignment initial_alignment = Alignment::kRandom;  // ssh preset: aligned (theta = 0)
   // [contact]
   double kn = 5.0e6;
-  double kt_over_kn = 2.0 / 7.0;
+  double kt_over_kn = physics::kPaperTangentialRatio;  // 2/7
   double restitution = 0.7;
   double gamman_rate = 0.0;  // > 0: LIGGGHTS hooke/stiffness damping meff * gamman_rate instead of e
   EffectiveMass effective_mass = EffectiveMass::kTranslational;
@@ -126,11 +130,13 @@ Scene preset(Kind kind);
 // key is "name" or "section.name". Throws UsageError for an unknown key or a bad value.
 void set(Scene& scene, const std::string& key, const std::string& value);
 
-// Checks every value; throws DataError naming `where` and the key.
+// Checks every value, the limits of limits.h first (docs/limits.md); throws DataError naming
+// `where` and the key.
 void validate(const Scene& scene, const std::string& where);
 
 // Fills the derived values: n_particles, lx, ly (y-periodic bumpy scenes), dt. Idempotent.
-Scene resolve(Scene scene);
+// Validates before and after (errors name `where`).
+Scene resolve(Scene scene, const std::string& where = "scene");
 
 // Table 1 rule: N_p = round(25 * Lx0 * Ly / m_p) with Lx0 = 20a when lx = 0, else lx.
 std::int64_t particle_count_rule(const Scene& scene);
@@ -140,17 +146,25 @@ double rounded_lx(const Scene& scene);
 // when there is a single body), with the scene's effective-mass rule and polydispersity.
 double smallest_effective_mass(const Scene& scene);
 
-// Linear spring-dashpot (paper Sec. II): damping ratio for restitution e,
-// zeta = -ln e / sqrt(pi^2 + ln^2 e); gamma_n = 2 zeta sqrt(m_eff kn);
-// contact time t_c = pi / sqrt(kn/m_eff - (gamma_n / 2 m_eff)^2).
-double damping_ratio(double restitution);
+// Linear spring-dashpot (paper Sec. II, physics/linear_contact.h): the damping ratio for
+// restitution e, and the contact time t_c of a contact of effective mass m_eff with the scene's
+// kn, e (or gamman_rate).
+using physics::damping_ratio;
 double contact_time(const Scene& scene, double m_eff);
 // Largest dt the engine accepts for this scene: t_c/10 at the smallest effective mass.
 double max_stable_dt(const Scene& scene);
 
 // TOML: reading checks types, unknown keys and values (errors name `where`, e.g. the file).
+// A text without a [scene] table (an empty file) is refused: it would run the default scene.
 Scene from_toml(const std::string& text, const std::string& where);
+// The text of a scene file; DataError naming the file for a missing or unreadable file or a
+// directory.
+std::string file_text(const std::filesystem::path& path);
+// from_toml(file_text(path), path): validated, not resolved.
 Scene read(const std::filesystem::path& path);
+// The one entry point of every command that takes a scene file: read, validated and resolved
+// exactly as simulate runs it (errors name the file and the key; DataError, exit 1).
+Scene load_file(const std::filesystem::path& path);
 // Every key written out, in section order, with a comment per key.
 std::string to_toml(const Scene& scene);
 

@@ -1,0 +1,69 @@
+// Exact torque-free rotation of an axisymmetric rigid body over one step: the free-rotor
+// sub-step of the engine's kick - free rotor - kick splitting (NO_SQUISH, Miller et al.,
+// J. Chem. Phys. 116 (2002) 8649, with its sub-steps replaced by the closed form that holds for
+// a symmetric top). Quaternions as in vec3.h; every factor is a unit quaternion, so |q| = 1 is
+// kept up to round-off, which renormalised() removes. Header only: called once per body and step.
+#pragma once
+#include <cmath>
+
+#include "minimal_dem/vec3.h"
+
+namespace rodflow::dem {
+
+// sin(h)/h and cos(h) from h^2, by their Taylor series, for h^2 < 1e-4 (every step of a run:
+// omega dt ~ 1e-4): the first omitted terms, h^8/9! < 3e-22 and h^10/10! < 3e-27, are far below one
+// ulp, and the series costs a fraction of a libm sincos (and needs no sqrt for h).
+inline constexpr double kSeriesMaxH2 = 1e-4;
+inline double sinc_series(double h2) { return 1 - h2 * (1.0 / 6) * (1 - h2 * (1.0 / 20) * (1 - h2 * (1.0 / 42))); }
+inline double cos_series(double h2) {
+  return 1 - h2 * 0.5 * (1 - h2 * (1.0 / 12) * (1 - h2 * (1.0 / 30) * (1 - h2 * (1.0 / 56))));
+}
+
+// q times the rotation by angle about the body x axis, (cos h, sin h, 0, 0) with h = angle/2:
+// the quaternion product with the zero terms left out.
+inline Quat times_x_rotation(Quat q, double angle) {
+  const double h = 0.5 * angle, h2 = h * h;
+  double s, c;
+  if (h2 < kSeriesMaxH2) {
+    s = h * sinc_series(h2);
+    c = cos_series(h2);
+  } else {
+    s = std::sin(h);
+    c = std::cos(h);
+  }
+  return {q.w * c - q.x * s, q.w * s + q.x * c, q.y * c + q.z * s, q.z * c - q.y * s};
+}
+
+// Unit quaternion q(1 + eps), renormalised: one Newton step for 1/sqrt(|q|^2) while |eps| is
+// at round-off level (error O(eps^2)), the exact division otherwise.
+inline Quat renormalised(Quat q) {
+  const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+  const double f = std::abs(n2 - 1) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
+  return {q.w * f, q.x * f, q.y * f, q.z * f};
+}
+
+// Free rotation of an axisymmetric rigid body over dt, exact: with L fixed in space and axis a,
+// omega = L/I_p + (1/I_a - 1/I_p)(L.a) a, i.e. a rotation at |L|/I_p about L (space frame)
+// composed with a spin (1/I_a - 1/I_p)(L.a) about the body axis. Both factors are unit
+// quaternions, so |q| = 1 is kept (renormalised against round-off). The space factor is
+// (cos h, sin(h) L/|L|) with h = |L| dt / (2 I_p): for small h, sin(h)/|L| = dt/(2 I_p) sinc(h),
+// so neither |L| nor a division is needed.
+inline Quat free_rotor(Quat q, Vec3 L, double inv_ia, double inv_ip, double dt) {
+  const double l2 = dot(L, L);
+  if (l2 == 0) return q;
+  const double hdt = 0.5 * inv_ip * dt, h2 = l2 * hdt * hdt;
+  double s_over_l, c;
+  if (h2 < kSeriesMaxH2) {
+    s_over_l = hdt * sinc_series(h2);
+    c = cos_series(h2);
+  } else {
+    const double l = std::sqrt(l2), h = l * hdt;
+    s_over_l = std::sin(h) / l;
+    c = std::cos(h);
+  }
+  const Quat space{c, s_over_l * L.x, s_over_l * L.y, s_over_l * L.z};
+  const Vec3 a = body_x(q);
+  return renormalised(times_x_rotation(space * q, (inv_ia - inv_ip) * dot(L, a) * dt));
+}
+
+}  // namespace rodflow::dem
