@@ -122,7 +122,7 @@ Setup preset_setup(const scene::Scene& s) {
 }
 
 Run::Run(const scene::Scene& s) : scene_(s) {
-  if (!(s.dt > 0)) throw UsageError("minimal_dem: the scene is not resolved (dt = 0)");
+  if (!(s.dt > 0)) throw UsageError("minimal_dem: the scene is not resolved ([run] dt = 0)");
   system_ = std::make_unique<System>(preset_setup(s));
   const double dt = s.dt;
   auto steps = [&](double t) { return static_cast<std::int64_t>(std::llround(t / dt)); };

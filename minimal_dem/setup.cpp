@@ -23,10 +23,10 @@ void apply_common(const scene::Scene& s, Setup& setup) {
   setup.mu = s.mu_p;
   const double psi = s.psi_deg * geometry::kPi / 180.0;
   setup.gravity = s.gravity ? Vec3{std::sin(psi), 0, -std::cos(psi)} : Vec3{};
-  if (!(s.dt > 0)) throw UsageError("scene: dt is not resolved (call scene::resolve first)");
+  if (!(s.dt > 0)) throw UsageError("scene: [run] dt is not resolved (call scene::resolve first)");
   const double limit = scene::max_stable_dt(s);
   if (s.dt > limit)
-    throw UsageError("scene: dt = " + std::to_string(s.dt) + " is above the stable limit t_c/10 = " + std::to_string(limit) +
+    throw UsageError("scene: [run] dt = " + std::to_string(s.dt) + " is above the stable limit t_c/10 = " + std::to_string(limit) +
                      " for the smallest effective contact mass " + std::to_string(scene::smallest_effective_mass(s)));
   setup.dt = s.dt;
   setup.skin = s.skin;

@@ -97,7 +97,7 @@ TEST(AnalyzeCli, SceneFileSuppliesMissingKeys) {
   std::ofstream(dir / "bad.toml") << "[scene\n";
   EXPECT_EQ(test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "a.h5").string() + "' --scene '" +
                               (dir / "bad.toml").string() + "'"),
-            2);
+            1);  // bad data in the scene file (scene::load_file, as simulate): exit 1
 }
 
 TEST(AnalyzeCli, ExitCodes) {

@@ -70,7 +70,8 @@ TEST(SceneCommands, ImportAndAnalyzeValidateTheSceneAsSimulate) {
 
 TEST(SceneCommands, SceneRefusesValuesBeyondTheLimitsQuickly) {
   test::TempDir dir;
-  for (const std::string& set : {"aspect_ratio=1e9", "spheres_per_clump=10000000", "n_particles=1e12"}) {
+  for (const char* set_text : {"aspect_ratio=1e9", "spheres_per_clump=10000000", "n_particles=1e12"}) {
+    const std::string set = set_text;
     std::string out;
     const auto start = std::chrono::steady_clock::now();
     EXPECT_EQ(run_limited("scene --preset cs --set " + set + " -o " + (dir / "s.toml").string(), &out), 2) << out;
