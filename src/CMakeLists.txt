@@ -24,8 +24,9 @@ rodflow_module(io DEPS rodflow_schema rodflow_scene ZLIB::ZLIB tomlplusplus::tom
 rodflow_module(analysis DEPS rodflow_schema GSL::gsl Eigen3::Eigen)
 rodflow_module(fit DEPS rodflow_common rodflow_schema GSL::gsl Ceres::ceres Eigen3::Eigen)
 rodflow_module(report DEPS rodflow_common rodflow_analysis nlohmann_json::nlohmann_json)
-# bench: verification runs of the accuracy and stability benchmarks (minimal_dem + analysis + fit).
-rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report minimal_dem)
+# bench: the benchmarks behind `rodflow bench` (speed, accuracy, stability, the LIGGGHTS cross-check).
+rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report rodflow_io rodflow_scene rodflow_schema minimal_dem
+               OpenMP::OpenMP_CXX)
 rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene tomlplusplus::tomlplusplus)
 
 add_library(rodflow_core INTERFACE)

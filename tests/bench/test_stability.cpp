@@ -2,7 +2,7 @@
 // the small cells (40 R = 2 clumps, 1 time unit sheared): every row that runs has no NaN,
 // no lost body, max overlap < 2% d and a ledger within 1%; the rows that must be refused are
 // refused at setup with a reason. The bench cells and the remaining rows: `rodflow bench
-// stability` (README "Stability matrix").
+// stability` (README "Stability matrix", rodflow/bench/stability_report.h).
 #include "rodflow/bench/stability.h"
 
 #include <gtest/gtest.h>

@@ -1,0 +1,241 @@
+// The speed of minimal_dem, and of LIGGGHTS on the same scene (see dem_speed.h).
+#include "rodflow/bench/dem_speed.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "minimal_dem/preparation.h"
+#include "rodflow/bench/engine_run.h"
+#include "rodflow/bench/host.h"
+#include "rodflow/bench/work_directory.h"
+#include "rodflow/common/clock.h"
+#include "rodflow/common/error.h"
+#include "rodflow/geometry/clump_template.h"
+#include "rodflow/io/liggghts_deck.h"
+
+namespace rodflow::bench {
+
+namespace {
+
+// minimal_dem for one clump count: settled once, then the shear segment timed from that state.
+struct SettledBed {
+  scene::Scene scene;
+  std::unique_ptr<dem::Run> run;
+  dem::Run::State settled;
+  std::int64_t settle_steps = 0;
+  double settle_seconds = 0;
+};
+
+SettledBed settle_bed(int clumps, double settle, std::int64_t shear_steps) {
+  SettledBed bed;
+  bed.scene = speed_scene(clumps, settle, shear_steps);
+  Stopwatch settle_clock;
+  bed.run = std::make_unique<dem::Run>(bed.scene);
+  bed.settle_steps = std::llround(bed.scene.settle_time / bed.scene.dt);
+  bed.run->advance(bed.settle_steps);
+  bed.settled = bed.run->state();
+  bed.settle_seconds = settle_clock.seconds();
+  return bed;
+}
+
+// Mean and standard error of the mean (0 for fewer than two values).
+double standard_error(const std::vector<double>& x) {
+  if (x.size() < 2) return 0;
+  double m = 0, v = 0;
+  for (double y : x) m += y;
+  m /= static_cast<double>(x.size());
+  for (double y : x) v += (y - m) * (y - m);
+  return std::sqrt(v / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()));
+}
+
+SpeedRow time_minimal_dem(SettledBed& bed, int clumps, std::int64_t shear_steps, int threads) {
+  dem::Run& run = *bed.run;
+  omp_set_num_threads(threads);
+  run.restore(bed.settled);
+  const std::int64_t builds0 = static_cast<std::int64_t>(run.system().neighbor_builds());
+  const std::int64_t par0 = run.system().parallel_steps();
+  Stopwatch clock;
+  const double cpu0 = process_cpu_seconds();
+  std::vector<double> per_step;
+  std::int64_t done = 0;
+  for (int k = 0; k < kTimingBlocks; ++k) {
+    const std::int64_t n = shear_steps * (k + 1) / kTimingBlocks - done;
+    if (n <= 0) continue;
+    Stopwatch block;
+    run.advance(n);
+    per_step.push_back(block.seconds() / static_cast<double>(n));
+    done += n;
+  }
+  SpeedRow r;
+  r.engine = "minimal_dem";
+  r.clumps = clumps;
+  r.workers = threads;
+  r.grain_spheres = static_cast<double>(run.system().grain_spheres());
+  r.settle_steps = bed.settle_steps;
+  r.shear_steps = shear_steps;
+  const double seconds = clock.seconds(), cpu = process_cpu_seconds() - cpu0;
+  r.s_per_step = seconds / static_cast<double>(shear_steps);
+  r.cpu_s_per_step = cpu / static_cast<double>(shear_steps);
+  r.cpu_share = cpu / seconds;
+  r.s_per_step_err = standard_error(per_step);
+  r.wall_seconds = seconds;
+  r.parallel_fraction = static_cast<double>(run.system().parallel_steps() - par0) / static_cast<double>(shear_steps);
+  r.builds = static_cast<std::int64_t>(run.system().neighbor_builds()) - builds0;
+  return r;
+}
+
+// A LIGGGHTS row: the same scene through the deck writer, run in a temporary folder.
+SpeedRow time_liggghts(int clumps, double settle, std::int64_t shear_steps, int ranks, bool keep) {
+  const std::string what = "bench dem --vs-liggghts";
+  require_liggghts("liggghts", ranks, what);
+  const scene::Scene s = speed_scene(clumps, settle, shear_steps);
+  io::DeckOptions options;
+  options.name = "bench";
+  options.ranks = ranks;
+  options.dumps = false;
+  const io::Deck deck = io::make_liggghts_deck(s, options);
+  const WorkDirectory dir({}, "rodflow-bench-dem", keep);
+  io::write_deck(deck, dir.path());
+  const double cpu0 = children_cpu_seconds();
+  const process::ChildResult run = process::run(liggghts_argv("liggghts", ranks, deck.main_input, "log.bench"),
+                                                combined_log(dir.path() / "screen.bench.txt", dir.path()));
+  const double cpu = children_cpu_seconds() - cpu0;
+  const std::vector<LoopTime> loops = loop_times(dir.path() / "log.bench");
+  if (!run.ok() || loops.empty() || loops.back().steps != shear_steps)
+    throw DataError(what + ": LIGGGHTS run failed (exit status " + std::to_string(run.exit_code) + "; " +
+                    (loops.empty() ? "no 'Loop time' line"
+                                   : "last run had " + std::to_string(loops.back().steps) + " steps, expected " +
+                                         std::to_string(shear_steps)) +
+                    ") in " + (dir.path() / "log.bench").string() +
+                    (keep ? "" : " (removed; rerun with --keep to inspect)"));
+  if (keep) std::cerr << "bench dem: LIGGGHTS run kept in " << dir.path().string() << "\n";
+  SpeedRow r;
+  r.engine = "liggghts";
+  r.clumps = clumps;
+  r.workers = loops.back().procs;
+  r.grain_spheres = static_cast<double>(clumps) * geometry::make_clump_template(s.aspect_ratio, s.spheres_per_clump).spheres;
+  r.settle_steps = std::llround(s.settle_time / s.dt);
+  r.shear_steps = loops.back().steps;
+  r.s_per_step = loops.back().seconds / static_cast<double>(loops.back().steps);
+  r.wall_seconds = run.wall_seconds;
+  // CPU share of the whole run (settling included), applied to the shear loop: an estimate.
+  r.cpu_share = run.wall_seconds > 0 ? cpu / run.wall_seconds : 0;
+  r.cpu_s_per_step = r.s_per_step * r.cpu_share;
+  return r;
+}
+
+}  // namespace
+
+bool DemSpeedOptions::IsValid(std::string* why) const {
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (clumps.empty() || threads.empty() || ranks.empty()) return fail("clumps, threads and ranks must not be empty");
+  for (int c : clumps)
+    if (c < 1) return fail("clumps must be >= 1");
+  for (int r : ranks)
+    if (r < 1 || r > 2) return fail("ranks must be 1 or 2");
+  for (int t : threads)
+    if (t < 0) return fail("threads must be >= 0");
+  if (!(settle > 0)) return fail("settle must be > 0");
+  if (shear_steps < kTimingBlocks) return fail("shear_steps must be >= " + std::to_string(kTimingBlocks));
+  if (repeat < 1) return fail("repeat must be >= 1");
+  return true;
+}
+
+double DemSpeedResult::liggghts_rate(int clumps) const {
+  double best = 0;
+  for (const SpeedRow& r : rows)
+    if (r.engine == "liggghts" && r.clumps == clumps) best = std::max(best, r.rate());
+  return best;
+}
+
+double DemSpeedResult::base_cost(const SpeedRow& x) const {
+  for (const SpeedRow& r : rows)
+    if (r.engine == x.engine && r.workers == x.workers) return r.cost();
+  return x.cost();
+}
+
+scene::Scene speed_scene(int clumps, double settle, std::int64_t shear_steps) {
+  scene::Scene s = scene::preset(scene::Kind::kCs);
+  s.lx = 21.0 * std::max(1, (clumps + 250) / 500);  // 500 clumps per Lx = 21 (whole bump periods)
+  s.n_particles = clumps;
+  s.kn = 5e6;
+  s.mu_p = s.mu_w = 0.3;
+  s.dt = 2e-5;
+  s.settle_time = settle;
+  s.run_time = static_cast<double>(shear_steps) * s.dt;
+  return scene::resolve(s);
+}
+
+void add_round(std::vector<SpeedRow>& rows, SpeedRow r) {
+  for (SpeedRow& x : rows)
+    if (x.engine == r.engine && x.clumps == r.clumps && x.workers == r.workers) {
+      std::vector<double> rounds = x.round_s_per_step;
+      rounds.push_back(r.s_per_step);
+      const double wall = x.wall_seconds + r.wall_seconds;
+      if (r.s_per_step < x.s_per_step) x = r;
+      x.round_s_per_step = rounds;
+      x.wall_seconds = wall;
+      return;
+    }
+  r.round_s_per_step = {r.s_per_step};
+  rows.push_back(r);
+}
+
+std::vector<int> parse_int_list(const std::string& text, const std::string& option) {
+  std::vector<int> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    std::size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size())
+      throw UsageError(option + " wants integers separated by commas (got '" + text + "')");
+    out.push_back(v);
+  }
+  if (out.empty()) throw UsageError(option + " is empty");
+  return out;
+}
+
+DemSpeedResult run_dem_speed(const DemSpeedOptions& o) {
+  std::string why;
+  if (!o.IsValid(&why)) throw UsageError("bench dem: " + why);
+  std::vector<int> threads;
+  for (int t : o.threads) threads.push_back(t > 0 ? t : omp_get_num_procs());
+  if (o.vs_liggghts)
+    for (int r : o.ranks) require_liggghts("liggghts", r, "bench dem --vs-liggghts");
+  DemSpeedResult result;
+  result.options = o;
+  result.cores = omp_get_num_procs();
+  Stopwatch total;
+  result.load_before = load_average();
+  for (int c : o.clumps) {
+    SettledBed bed = settle_bed(c, o.settle, o.shear_steps);
+    for (int round = 0; round < o.repeat; ++round) {
+      if (o.vs_liggghts)
+        for (int r : o.ranks) add_round(result.rows, time_liggghts(c, o.settle, o.shear_steps, r, o.keep));
+      for (int t : threads) {
+        SpeedRow r = time_minimal_dem(bed, c, o.shear_steps, t);
+        // The settling is shared by the rows of this size: each carries its share once.
+        if (round == 0) r.wall_seconds += bed.settle_seconds / static_cast<double>(threads.size());
+        add_round(result.rows, r);
+      }
+    }
+  }
+  result.load_after = load_average();
+  result.wall_seconds = total.seconds();
+  return result;
+}
+
+}  // namespace rodflow::bench

@@ -1,0 +1,78 @@
+// `rodflow bench dem`: the speed of minimal_dem on the downscaled CS scene of the shipped
+// LIGGGHTS timing runs (500 R = 2 clumps, Lx = 21, Ly = 10, kn = 5e6, dt = 2e-5, mu = 0.3;
+// 350000 settling steps (t = 7), then a timed shear segment of 50000 steps in the dense sheared
+// bed). Lx grows by 21 per 500 clumps, so a larger scene is the same bed, longer.
+//
+// For each clump count the bed is settled once, its state captured (Run::state), and the shear
+// segment timed from that same state for every thread count (results are bit-identical for any
+// thread count, so every row times the same trajectory), in 10 blocks: s/step is the mean over the
+// blocks with its standard error. With vs_liggghts the same scene goes through the project's deck
+// writer (io/liggghts_deck.h, no dumps) and LIGGGHTS (engine_run.h) in a temporary folder, timed
+// by its own "Loop time" of the shear run. The engines run one after the other, never at once.
+// repeat N runs N rounds (each: the LIGGGHTS run, then every minimal_dem row from the same settled
+// state), so that both engines sample the same spells of a noisy host; each row keeps its best
+// round (noise only ever slows a run down) and every round's s/step.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rodflow/scene/scene.h"
+
+namespace rodflow::bench {
+
+inline constexpr int kTimingBlocks = 10;  // timing blocks of the shear segment (standard error of s/step)
+
+struct DemSpeedOptions {
+  std::vector<int> clumps = {500};
+  double settle = 7.0;
+  std::int64_t shear_steps = 50000;
+  std::vector<int> threads = {0};  // 0: all cores
+  bool vs_liggghts = false;
+  std::vector<int> ranks = {1};  // LIGGGHTS MPI ranks, 1 or 2
+  bool keep = false;             // keep the LIGGGHTS run folder
+  int repeat = 1;
+  bool IsValid(std::string* why) const;  // the message names the field
+};
+
+struct SpeedRow {
+  std::string engine;  // "minimal_dem" or "liggghts"
+  int clumps = 0;
+  int workers = 0;  // threads (minimal_dem) or MPI ranks (liggghts)
+  double grain_spheres = 0;
+  std::int64_t settle_steps = 0, shear_steps = 0;
+  double s_per_step = 0, s_per_step_err = 0;  // err: standard error over the blocks (0: one block)
+  double wall_seconds = 0;                     // what the row cost, settling included
+  double parallel_fraction = -1;               // minimal_dem: share of steps run by the whole team
+  double cpu_s_per_step = 0;                   // CPU seconds per step (all threads; liggghts: see cpu_share)
+  double cpu_share = 0;                        // CPU seconds over wall seconds (below the workers: a loaded machine)
+  std::int64_t builds = 0;
+  std::vector<double> round_s_per_step;  // every round's s/step (repeat); the row is the best
+  double rate() const { return grain_spheres / s_per_step; }
+  double cost() const { return s_per_step / grain_spheres; }  // s per grain-sphere step
+};
+
+struct DemSpeedResult {
+  DemSpeedOptions options;
+  std::vector<SpeedRow> rows;
+  std::string load_before, load_after;
+  int cores = 0;
+  double wall_seconds = 0;
+  // The best LIGGGHTS rate at a clump count (0: none).
+  double liggghts_rate(int clumps) const;
+  // The cost of the first row with the same engine and workers (the first clump count's).
+  double base_cost(const SpeedRow& row) const;
+};
+
+// The timed scene: CS, R = 2, Lx = 21 per 500 clumps, Ly = 10, kn = 5e6, dt = 2e-5, mu = 0.3.
+scene::Scene speed_scene(int clumps, double settle, std::int64_t shear_steps);
+
+// Adds one round of a row: a new row, or the best of it and the row already there.
+void add_round(std::vector<SpeedRow>& rows, SpeedRow r);
+
+// "500,1000" -> {500, 1000}; a UsageError naming `option` otherwise.
+std::vector<int> parse_int_list(const std::string& text, const std::string& option);
+
+DemSpeedResult run_dem_speed(const DemSpeedOptions& o);
+
+}  // namespace rodflow::bench

@@ -1,0 +1,82 @@
+// What `rodflow bench dem` prints (see dem_speed_report.h).
+#include "rodflow/bench/dem_speed_report.h"
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "rodflow/bench/report_section.h"
+
+namespace rodflow::bench {
+
+std::string dem_speed_json(const DemSpeedResult& r) {
+  const DemSpeedOptions& o = r.options;
+  nlohmann::ordered_json j;
+  j["scene"] = "cs, R = 2, Lx = 21 per 500 clumps, Ly = 10, kn = 5e6, dt = 2e-5, mu = 0.3";
+  j["settle_time"] = o.settle;
+  j["shear_steps"] = o.shear_steps;
+  j["rounds"] = o.repeat;
+  j["load_average_before"] = r.load_before;
+  j["load_average_after"] = r.load_after;
+  j["cores"] = r.cores;
+  j["rows"] = nlohmann::json::array();
+  for (const SpeedRow& row : r.rows) {
+    nlohmann::ordered_json x;
+    x["engine"] = row.engine;
+    x["clumps"] = row.clumps;
+    x[row.engine == "liggghts" ? "ranks" : "threads"] = row.workers;
+    x["grain_spheres"] = row.grain_spheres;
+    x["settle_steps"] = row.settle_steps;
+    x["shear_steps"] = row.shear_steps;
+    x["seconds_per_step"] = row.s_per_step;
+    x["seconds_per_step_err"] = row.s_per_step_err;
+    x["seconds_per_step_rounds"] = row.round_s_per_step;
+    x["grain_sphere_steps_per_second"] = row.rate();
+    x["seconds_per_grain_sphere_step"] = row.cost();
+    x["cpu_seconds_per_step"] = row.cpu_s_per_step;
+    x["cpu_share"] = row.cpu_share;
+    x["cost_vs_first_clump_count"] = row.cost() / r.base_cost(row);
+    const double lr = r.liggghts_rate(row.clumps);
+    if (lr > 0) x["ratio_vs_liggghts"] = row.rate() / lr;
+    if (row.parallel_fraction >= 0) x["parallel_step_fraction"] = row.parallel_fraction;
+    if (row.engine == "minimal_dem") x["neighbor_builds"] = row.builds;
+    x["wall_seconds"] = row.wall_seconds;
+    j["rows"].push_back(x);
+  }
+  j["wall_seconds"] = r.wall_seconds;
+  return j.dump(2) + "\n";
+}
+
+std::string dem_speed_table(const DemSpeedResult& r) {
+  const DemSpeedOptions& o = r.options;
+  std::string out = strprintf(
+      "bench dem: CS scene, R = 2, settle %g (%lld steps), shear %lld steps, %d round%s; load average %s before, %s after\n",
+      o.settle, static_cast<long long>(std::llround(o.settle / 2e-5)), static_cast<long long>(o.shear_steps), o.repeat,
+      o.repeat > 1 ? "s (each row: its best)" : "", r.load_before.c_str(), r.load_after.c_str());
+  out += strprintf("%-11s %6s %7s %8s %21s %14s %17s %11s %8s %12s %9s %9s\n", "engine", "clumps", "workers", "spheres",
+                "s/step", "sphere-steps/s", "s/sphere-step", "vs first N", "ratio", "cpu s/step", "cpu/wall", "wall s");
+  for (const SpeedRow& row : r.rows) {
+    const std::string err = row.s_per_step_err > 0 ? strprintf(" +- %.1e", row.s_per_step_err) : "";
+    const double lr = r.liggghts_rate(row.clumps);
+    const std::string ratio = lr > 0 ? strprintf("%.2f", row.rate() / lr) : "-";
+    const std::string workers = strprintf("%d%s", row.workers, row.engine == "liggghts" ? "r" : "t");
+    out += strprintf("%-11s %6d %7s %8.0f %12.3e%-9s %14.3e %17.3e %11.2f %8s %12.3e %9.2f %9.1f\n", row.engine.c_str(),
+                  row.clumps, workers.c_str(), row.grain_spheres, row.s_per_step, err.c_str(), row.rate(), row.cost(),
+                  row.cost() / r.base_cost(row), ratio.c_str(), row.cpu_s_per_step, row.cpu_share, row.wall_seconds);
+    if (row.round_s_per_step.size() > 1) {
+      out += strprintf("            (best of %zu rounds; s/step of the rounds:", row.round_s_per_step.size());
+      for (double x : row.round_s_per_step) out += strprintf(" %.3e", x);
+      out += ")\n";
+    }
+    if (row.parallel_fraction >= 0 && row.workers > 1 && row.parallel_fraction < 0.999)
+      out += strprintf("            (%d threads used on %.0f%% of the steps: one thread timed faster on the others)\n",
+                    row.workers, 100 * row.parallel_fraction);
+  }
+  out += strprintf("total %.1f s; ratio = grain-sphere-steps/s over the best LIGGGHTS row of the same size; "
+                "vs first N = cost per grain-sphere step over the first clump count's; cpu/wall below the "
+                "workers = a loaded machine (liggghts: share over its whole run)\n",
+                r.wall_seconds);
+  return out;
+}
+
+}  // namespace rodflow::bench
