@@ -1,7 +1,7 @@
 // Verification runs behind `rodflow bench accuracy` and `rodflow bench stability` (issue 6):
 //   - impact(): one linear spring-dashpot contact (paper Sec. II) integrated by minimal_dem and
 //     compared with the damped linear oscillator: restitution e and contact time
-//     t_c = pi / sqrt(k/m_eff - (gamma/2 m_eff)^2) (REFERENCE-VALUES.md), for a sphere on a
+//     t_c = pi / sqrt(k/m_eff - (gamma/2 m_eff)^2), for a sphere on a
 //     frictionless flat wall (m_eff = m) or two spheres head on (m_eff = m/2).
 //   - run_checked(): a scene run step by step with the verdicts of the stability matrix: a
 //     refusal at setup (scene validation), a crash or non-finite state, lost bodies (outside the
