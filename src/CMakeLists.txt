@@ -14,15 +14,17 @@ function(rodflow_module name)
   target_link_libraries(rodflow_${name} ${scope} ${M_DEPS})
 endfunction()
 
-rodflow_module(common DEPS nlohmann_json::nlohmann_json)
+rodflow_module(common DEPS nlohmann_json::nlohmann_json OpenSSL::Crypto)
+# common/hdf5_io: the typed HDF5 layer under every file format.
+target_include_directories(rodflow_common PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(rodflow_common PUBLIC ${HDF5_LIBRARIES})
 rodflow_module(geometry DEPS rodflow_common)
 rodflow_module(schema DEPS rodflow_geometry Eigen3::Eigen)
-target_include_directories(rodflow_schema PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(rodflow_schema PUBLIC ${HDF5_LIBRARIES})
 rodflow_module(scene DEPS rodflow_geometry tomlplusplus::tomlplusplus)
 rodflow_module(io DEPS rodflow_schema rodflow_scene ZLIB::ZLIB tomlplusplus::tomlplusplus)
 rodflow_module(analysis DEPS rodflow_schema GSL::gsl Eigen3::Eigen)
-rodflow_module(fit DEPS rodflow_common rodflow_schema GSL::gsl Ceres::ceres Eigen3::Eigen)
+rodflow_module(fit DEPS rodflow_common rodflow_schema rodflow_analysis GSL::gsl Ceres::ceres Eigen3::Eigen
+               tomlplusplus::tomlplusplus)
 rodflow_module(report DEPS rodflow_common rodflow_analysis nlohmann_json::nlohmann_json)
 # bench: verification runs of the accuracy and stability benchmarks (minimal_dem + analysis + fit).
 rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report minimal_dem)

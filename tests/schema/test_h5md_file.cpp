@@ -4,10 +4,14 @@
 #include "rodflow/schema/h5md_file.h"
 
 #include <hdf5.h>
+#include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
+#include <fstream>
 #include <random>
 
 #include "rodflow/common/error.h"
@@ -275,6 +279,51 @@ TEST(H5mdFile, LayoutFollowsH5md) {
   H5Pclose(dcpl);
   H5Dclose(set);
   H5Fclose(file);
+}
+
+}  // namespace
+}  // namespace rodflow::schema
+
+namespace rodflow::schema {
+namespace {
+
+// Issue 17: on a full disk the writer's error is one line naming the file and the system's
+// reason, and no HDF5 object outlives it (the HDF5 library used to crash in H5F__close_cb when
+// it closed the failed file at exit). Needs root for a 256 KiB tmpfs; skipped otherwise.
+TEST(H5mdFile, FullDiskIsOneLineErrorAndExitDoesNotCrash) {
+  if (geteuid() != 0) GTEST_SKIP() << "needs root to mount a small tmpfs (a full disk on demand)";
+  test::TempDir dir;
+  const auto mount_point = dir / "small";
+  std::filesystem::create_directories(mount_point);
+  if (mount("tmpfs", mount_point.c_str(), "tmpfs", 0, "size=256k") != 0)
+    GTEST_SKIP() << "cannot mount a tmpfs here: " << std::strerror(errno);
+  const auto path = mount_point / "full.h5";
+  const auto message_file = dir / "message.txt";
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    // Random positions do not compress: 2000 bodies fill 256 KiB within a few frames.
+    const auto h = make_header(2000);
+    int code = 4;  // never failed
+    try {
+      TrajectoryWriter w(path, h);
+      for (int i = 0; i < 100; ++i) w.append(make_frame(h, i));
+    } catch (const DataError& e) {
+      std::ofstream(message_file) << e.what();
+      code = 3;
+    }
+    std::exit(code);  // runs the HDF5 library's shutdown, where the crash was
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  umount(mount_point.c_str());
+  ASSERT_TRUE(WIFEXITED(status)) << "child killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  ASSERT_EQ(WEXITSTATUS(status), 3);
+  std::ifstream in(message_file);
+  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+  EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
 }
 
 }  // namespace

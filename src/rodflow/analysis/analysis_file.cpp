@@ -1,18 +1,19 @@
 #include "rodflow/analysis/analysis_file.h"
 
-#include <hdf5.h>
-
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "rodflow/analysis/hdf5_table.h"
+#include "rodflow/common/hdf5_file.h"
+#include "rodflow/common/hdf5_io.h"
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/error.h"
 
 namespace rodflow::analysis {
 
 namespace {
+
+namespace names = analysis_names;
 
 using Column = std::pair<std::string, const std::vector<double>*>;
 
@@ -108,33 +109,33 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
                          const AnalysisProvenance& prov) {
   AtomicOutput out(path);
   {
-    Hdf5Writer w(out.temporary_path());
+    hdf5::Writer w(out.temporary_path());
     const ProfileColumns pc = profile_columns(r.profiles);
-    for (const auto& [name, v] : pc.doubles) w.dataset("/profiles/" + name, *v);
-    for (const auto& [name, v] : pc.ints) w.dataset("/profiles/" + name, *v);
-    w.attribute("/profiles", "slice_thickness", r.options.slice);
-    w.attribute("/profiles", "derivative", to_string(r.options.derivative));
-    w.attribute("/profiles", "order_parameter", to_string(r.options.order));
-    w.attribute("/profiles", "units", "lengths in d, times in sqrt(d/g), angles in degrees; z above the bottom wall's sphere centres");
+    for (const auto& [name, v] : pc.doubles) w.dataset(std::string(names::kProfiles) + "/" + name, *v);
+    for (const auto& [name, v] : pc.ints) w.dataset(std::string(names::kProfiles) + "/" + name, *v);
+    w.attribute(names::kProfiles, "slice_thickness", r.options.slice);
+    w.attribute(names::kProfiles, "derivative", to_string(r.options.derivative));
+    w.attribute(names::kProfiles, names::kOrderParameter, to_string(r.options.order));
+    w.attribute(names::kProfiles, "units", "lengths in d, times in sqrt(d/g), angles in degrees; z above the bottom wall's sphere centres");
     const OrientationResult& o = r.orientation;
     w.dataset("/orientation/theta_edges", o.theta_edges);
     for (const auto& [name, v] : orientation_columns(o))
-      w.dataset("/orientation/" + (name == "theta_centre" ? std::string("theta_centres") : name), *v);
-    for (const auto& [k, v] : global_values(r.global)) w.attribute("/global", k, v);
-    w.attribute("/global", "order_parameter", to_string(r.options.order));
-    w.attribute("/global", "derivative", to_string(r.options.derivative));
-    for (const auto& [name, v] : transient_columns(r.transient)) w.dataset("/transient/" + name, *v);
-    for (const auto& [k, v] : zone_values(r.zones)) w.scalar("/zones/" + k, v);
-    w.group("/transverse");
+      w.dataset(std::string(names::kOrientation) + "/" + (name == "theta_centre" ? std::string("theta_centres") : name), *v);
+    for (const auto& [k, v] : global_values(r.global)) w.attribute(names::kGlobal, k, v);
+    w.attribute(names::kGlobal, names::kOrderParameter, to_string(r.options.order));
+    w.attribute(names::kGlobal, "derivative", to_string(r.options.derivative));
+    for (const auto& [name, v] : transient_columns(r.transient)) w.dataset(std::string(names::kTransient) + "/" + name, *v);
+    for (const auto& [k, v] : zone_values(r.zones)) w.scalar(std::string(names::kZones) + "/" + k, v);
+    w.group(names::kTransverse);
     for (const auto& t : r.transverse)
-      for (const auto& [name, v] : transverse_columns(t)) w.dataset("/transverse/" + t.zone + "/" + name, *v);
+      for (const auto& [name, v] : transverse_columns(t)) w.dataset(std::string(names::kTransverse) + "/" + t.zone + "/" + name, *v);
     // Parameters: the scene, the options, what was inferred, provenance.
-    w.group("/parameters/scene");
-    for (const auto& [k, v] : header.scene.numbers) w.attribute("/parameters/scene", k, v);
-    for (const auto& [k, v] : header.scene.strings) w.attribute("/parameters/scene", k, v);
-    if (!header.scene.toml.empty()) w.attribute("/parameters/scene", "toml", header.scene.toml);
+    w.group(names::kScene);
+    for (const auto& [k, v] : header.scene.numbers) w.attribute(names::kScene, k, v);
+    for (const auto& [k, v] : header.scene.strings) w.attribute(names::kScene, k, v);
+    if (!header.scene.toml.empty()) w.attribute(names::kScene, "toml", header.scene.toml);
     const AnalysisOptions& op = r.options;
-    const std::string a = "/parameters/analysis";
+    const std::string a = names::kAnalysis;
     w.attribute(a, "slice", op.slice);
     w.attribute(a, "bulk", op.bulk);
     w.attribute(a, "shear_start_option", op.shear_start);
@@ -142,7 +143,7 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     w.attribute(a, "auto_window_strain", op.auto_window_strain);
     w.attribute(a, "strain_kinematic", op.strain_kinematic);
     w.attribute(a, "strain_orientation", op.strain_orientation);
-    w.attribute(a, "order_parameter", to_string(op.order));
+    w.attribute(a, names::kOrderParameter, to_string(op.order));
     w.attribute(a, "derivative", to_string(op.derivative));
     w.attribute(a, "theta_bins", static_cast<double>(op.theta_bins));
     w.attribute(a, "transverse_bin", op.transverse_bin);
@@ -152,7 +153,7 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     w.attribute(a, "zone_linear_ratio", op.zones.linear_ratio);
     w.attribute(a, "zone_min_points", static_cast<double>(op.zones.min_points));
     const CaseSetup& s = r.setup;
-    const std::string st = "/parameters/setup";
+    const std::string st = names::kSetup;
     w.attribute(st, "shear_start", s.shear_start);
     w.attribute(st, "shear_start_source", s.shear_start_source);
     w.attribute(st, "window_start", s.window_start);
@@ -170,7 +171,7 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     std::string notices;
     for (const auto& n : s.notices) notices += (notices.empty() ? "" : "\n") + n;
     w.attribute(st, "notices", notices);
-    const std::string pv = "/parameters/provenance";
+    const std::string pv = names::kProvenance;
     w.attribute(pv, "trajectory", prov.trajectory);
     w.attribute(pv, "trajectory_source", header.provenance.source);
     w.attribute(pv, "command_line", prov.command_line);
@@ -182,61 +183,6 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
 }
 
 namespace {
-
-// The names of the attributes of one object, split by type (numbers and strings), read with the
-// HDF5 C API (Hdf5Reader reads attributes by name only).
-struct AttributeNames {
-  std::vector<std::string> numbers, strings;
-};
-
-herr_t collect_attribute_name(hid_t loc, const char* name, const H5A_info_t*, void* data) {
-  auto* out = static_cast<AttributeNames*>(data);
-  const hid_t a = H5Aopen(loc, name, H5P_DEFAULT);
-  if (a < 0) return 0;
-  const hid_t t = H5Aget_type(a);
-  const H5T_class_t cls = H5Tget_class(t);
-  if (cls == H5T_STRING) out->strings.emplace_back(name);
-  else if (cls == H5T_FLOAT || cls == H5T_INTEGER) out->numbers.emplace_back(name);
-  H5Tclose(t);
-  H5Aclose(a);
-  return 0;
-}
-
-AttributeNames attribute_names(const std::string& file, const std::string& object) {
-  AttributeNames names;
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw DataError(file + ": cannot open as HDF5");
-  const hid_t g = H5Oopen(f, object.c_str(), H5P_DEFAULT);
-  if (g >= 0) {
-    hsize_t idx = 0;
-    H5Aiterate2(g, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attribute_name, &names);
-    H5Oclose(g);
-  }
-  H5Fclose(f);
-  if (g < 0) throw DataError(file + ": missing group " + object);
-  return names;
-}
-
-herr_t collect_group_name(hid_t loc, const char* name, const H5L_info_t*, void* data) {
-  H5O_info_t info;
-  if (H5Oget_info_by_name(loc, name, &info, H5P_DEFAULT) >= 0 && info.type == H5O_TYPE_GROUP)
-    static_cast<std::vector<std::string>*>(data)->emplace_back(name);
-  return 0;
-}
-
-std::vector<std::string> child_groups(const std::string& file, const std::string& object) {
-  std::vector<std::string> names;
-  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw DataError(file + ": cannot open as HDF5");
-  const hid_t g = H5Gopen2(f, object.c_str(), H5P_DEFAULT);
-  if (g >= 0) {
-    hsize_t idx = 0;
-    H5Literate(g, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_group_name, &names);
-    H5Gclose(g);
-  }
-  H5Fclose(f);
-  return names;
-}
 
 std::vector<int> as_int(const std::vector<double>& v) {
   std::vector<int> out(v.size());
@@ -251,8 +197,8 @@ std::size_t as_size(double v) { return v > 0 ? static_cast<std::size_t>(std::llr
 AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   const std::string file = path.string();
   if (!std::filesystem::is_regular_file(path)) throw DataError(file + ": no such file");
-  const Hdf5Reader f(path);
-  if (!f.exists("/profiles") || !f.exists("/global"))
+  const hdf5::Reader f(path);
+  if (!f.exists(names::kProfiles) || !f.exists(names::kGlobal))
     throw DataError(file + ": not a rodflow analysis file (no /profiles or /global; trajectories need `rodflow analyze` first)");
   AnalysisFile out;
   out.path = path;
@@ -260,8 +206,8 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
 
   // Profiles: every column profile_columns() writes.
   ProfileColumns pc = profile_columns(r.profiles);
-  for (auto& [name, v] : pc.doubles) *const_cast<std::vector<double>*>(v) = f.dataset("/profiles/" + name);
-  for (auto& [name, v] : pc.ints) *const_cast<std::vector<int>*>(v) = as_int(f.dataset("/profiles/" + name));
+  for (auto& [name, v] : pc.doubles) *const_cast<std::vector<double>*>(v) = f.dataset(std::string(names::kProfiles) + "/" + name);
+  for (auto& [name, v] : pc.ints) *const_cast<std::vector<int>*>(v) = as_int(f.dataset(std::string(names::kProfiles) + "/" + name));
   const std::size_t slices = r.profiles.z.size();
   for (const auto& [name, v] : pc.doubles)
     if (v->size() != slices) throw DataError(file + ": /profiles/" + name + " has " + std::to_string(v->size()) +
@@ -278,7 +224,7 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   o.theta_edges = f.dataset("/orientation/theta_edges");
   for (const auto& [name, v] : orientation_columns(o))
     *const_cast<std::vector<double>*>(v) =
-        f.dataset("/orientation/" + (name == "theta_centre" ? std::string("theta_centres") : name));
+        f.dataset(std::string(names::kOrientation) + "/" + (name == "theta_centre" ? std::string("theta_centres") : name));
 
   for (const auto& [name, v] : orientation_columns(o))
     if (v->size() != o.theta_centres.size())
@@ -297,15 +243,15 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
       {"s2d", &g.s2d}, {"k", &g.k}, {"k_err", &g.k_err}, {"k_chi2_dof", &g.k_chi2_dof},
       {"aspect_ratio", &g.aspect_ratio}, {"jeffery_orbit_average", &g.jeffery_orbit_average},
       {"talbot_rate", &g.talbot_rate}};
-  for (const auto& [name, p] : globals) *p = f.attribute("/global", name);
-  g.kinematic_slices = as_size(f.attribute("/global", "kinematic_slices"));
-  g.orientation_slices = as_size(f.attribute("/global", "orientation_slices"));
-  g.window_frames = as_size(f.attribute("/global", "window_frames"));
-  g.bodies = as_size(f.attribute("/global", "bodies"));
+  for (const auto& [name, p] : globals) *p = f.attribute(names::kGlobal, name);
+  g.kinematic_slices = as_size(f.attribute(names::kGlobal, "kinematic_slices"));
+  g.orientation_slices = as_size(f.attribute(names::kGlobal, "orientation_slices"));
+  g.window_frames = as_size(f.attribute(names::kGlobal, "window_frames"));
+  g.bodies = as_size(f.attribute(names::kGlobal, "bodies"));
 
   // Transient.
   for (const auto& [name, v] : transient_columns(r.transient))
-    *const_cast<std::vector<double>*>(v) = f.dataset("/transient/" + name);
+    *const_cast<std::vector<double>*>(v) = f.dataset(std::string(names::kTransient) + "/" + name);
 
   for (const auto& [name, v] : transient_columns(r.transient))
     if (v->size() != r.transient.time.size())
@@ -318,16 +264,16 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
       {"creep_lambda", &z.creep_lambda}, {"creep_lambda_err", &z.creep_lambda_err}, {"creep_vc", &z.creep_vc},
       {"creep_zc", &z.creep_zc}, {"creep_rms_log", &z.creep_rms_log}, {"slip_velocity", &z.slip_velocity},
       {"drive_velocity", &z.drive_velocity}};
-  for (const auto& [name, p] : zones) *p = f.scalar("/zones/" + name);
+  for (const auto& [name, p] : zones) *p = f.scalar(std::string(names::kZones) + "/" + name);
   z.localized = f.scalar("/zones/localized") != 0.0;
 
   // Transverse profiles, one group per zone.
-  if (!f.exists("/transverse")) throw DataError(file + ": missing group /transverse");
-  for (const std::string& zone : child_groups(file, "/transverse")) {
+  if (!f.exists(names::kTransverse)) throw DataError(file + ": missing group /transverse");
+  for (const std::string& zone : f.child_groups(names::kTransverse)) {
     TransverseProfile t;
     t.zone = zone;
     for (const auto& [name, v] : transverse_columns(t))
-      *const_cast<std::vector<double>*>(v) = f.dataset("/transverse/" + zone + "/" + name);
+      *const_cast<std::vector<double>*>(v) = f.dataset(std::string(names::kTransverse) + "/" + zone + "/" + name);
     for (const auto& [name, v] : transverse_columns(t))
       if (v->size() != t.y.size())
         throw DataError(file + ": /transverse/" + zone + "/" + name + " and y differ in length");
@@ -336,7 +282,7 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
 
   // Options and setup.
   AnalysisOptions& op = r.options;
-  const std::string a = "/parameters/analysis";
+  const std::string a = names::kAnalysis;
   op.slice = f.attribute(a, "slice");
   op.bulk = f.attribute(a, "bulk");
   op.shear_start = f.attribute(a, "shear_start_option");
@@ -345,7 +291,7 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   op.strain_kinematic = f.attribute(a, "strain_kinematic");
   op.strain_orientation = f.attribute(a, "strain_orientation");
   try {
-    op.order = order_definition_from_string(f.string_attribute(a, "order_parameter"));
+    op.order = order_definition_from_string(f.string_attribute(a, names::kOrderParameter));
     op.derivative = derivative_method_from_string(f.string_attribute(a, "derivative"));
   } catch (const UsageError& e) {
     throw DataError(file + ": " + a + ": " + e.what());
@@ -359,7 +305,7 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   op.zones.min_points = as_size(f.attribute(a, "zone_min_points"));
 
   CaseSetup& s = r.setup;
-  const std::string st = "/parameters/setup";
+  const std::string st = names::kSetup;
   s.shear_start = f.attribute(st, "shear_start");
   s.shear_start_source = f.string_attribute(st, "shear_start_source");
   s.window_start = f.attribute(st, "window_start");
@@ -379,20 +325,67 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
     if (!line.empty()) s.notices.push_back(line);
 
   // The scene, as stored.
-  const AttributeNames scene = attribute_names(file, "/parameters/scene");
-  for (const auto& k : scene.numbers) out.scene.numbers[k] = f.attribute("/parameters/scene", k);
+  const hdf5::AttributeNames scene = f.attribute_names(names::kScene);
+  for (const auto& k : scene.numbers) out.scene.numbers[k] = f.attribute(names::kScene, k);
   for (const auto& k : scene.strings) {
-    if (k == "toml") out.scene.toml = f.string_attribute("/parameters/scene", k);
-    else out.scene.strings[k] = f.string_attribute("/parameters/scene", k);
+    if (k == "toml") out.scene.toml = f.string_attribute(names::kScene, k);
+    else out.scene.strings[k] = f.string_attribute(names::kScene, k);
   }
 
-  const std::string pv = "/parameters/provenance";
+  const std::string pv = names::kProvenance;
   out.provenance.trajectory = f.string_attribute(pv, "trajectory");
   out.trajectory_source = f.string_attribute(pv, "trajectory_source");
   out.provenance.command_line = f.string_attribute(pv, "command_line");
   out.provenance.code_version = f.string_attribute(pv, "code_version");
   out.provenance.created = f.string_attribute(pv, "created");
   return out;
+}
+
+AnalysisProfiles read_analysis_profiles(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  if (!std::filesystem::exists(path)) throw DataError(file + ": no such file");
+  hdf5::silence_errors();
+  if (H5Fis_hdf5(file.c_str()) <= 0) throw DataError(file + ": not an HDF5 file");
+  const hdf5::Reader f(path);
+  if (!f.exists(names::kProfiles))
+    throw DataError(file + ": no /profiles group (is this a rodflow analysis file? trajectories need `rodflow analyze` first)");
+  AnalysisProfiles p;
+  const auto column = [&](const std::string& name, bool required) {
+    auto v = f.optional_dataset(std::string(names::kProfiles) + "/" + name);
+    if (!v && required) throw DataError(file + ": missing dataset " + names::kProfiles + "/" + name);
+    return v ? std::move(*v) : std::vector<double>{};
+  };
+  p.z = column("z", true);
+  p.gdot = column("gdot", true);
+  p.gdot_err = column("gdot_err", false);
+  p.omega_paper = column("omega_paper", true);
+  p.omega_err = column("omega_err", false);
+  p.S = column("S", false);
+  p.S_err = column("S_err", false);
+  p.S_planar = column("S_planar", false);
+  p.S_planar_err = column("S_planar_err", false);
+  p.S_director3d = column("S_director3d", false);
+  p.S_director3d_err = column("S_director3d_err", false);
+  p.S_qtensor = column("S_qtensor", false);
+  p.S_qtensor_err = column("S_qtensor_err", false);
+  p.theta_bar = column("theta_bar", false);
+  p.kinematic_ok = column("kinematic_ok", false);
+  p.orientation_ok = column("orientation_ok", false);
+  const auto global = [&](const char* name) -> std::optional<double> {
+    const auto t = f.attribute_text(names::kGlobal, name);
+    if (!t || !t->single_number) return std::nullopt;
+    return t->number;
+  };
+  p.global_S = global("S");
+  p.global_S_err = global("S_err");
+  p.global_theta_bar = global("theta_bar");
+  p.global_aspect_ratio = global("aspect_ratio");
+  if (f.exists(names::kParameters)) p.parameters = f.attributes_as_text(names::kParameters, 8);
+  for (const char* object : {names::kProfiles, names::kGlobal}) {
+    if (p.order_parameter) break;
+    if (const auto t = f.attribute_text(object, names::kOrderParameter); t && !t->text.empty()) p.order_parameter = t->text;
+  }
+  return p;
 }
 
 void write_analysis_csv(const std::filesystem::path& dir, const CaseResult& r) {

@@ -1,5 +1,5 @@
-// The case analysis file (DESIGN.md §8 "Analysis file"; its dataset names are an interface read
-// by `rodflow fit` and the reports) and the same tables as CSV.
+// The case analysis file (docs/analysis-file.md; its dataset names are an interface read by
+// `rodflow fit` and the reports) and the same tables as CSV: the one codec of this format.
 //
 //   /profiles/{z, z_mean, n, v, v_err, dvdz, dvdz_err, gdot, gdot_err, omega_y, omega_paper,
 //              omega_err, S, S_err, S_planar(_err), S_director3d(_err), S_qtensor(_err),
@@ -28,9 +28,16 @@
 // /parameters), the scene's attributes and the provenance. A file without /profiles and /global
 // is "not a rodflow analysis file"; a missing dataset or attribute is a DataError naming the file
 // and the object.
+//
+// read_analysis_profiles() reads only what the fits need (rodflow fit, fit/case_reader.h), from a
+// rodflow analysis file or from another code's file holding just those objects: the /profiles
+// datasets (z, gdot, omega_paper required; the others empty when absent; integer, float and enum
+// types accepted), the /global attributes when present, every /parameters attribute as text and
+// the order_parameter attribute of /profiles or /global.
 #pragma once
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +45,23 @@
 #include "rodflow/schema/trajectory.h"
 
 namespace rodflow::analysis {
+
+// Object names of the analysis file (the interface other programs read).
+namespace analysis_names {
+inline constexpr const char* kProfiles = "/profiles";
+inline constexpr const char* kOrientation = "/orientation";
+inline constexpr const char* kGlobal = "/global";
+inline constexpr const char* kTransient = "/transient";
+inline constexpr const char* kZones = "/zones";
+inline constexpr const char* kTransverse = "/transverse";
+inline constexpr const char* kParameters = "/parameters";
+inline constexpr const char* kScene = "/parameters/scene";
+inline constexpr const char* kAnalysis = "/parameters/analysis";
+inline constexpr const char* kSetup = "/parameters/setup";
+inline constexpr const char* kProvenance = "/parameters/provenance";
+inline constexpr const char* kOrderParameter = "order_parameter";  // attribute of /profiles and /global
+inline constexpr const char* kSceneToml = "toml";                  // attribute of /parameters/scene
+}  // namespace analysis_names
 
 struct AnalysisProvenance {
   std::string trajectory;       // path of the analysed trajectory
@@ -60,6 +84,20 @@ struct AnalysisFile {
 
 // Throws DataError naming the file (no such file, not HDF5, not an analysis file, missing object).
 AnalysisFile read_analysis_file(const std::filesystem::path& path);
+
+// The per-slice profiles and global values the fits read (see the top of this file).
+struct AnalysisProfiles {
+  std::vector<double> z, gdot, gdot_err, omega_paper, omega_err, S, S_err;
+  std::vector<double> S_planar, S_planar_err, S_director3d, S_director3d_err, S_qtensor, S_qtensor_err;
+  std::vector<double> theta_bar, kinematic_ok, orientation_ok;
+  std::optional<double> global_S, global_S_err, global_theta_bar, global_aspect_ratio;
+  std::map<std::string, std::string> parameters;  // "scene.aspect_ratio" -> "2", numbers with 17 digits
+  std::optional<std::string> order_parameter;     // /profiles, else /global attribute
+};
+
+// Throws DataError naming the file (no such file, not HDF5, no /profiles, a missing required
+// dataset, a profile that is not one-dimensional or not numeric).
+AnalysisProfiles read_analysis_profiles(const std::filesystem::path& path);
 
 // Writes the CSV tables into dir (created when missing), each file atomically.
 void write_analysis_csv(const std::filesystem::path& dir, const CaseResult& result);

@@ -1,5 +1,4 @@
-// HDF5 C-API helpers shared by every module that reads or writes HDF5 files (trajectory schema,
-// analysis files, fit inputs, checkpoints): an identifier closed at scope exit, HDF5's own error
+// HDF5 C-API helpers under the typed HDF5 layer (hdf5_io.h): an identifier closed at scope exit, HDF5's own error
 // printing switched off (its failures become rodflow errors naming the file), and a test for a
 // path whose intermediate groups may be missing.
 #pragma once
@@ -41,8 +40,12 @@ class Handle {
 };
 
 // HDF5 prints its error stack on stderr unless told not to: every caller turns failures into
-// DataError itself, so the printing is switched off for the process.
-inline void silence_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+// DataError itself, so the printing is switched off. The thread-safe HDF5 keeps that setting
+// per thread, so every entry point of the HDF5 layer calls this (once per thread is enough).
+inline void silence_errors() {
+  thread_local const bool silenced = H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr) >= 0;
+  (void)silenced;
+}
 
 // True when every component of the absolute or relative path exists below loc (H5Lexists on
 // the full path fails when an intermediate group is missing).

@@ -1,7 +1,6 @@
-// Case profile readers: HDF5 analysis files (HDF5 C API) and CSV tables (case_reader.h).
+// Case profile readers: analysis files (through the analysis-file codec, analysis/analysis_file.h)
+// and CSV tables (case_reader.h).
 #include "rodflow/fit/case_reader.h"
-
-#include <hdf5.h>
 
 #include <algorithm>
 #include <cctype>
@@ -12,171 +11,12 @@
 #include <sstream>
 
 #include "rodflow/common/error.h"
-#include "rodflow/common/hdf5_handle.h"
+#include "rodflow/analysis/analysis_file.h"
 
 namespace rodflow::fit {
 namespace {
 
 constexpr double kNaN = CaseProfile::kUnknown;
-
-// ------------------------------------------------------------------ HDF5
-using H5Handle = hdf5::Handle;
-using hdf5::link_exists;
-
-// HDF5 prints its error stack on stderr unless told not to; the errors here become DataError.
-class QuietHdf5 {
- public:
-  QuietHdf5() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  QuietHdf5(const QuietHdf5&) = delete;
-  QuietHdf5& operator=(const QuietHdf5&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
-
-struct H5Reader {
-  std::string file;
-  hid_t fid;
-
-  [[noreturn]] void fail(const std::string& what) const { throw DataError(file + ": " + what); }
-
-  // A 1-D dataset converted to double; empty when absent.
-  std::vector<double> doubles(const std::string& name, bool required) const {
-    if (!link_exists(fid, name)) {
-      if (required) fail("missing dataset " + name);
-      return {};
-    }
-    H5Handle ds(H5Dopen2(fid, name.c_str(), H5P_DEFAULT), H5Dclose);
-    if (!ds.valid()) fail("cannot open dataset " + name);
-    H5Handle space(H5Dget_space(ds.get()), H5Sclose);
-    const int rank = H5Sget_simple_extent_ndims(space.get());
-    if (rank != 1) fail("dataset " + name + " has rank " + std::to_string(rank) + ", expected 1 (one value per slice)");
-    hsize_t n = 0;
-    H5Sget_simple_extent_dims(space.get(), &n, nullptr);
-    std::vector<double> out(static_cast<std::size_t>(n));
-    if (n == 0) return out;
-    H5Handle type(H5Dget_type(ds.get()), H5Tclose);
-    const H5T_class_t cls = H5Tget_class(type.get());
-    if (cls == H5T_ENUM) {  // e.g. h5py booleans: read the raw base integers
-      H5Handle base(H5Tget_super(type.get()), H5Tclose);
-      H5Handle native(H5Tget_native_type(base.get(), H5T_DIR_ASCEND), H5Tclose);
-      std::vector<long long> raw(static_cast<std::size_t>(n));
-      if (H5Dread(ds.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data()) < 0) {
-        // Enum -> integer conversion is not available in every HDF5: copy the bytes.
-        const std::size_t size = H5Tget_size(type.get());
-        std::vector<unsigned char> bytes(size * static_cast<std::size_t>(n));
-        if (H5Dread(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, bytes.data()) < 0)
-          fail("cannot read dataset " + name);
-        for (std::size_t i = 0; i < out.size(); ++i) {
-          bool nonzero = false;
-          for (std::size_t b = 0; b < size; ++b) nonzero = nonzero || bytes[i * size + b] != 0;
-          out[i] = nonzero ? 1.0 : 0.0;
-        }
-        return out;
-      }
-      for (std::size_t i = 0; i < out.size(); ++i) out[i] = static_cast<double>(raw[i]);
-      return out;
-    }
-    if (cls != H5T_INTEGER && cls != H5T_FLOAT) fail("dataset " + name + " is not numeric");
-    if (H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
-      fail("cannot read dataset " + name);
-    return out;
-  }
-
-  std::vector<std::uint8_t> flags(const std::string& name) const {
-    const std::vector<double> v = doubles(name, false);
-    std::vector<std::uint8_t> out(v.size());
-    for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] != 0 && !std::isnan(v[i]);
-    return out;
-  }
-};
-
-// The value of an attribute as text (numbers with 17 digits) and, when numeric and single, as double.
-struct AttrValue {
-  std::string text;
-  double number = kNaN;
-};
-
-bool read_attribute(hid_t attr, AttrValue* out) {
-  H5Handle type(H5Aget_type(attr), H5Tclose);
-  H5Handle space(H5Aget_space(attr), H5Sclose);
-  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
-  if (H5Sget_simple_extent_type(space.get()) == H5S_NULL || n < 1) return false;
-  const H5T_class_t cls = H5Tget_class(type.get());
-  if (cls == H5T_STRING) {
-    if (H5Tis_variable_str(type.get()) > 0) {
-      std::vector<char*> ptrs(static_cast<std::size_t>(n), nullptr);
-      H5Handle mem(H5Tcopy(H5T_C_S1), H5Tclose);
-      H5Tset_size(mem.get(), H5T_VARIABLE);
-      H5Tset_cset(mem.get(), H5Tget_cset(type.get()));
-      if (H5Aread(attr, mem.get(), ptrs.data()) < 0) return false;
-      out->text = ptrs[0] ? ptrs[0] : "";
-      H5Dvlen_reclaim(mem.get(), space.get(), H5P_DEFAULT, ptrs.data());
-    } else {
-      const std::size_t width = H5Tget_size(type.get());
-      std::vector<char> buf(width * static_cast<std::size_t>(n) + 1, '\0');
-      if (H5Aread(attr, type.get(), buf.data()) < 0) return false;
-      out->text.assign(buf.data(), strnlen(buf.data(), width));
-    }
-    return true;
-  }
-  if (cls != H5T_INTEGER && cls != H5T_FLOAT) return false;
-  std::vector<double> v(static_cast<std::size_t>(n));
-  if (H5Aread(attr, H5T_NATIVE_DOUBLE, v.data()) < 0) return false;
-  std::ostringstream s;
-  s.precision(17);
-  for (std::size_t i = 0; i < v.size(); ++i) s << (i ? "," : "") << v[i];
-  out->text = s.str();
-  if (v.size() == 1) out->number = v[0];
-  return true;
-}
-
-struct AttrCollector {
-  std::map<std::string, std::string>* into;
-  std::string prefix;
-};
-
-herr_t collect_attribute(hid_t loc, const char* name, const H5A_info_t*, void* data) {
-  auto* c = static_cast<AttrCollector*>(data);
-  H5Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-  AttrValue v;
-  if (attr.valid() && read_attribute(attr.get(), &v)) (*c->into)[c->prefix + name] = v.text;
-  return 0;
-}
-
-void collect_group(hid_t group, const std::string& prefix, std::map<std::string, std::string>* into, int depth);
-
-herr_t collect_child(hid_t loc, const char* name, const H5L_info_t*, void* data) {
-  auto* c = static_cast<AttrCollector*>(data);
-  H5O_info_t info;
-  if (H5Oget_info_by_name(loc, name, &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_GROUP) return 0;
-  H5Handle child(H5Gopen2(loc, name, H5P_DEFAULT), H5Gclose);
-  if (child.valid()) collect_group(child.get(), c->prefix + name + ".", c->into, 1);
-  return 0;
-}
-
-void collect_group(hid_t group, const std::string& prefix, std::map<std::string, std::string>* into, int depth) {
-  AttrCollector c{into, prefix};
-  hsize_t idx = 0;
-  H5Aiterate2(group, H5_INDEX_NAME, H5_ITER_INC, &idx, collect_attribute, &c);
-  if (depth < 3) {
-    hsize_t lidx = 0;
-    H5Literate(group, H5_INDEX_NAME, H5_ITER_INC, &lidx, collect_child, &c);
-  }
-}
-
-double global_attribute(hid_t fid, const char* name) {
-  if (!link_exists(fid, "/global")) return kNaN;
-  if (H5Aexists_by_name(fid, "/global", name, H5P_DEFAULT) <= 0) return kNaN;
-  H5Handle attr(H5Aopen_by_name(fid, "/global", name, H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  AttrValue v;
-  return attr.valid() && read_attribute(attr.get(), &v) ? v.number : kNaN;
-}
 
 std::string file_stem_name(const std::filesystem::path& path) {
   std::string stem = path.filename().string();
@@ -235,45 +75,39 @@ std::string lower(std::string s) {
   return s;
 }
 
+std::vector<std::uint8_t> as_flags(const std::vector<double>& v) {
+  std::vector<std::uint8_t> out(v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[i] != 0 && !std::isnan(v[i]);
+  return out;
+}
+
 }  // namespace
 
 CaseProfile read_analysis_h5(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  if (!std::filesystem::exists(path)) throw DataError(file + ": no such file");
-  QuietHdf5 quiet;
-  if (H5Fis_hdf5(file.c_str()) <= 0) throw DataError(file + ": not an HDF5 file");
-  H5Handle fid(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!fid.valid()) throw DataError(file + ": cannot open");
-  if (!link_exists(fid.get(), "/profiles"))
-    throw DataError(file + ": no /profiles group (is this a rodflow analysis file? trajectories need `rodflow analyze` first)");
-  const H5Reader r{file, fid.get()};
-
+  analysis::AnalysisProfiles p = analysis::read_analysis_profiles(path);
   CaseProfile c;
-  c.source = file;
-  c.z = r.doubles("/profiles/z", true);
-  c.gdot = r.doubles("/profiles/gdot", true);
-  c.gdot_err = r.doubles("/profiles/gdot_err", false);
-  c.omega_paper = r.doubles("/profiles/omega_paper", true);
-  c.omega_err = r.doubles("/profiles/omega_err", false);
-  c.S = r.doubles("/profiles/S", false);
-  c.S_err = r.doubles("/profiles/S_err", false);
-  for (OrderParameter p : kAllOrderParameters) {
-    const std::string base = std::string("/profiles/S_") + to_string(p);
-    c.S_by[static_cast<int>(p)] = r.doubles(base, false);
-    c.S_by_err[static_cast<int>(p)] = r.doubles(base + "_err", false);
-  }
-  c.theta_bar = r.doubles("/profiles/theta_bar", false);
-  c.kinematic_ok = r.flags("/profiles/kinematic_ok");
-  c.orientation_ok = r.flags("/profiles/orientation_ok");
-
-  c.global_S = global_attribute(fid.get(), "S");
-  c.global_S_err = global_attribute(fid.get(), "S_err");
-  c.global_theta_bar = global_attribute(fid.get(), "theta_bar");
-  c.aspect_ratio = global_attribute(fid.get(), "aspect_ratio");
-  if (link_exists(fid.get(), "/parameters")) {
-    H5Handle params(H5Gopen2(fid.get(), "/parameters", H5P_DEFAULT), H5Gclose);
-    if (params.valid()) collect_group(params.get(), "", &c.parameters, 0);
-  }
+  c.source = path.string();
+  c.z = std::move(p.z);
+  c.gdot = std::move(p.gdot);
+  c.gdot_err = std::move(p.gdot_err);
+  c.omega_paper = std::move(p.omega_paper);
+  c.omega_err = std::move(p.omega_err);
+  c.S = std::move(p.S);
+  c.S_err = std::move(p.S_err);
+  c.S_by[static_cast<int>(OrderParameter::kPlanar)] = std::move(p.S_planar);
+  c.S_by_err[static_cast<int>(OrderParameter::kPlanar)] = std::move(p.S_planar_err);
+  c.S_by[static_cast<int>(OrderParameter::kDirector3d)] = std::move(p.S_director3d);
+  c.S_by_err[static_cast<int>(OrderParameter::kDirector3d)] = std::move(p.S_director3d_err);
+  c.S_by[static_cast<int>(OrderParameter::kQtensor)] = std::move(p.S_qtensor);
+  c.S_by_err[static_cast<int>(OrderParameter::kQtensor)] = std::move(p.S_qtensor_err);
+  c.theta_bar = std::move(p.theta_bar);
+  c.kinematic_ok = as_flags(p.kinematic_ok);
+  c.orientation_ok = as_flags(p.orientation_ok);
+  c.global_S = p.global_S.value_or(kNaN);
+  c.global_S_err = p.global_S_err.value_or(kNaN);
+  c.global_theta_bar = p.global_theta_bar.value_or(kNaN);
+  c.aspect_ratio = p.global_aspect_ratio.value_or(kNaN);
+  c.parameters = std::move(p.parameters);
   if (std::isnan(c.aspect_ratio)) {
     if (const std::string* v = find_parameter(c.parameters, "aspect_ratio")) {
       bool ok = false;
@@ -291,13 +125,7 @@ CaseProfile read_analysis_h5(const std::filesystem::path& path) {
     if (auto it = c.parameters.find("scene.name"); it != c.parameters.end()) c.name = it->second;
   if (c.name.empty()) c.name = file_stem_name(path);
   // The definition of S: an order_parameter attribute on /profiles or /global, else /parameters.
-  for (const char* object : {"/profiles", "/global"}) {
-    if (!c.s_definition.empty() || !link_exists(fid.get(), object)) continue;
-    if (H5Aexists_by_name(fid.get(), object, "order_parameter", H5P_DEFAULT) <= 0) continue;
-    H5Handle attr(H5Aopen_by_name(fid.get(), object, "order_parameter", H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-    AttrValue v;
-    if (attr.valid() && read_attribute(attr.get(), &v)) c.s_definition = v.text;
-  }
+  if (p.order_parameter) c.s_definition = *p.order_parameter;
   if (c.s_definition.empty())
     if (const std::string* v = find_parameter(c.parameters, "order_parameter")) c.s_definition = *v;
   c.validate();

@@ -1,6 +1,7 @@
 // Reading the per-case profiles the fits use (case_profile.h) from two kinds of file:
 //
-// (a) rodflow analysis files (HDF5, written by `rodflow analyze`, DESIGN.md §8 "Analysis file"):
+// (a) rodflow analysis files (HDF5, written by `rodflow analyze`, docs/analysis-file.md), read by
+//     the analysis-file codec (analysis::read_analysis_profiles):
 //     /profiles/{z, gdot, gdot_err, omega_paper, omega_err, S, S_err, S_planar, S_director3d,
 //     S_qtensor (+ _err), theta_bar, kinematic_ok, orientation_ok}  one value per slice;
 //     /global attributes S, S_err, theta_bar, aspect_ratio; /parameters attributes (and those of

@@ -353,7 +353,9 @@ ImportSummary import_liggghts(const ImportOptions& options) {
   std::optional<schema::TrajectoryWriter> writer;
   if (write) {
     output.emplace(options.output);
-    writer.emplace(output->temporary_path(), header, options.write);
+    schema::WriteOptions write_options = options.write;
+    write_options.display_name = options.output.string();  // errors name the user's file
+    writer.emplace(output->temporary_path(), header, write_options);
   }
   ClumpBuilder builder(std::move(layout), clump, clump_options);
   {

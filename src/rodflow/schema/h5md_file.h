@@ -1,4 +1,6 @@
-// H5MD 1.1 based trajectory files (DESIGN.md §4): writer and streaming reader.
+// H5MD 1.1 based trajectory files (docs/trajectory-schema.md): writer and streaming reader. The
+// codec is split by job: h5md_layout.h (names), h5md_header (time-independent part), h5md_series
+// (time series), h5md_writer.cpp and h5md_reader.cpp.
 //
 // Layout:
 //   /h5md                         version [1,1]; author/, creator/ (rodflow, version)
@@ -22,13 +24,15 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <string>
 
 #include "rodflow/schema/trajectory.h"
 
 namespace rodflow::schema {
 
 struct WriteOptions {
-  int gzip_level = 1;  // 0 disables compression
+  int gzip_level = 1;        // 0 disables compression
+  std::string display_name;  // the file name errors give (the user's, when writing a temporary); "" = the path
 };
 
 class TrajectoryWriter {

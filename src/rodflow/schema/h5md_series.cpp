@@ -1,0 +1,128 @@
+// Time series of a trajectory file (h5md_series.h): chunked extendible step/time/value datasets,
+// created and opened in the layout of h5md_layout.h, written and read one frame at a time.
+#include "rodflow/schema/h5md_series.h"
+
+#include "rodflow/schema/h5md_layout.h"
+
+namespace rodflow::schema::h5md {
+
+using hdf5::Handle;
+
+TimeSeries TimeSeries::create(const std::string& file, hid_t group, hid_t type, std::vector<hsize_t> frame_dims,
+                              int gzip) {
+  TimeSeries ts;
+  ts.step_ = hdf5::ExtendibleDataset::create(file, group, kStep, H5T_NATIVE_INT64, {}, 0);
+  ts.time_ = hdf5::ExtendibleDataset::create(file, group, kTime, H5T_NATIVE_DOUBLE, {}, 0);
+  ts.value_ = hdf5::ExtendibleDataset::create(file, group, kValue, type, std::move(frame_dims), gzip);
+  return ts;
+}
+
+TimeSeries TimeSeries::open(const std::string& file, hid_t group, hid_t type) {
+  TimeSeries ts;
+  ts.step_ = hdf5::ExtendibleDataset::open(file, group, kStep, H5T_NATIVE_INT64);
+  ts.time_ = hdf5::ExtendibleDataset::open(file, group, kTime, H5T_NATIVE_DOUBLE);
+  ts.value_ = hdf5::ExtendibleDataset::open(file, group, kValue, type);
+  return ts;
+}
+
+void TimeSeries::write(hsize_t index, std::int64_t step, double time, const void* data) {
+  step_.write_row(index, &step);
+  time_.write_row(index, &time);
+  value_.write_row(index, data);
+}
+
+void Series::write(hsize_t k, const Frame& f, std::vector<double>& edges_buffer) {
+  for (int i = 0; i < 3; ++i) edges_buffer[4 * i] = f.box_edges[i];
+  edges.write(k, f.step, f.time, edges_buffer.data());
+  position.write(k, f.step, f.time, f.position.data());
+  velocity.write(k, f.step, f.time, f.velocity.data());
+  orientation.write(k, f.step, f.time, f.orientation.data());
+  angular_velocity.write(k, f.step, f.time, f.angular_velocity.data());
+  if (image) image->write(k, f.step, f.time, f.image.data());
+  for (std::size_t w = 0; w < f.walls.size(); ++w) {
+    wall_position[w].write(k, f.step, f.time, f.walls[w].position.data());
+    wall_velocity[w].write(k, f.step, f.time, f.walls[w].velocity.data());
+    wall_force[w].write(k, f.step, f.time, f.walls[w].force.data());
+  }
+  for (std::size_t o = 0; o < f.observables.size(); ++o) observables[o].write(k, f.step, f.time, &f.observables[o]);
+}
+
+void Series::read(hsize_t i, Frame& f, std::vector<double>& edges_buffer) const {
+  edges.read(i, edges_buffer.data());
+  for (int a = 0; a < 3; ++a) f.box_edges[a] = edges_buffer[4 * a];
+  position.read(i, f.position.data());
+  velocity.read(i, f.velocity.data());
+  orientation.read(i, f.orientation.data());
+  angular_velocity.read(i, f.angular_velocity.data());
+  if (image) image->read(i, f.image.data());
+  for (std::size_t w = 0; w < f.walls.size(); ++w) {
+    wall_position[w].read(i, f.walls[w].position.data());
+    wall_velocity[w].read(i, f.walls[w].velocity.data());
+    wall_force[w].read(i, f.walls[w].force.data());
+  }
+  for (std::size_t o = 0; o < f.observables.size(); ++o) observables[o].read(i, &f.observables[o]);
+}
+
+Series create_series(const std::string& file, hid_t file_id, const TrajectoryHeader& h, int gzip) {
+  Series s;
+  const hsize_t n = h.bodies();
+  Handle clumps = hdf5::open_group(file, file_id, kClumps);
+  Handle edges = hdf5::create_group(file, clumps.get(), kBoxEdges);
+  s.edges = TimeSeries::create(file, edges.get(), H5T_NATIVE_DOUBLE, {3, 3}, 0);
+  auto element = [&](const char* name, hid_t type, hsize_t k) {
+    Handle g = hdf5::create_group(file, clumps.get(), name);
+    return TimeSeries::create(file, g.get(), type, {n, k}, gzip);
+  };
+  s.position = element(kPosition, H5T_NATIVE_DOUBLE, 3);
+  s.velocity = element(kVelocity, H5T_NATIVE_DOUBLE, 3);
+  s.orientation = element(kOrientation, H5T_NATIVE_DOUBLE, 4);
+  s.angular_velocity = element(kAngularVelocity, H5T_NATIVE_DOUBLE, 3);
+  if (h.any_periodic()) s.image = element(kImage, H5T_NATIVE_INT32, 3);
+  for (const auto& w : h.walls) {
+    Handle g = hdf5::open_group(file, file_id, std::string(kWalls) + "/" + w.name);
+    Handle p = hdf5::create_group(file, g.get(), kPosition), v = hdf5::create_group(file, g.get(), kVelocity),
+           f = hdf5::create_group(file, g.get(), kForce);
+    s.wall_position.push_back(TimeSeries::create(file, p.get(), H5T_NATIVE_DOUBLE, {3}, 0));
+    s.wall_velocity.push_back(TimeSeries::create(file, v.get(), H5T_NATIVE_DOUBLE, {3}, 0));
+    s.wall_force.push_back(TimeSeries::create(file, f.get(), H5T_NATIVE_DOUBLE, {3}, 0));
+  }
+  for (const auto& name : h.observables) {
+    Handle g = hdf5::create_group(file, file_id, std::string(kObservables) + "/" + name);
+    s.observables.push_back(TimeSeries::create(file, g.get(), H5T_NATIVE_DOUBLE, {}, 0));
+  }
+  return s;
+}
+
+Series open_series(const std::string& file, hid_t file_id, const TrajectoryHeader& h) {
+  Series s;
+  Handle clumps = hdf5::open_group(file, file_id, kClumps);
+  Handle edges = hdf5::open_group(file, clumps.get(), kBoxEdges);
+  s.edges = TimeSeries::open(file, edges.get(), H5T_NATIVE_DOUBLE);
+  auto element = [&](const char* name, hid_t type) {
+    Handle g = hdf5::open_group(file, clumps.get(), name);
+    return TimeSeries::open(file, g.get(), type);
+  };
+  s.position = element(kPosition, H5T_NATIVE_DOUBLE);
+  s.velocity = element(kVelocity, H5T_NATIVE_DOUBLE);
+  s.orientation = element(kOrientation, H5T_NATIVE_DOUBLE);
+  s.angular_velocity = element(kAngularVelocity, H5T_NATIVE_DOUBLE);
+  if (h.any_periodic()) s.image = element(kImage, H5T_NATIVE_INT32);
+  const std::size_t n = h.bodies();
+  if (s.position.frame_values() != 3 * n || s.orientation.frame_values() != 4 * n)
+    hdf5::fail(file, "per-body datasets disagree with the number of bodies (" + std::to_string(n) + ")");
+  for (const auto& w : h.walls) {
+    Handle g = hdf5::open_group(file, file_id, std::string(kWalls) + "/" + w.name);
+    Handle p = hdf5::open_group(file, g.get(), kPosition), v = hdf5::open_group(file, g.get(), kVelocity),
+           f = hdf5::open_group(file, g.get(), kForce);
+    s.wall_position.push_back(TimeSeries::open(file, p.get(), H5T_NATIVE_DOUBLE));
+    s.wall_velocity.push_back(TimeSeries::open(file, v.get(), H5T_NATIVE_DOUBLE));
+    s.wall_force.push_back(TimeSeries::open(file, f.get(), H5T_NATIVE_DOUBLE));
+  }
+  for (const auto& name : h.observables) {
+    Handle g = hdf5::open_group(file, file_id, std::string(kObservables) + "/" + name);
+    s.observables.push_back(TimeSeries::open(file, g.get(), H5T_NATIVE_DOUBLE));
+  }
+  return s;
+}
+
+}  // namespace rodflow::schema::h5md

@@ -1,0 +1,49 @@
+// The time series of a trajectory file (part of the codec in h5md_file.h): each H5MD element is a
+// group {step (T), time (T), value (T, ...)} growing one frame at a time; Series holds every open
+// element of one file (clump data, box edges, walls, observables) in the layout of h5md_layout.h.
+#pragma once
+#include <hdf5.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rodflow/common/hdf5_io.h"
+#include "rodflow/schema/trajectory.h"
+
+namespace rodflow::schema::h5md {
+
+class TimeSeries {
+ public:
+  TimeSeries() = default;
+  // Creates the step/time/value datasets in group, values of per-frame shape frame_dims.
+  static TimeSeries create(const std::string& file, hid_t group, hid_t type, std::vector<hsize_t> frame_dims, int gzip);
+  static TimeSeries open(const std::string& file, hid_t group, hid_t type);
+  std::size_t frame_values() const { return value_.row_values(); }
+  hsize_t extent() const { return value_.rows(); }
+  void write(hsize_t index, std::int64_t step, double time, const void* data);
+  void read(hsize_t index, void* data) const { value_.read_row(index, data); }
+  std::vector<double> read_times(std::size_t n) const { return time_.read_first<double>(n); }
+  std::vector<std::int64_t> read_steps(std::size_t n) const { return step_.read_first<std::int64_t>(n); }
+
+ private:
+  hdf5::ExtendibleDataset step_, time_, value_;
+};
+
+// All open time series of one file.
+struct Series {
+  TimeSeries edges, position, velocity, orientation, angular_velocity;
+  std::optional<TimeSeries> image;
+  std::vector<TimeSeries> wall_position, wall_velocity, wall_force;
+  std::vector<TimeSeries> observables;
+
+  // Writes frame index of every series.
+  void write(hsize_t index, const Frame& frame, std::vector<double>& edges_buffer);
+  void read(hsize_t index, Frame& frame, std::vector<double>& edges_buffer) const;
+};
+
+Series create_series(const std::string& file, hid_t file_id, const TrajectoryHeader& header, int gzip);
+Series open_series(const std::string& file, hid_t file_id, const TrajectoryHeader& header);
+
+}  // namespace rodflow::schema::h5md

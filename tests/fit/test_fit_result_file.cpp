@@ -1,0 +1,83 @@
+// The fit result codec (fit/fit_result_file.h): the S a case is compared with (global value, or
+// the mean of the collapse fit's slices with its standard error), and the JSON written for a fit
+// on synthetic cases read back by the report's reader (report/fit_result.h) with the same values.
+#include "rodflow/fit/fit_result_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fit/synthetic_cases.h"
+#include "rodflow/report/fit_result.h"
+#include "test_util.h"
+
+namespace rodflow::fit {
+namespace {
+
+constexpr double kRoundOff = 1e-14;  // a mean and a standard error of three numbers
+
+std::vector<CollapsePoint> points_with_S(int case_index, std::vector<double> S) {
+  std::vector<CollapsePoint> out;
+  for (double s : S) {
+    CollapsePoint p;
+    p.case_index = case_index;
+    p.S = s;
+    out.push_back(p);
+  }
+  return out;
+}
+
+TEST(FitResultFile, CaseOrderFromTheGlobalValue) {
+  CaseProfile c;
+  c.global_S = 0.4;
+  c.global_S_err = 0.01;
+  const auto e = case_order_estimate(c, points_with_S(0, {0.1, 0.2}), 0);
+  EXPECT_EQ(e.S, 0.4);
+  EXPECT_EQ(e.S_err, 0.01);
+  EXPECT_EQ(e.source, "global");
+}
+
+TEST(FitResultFile, CaseOrderFromTheSliceMean) {
+  CaseProfile c;  // no global S
+  auto points = points_with_S(1, {0.2, 0.4, 0.6});
+  const auto other = points_with_S(0, {5.0});
+  points.insert(points.end(), other.begin(), other.end());
+  const auto e = case_order_estimate(c, points, 1);
+  EXPECT_EQ(e.source, "slice_mean");
+  EXPECT_NEAR(e.S, 0.4, kRoundOff);
+  // Standard error of the mean: sd (population) / sqrt(n - 1) = sqrt(0.08/3 / 2).
+  EXPECT_NEAR(e.S_err, std::sqrt(0.08 / 3.0 / 2.0), kRoundOff);
+
+  const auto one = case_order_estimate(c, points_with_S(0, {0.3}), 0);
+  EXPECT_EQ(one.S, 0.3);
+  EXPECT_TRUE(std::isnan(one.S_err));
+
+  const auto none = case_order_estimate(c, points, 7);
+  EXPECT_EQ(none.source, "none");
+  EXPECT_TRUE(std::isnan(none.S));
+}
+
+TEST(FitResultFile, WrittenJsonReadsBack) {
+  test::SyntheticSpec spec;
+  CollapseFitOptions options;
+  options.bootstrap_samples = 0;
+  const FitRun run = run_collapse_fits(test::make_synthetic_cases(spec, 5), options);
+  const FitRequest request{"planar", "none", "absolute", 1.0, 0.0, 0, 1};
+  FitProvenance provenance{"0.test", "rodflow fit a b", "2026-12-17T00:00:00Z", std::nullopt, {}};
+  rodflow::test::TempDir dir;
+  write_fit_result(dir / "fit.json", fit_result_json(run, request, provenance));
+  const report::FitResult back = report::read_fit_result(dir / "fit.json");
+  const CollapseFitSummary& best = run.by_definition.front();
+  EXPECT_EQ(back.b, best.b);
+  EXPECT_EQ(back.b_err, best.b_err);
+  EXPECT_EQ(back.summary, best.BriefReport());
+  EXPECT_EQ(back.order_parameter, "planar");
+  ASSERT_EQ(back.by_definition.size(), run.by_definition.size());
+  ASSERT_EQ(back.cases.size(), run.cases.size());
+  for (std::size_t i = 0; i < run.cases.size(); ++i) EXPECT_EQ(back.cases[i].name, run.cases[i].name);
+  EXPECT_EQ(back.relations.size(), run.relations.size());
+  EXPECT_EQ(back.command_line, "rodflow fit a b");
+}
+
+}  // namespace
+}  // namespace rodflow::fit
