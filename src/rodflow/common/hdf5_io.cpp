@@ -12,6 +12,13 @@ namespace rodflow::hdf5 {
 // ------------------------------------------------------------------ errors
 namespace {
 
+// The HDF5 library closes, at process exit, every file still open; a file whose writes failed
+// (a full disk) may refuse to close and then crashes the library's shutdown (H5F__close_cb).
+// Every rodflow file is closed by its owner, also on failure (what HDF5 could not close then is
+// lost anyway), so the library's own shutdown pass is switched off. It has to be requested
+// before the library initialises: at static initialisation.
+const bool kNoShutdownPass = H5dont_atexit() >= 0;
+
 // HDF5 describes a failed system call as "..., errno = 28, error message = 'No space left on
 // device'": the text between the quotes of the deepest such record.
 herr_t find_system_error(unsigned, const H5E_error2_t* record, void* data) {

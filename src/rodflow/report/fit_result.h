@@ -1,10 +1,10 @@
 // The fit result JSON written by `rodflow fit` (docs/fit-result.md; written by
 // fit/fit_result_file.h) read back for the report: the collapse exponent b of the paper's Eq. 2
-// (alpha = 1 - S^b, Fig. 4) with its covariance error and 95% interval, b for each S definition (chosen one first), each case's
-// slope k of omega_paper = -k gdot, the Jeffery/Talbot comparison relations, options and
-// provenance. `summary` is the fit line exactly as `rodflow fit` printed it. Numbers written as
-// null (NaN in the fit) read as NaN. A missing key or a file that is not JSON is a DataError
-// naming the file.
+// (alpha = 1 - S^b, Fig. 4) with its covariance error and 95% interval, b for each S definition
+// (chosen one first), each case's slope k of omega_paper = -k gdot, the Jeffery/Talbot
+// comparison relations, options and provenance. `summary` is the fit line exactly as
+// `rodflow fit` printed it. Numbers written as null (NaN in the fit) read as NaN. A missing key
+// or a file that is not JSON is a DataError naming the file.
 #pragma once
 #include <array>
 #include <filesystem>
