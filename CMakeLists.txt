@@ -40,14 +40,20 @@ find_package(ZLIB REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
-# Shipped data and campaign manifests are found through the source directory (RODFLOW_DATA overrides).
-set(RODFLOW_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+include(GNUInstallDirs)
 configure_file(cmake/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/rodflow/version.h" @ONLY)
+# The binary finds the shipped data at <its dir>/../share/rodflow (src/rodflow/common/data_dir.h):
+# P/share/rodflow/datasets once installed; in the build tree, a link to the source datasets, so
+# build/tools/rodflow runs the shipped campaigns without a source path compiled in.
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/share/rodflow")
+file(CREATE_LINK "${CMAKE_CURRENT_SOURCE_DIR}/datasets" "${CMAKE_CURRENT_BINARY_DIR}/share/rodflow/datasets" SYMBOLIC)
 
 add_subdirectory(src)
 add_subdirectory(minimal_dem)
 add_subdirectory(tools)
+include(cmake/RodflowInstall.cmake)
 if(RODFLOW_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/install)
 endif()

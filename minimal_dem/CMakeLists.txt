@@ -2,7 +2,8 @@
 file(GLOB dem_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 if(dem_sources)
   add_library(minimal_dem STATIC ${dem_sources})
-  target_include_directories(minimal_dem PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/..")
+  target_include_directories(minimal_dem PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>"
+                             "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
   target_link_libraries(minimal_dem PUBLIC rodflow_geometry rodflow_scene rodflow_schema OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)
   if(RODFLOW_NATIVE)
     include(CheckCXXCompilerFlag)
@@ -15,3 +16,8 @@ else()
   add_library(minimal_dem INTERFACE)
   target_link_libraries(minimal_dem INTERFACE rodflow_geometry rodflow_scene rodflow_schema)
 endif()
+
+# --- install (docs/install.md): the engine library as rodflow::minimal_dem and its headers.
+install(TARGETS minimal_dem EXPORT rodflowTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+file(GLOB dem_headers CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.h")
+install(FILES ${dem_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/minimal_dem)

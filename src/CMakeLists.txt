@@ -10,8 +10,11 @@ function(rodflow_module name)
     add_library(rodflow_${name} INTERFACE)
     set(scope INTERFACE)
   endif()
-  target_include_directories(rodflow_${name} ${scope} "${CMAKE_CURRENT_SOURCE_DIR}" "${PROJECT_BINARY_DIR}/generated")
+  target_include_directories(rodflow_${name} ${scope} "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+                             "$<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
   target_link_libraries(rodflow_${name} ${scope} ${M_DEPS})
+  set_target_properties(rodflow_${name} PROPERTIES EXPORT_NAME ${name})  # rodflow::<name> once installed
+  set_property(GLOBAL APPEND PROPERTY RODFLOW_MODULES rodflow_${name})  # installed by the rules below
 endfunction()
 
 rodflow_module(common DEPS nlohmann_json::nlohmann_json)
@@ -31,3 +34,12 @@ rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodf
 add_library(rodflow_core INTERFACE)
 target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io
                       rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_bench)
+
+# --- install (docs/install.md): every module library and its headers, rodflow_core as rodflow::core.
+add_library(rodflow::core ALIAS rodflow_core)
+set_target_properties(rodflow_core PROPERTIES EXPORT_NAME core)
+get_property(rodflow_modules GLOBAL PROPERTY RODFLOW_MODULES)
+install(TARGETS ${rodflow_modules} rodflow_core EXPORT rodflowTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY rodflow/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rodflow FILES_MATCHING PATTERN "*.h")
+install(FILES "${PROJECT_BINARY_DIR}/generated/rodflow/version.h" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rodflow)

@@ -181,7 +181,7 @@ void stats_study(const Options& o, const fs::path& work, report::DirectoryOutput
   std::string origin = "given with --trajectories";
   double wall_rate = std::nan("");
   if (trajs.empty()) {
-    for (const fs::path& dir : {fs::path("runs/quick"), fs::path(kSourceDir) / "runs/quick"}) {
+    for (const fs::path& dir : {fs::path("runs/quick")}) {
       std::error_code ec;
       if (!fs::is_directory(dir, ec)) continue;
       for (const auto& e : fs::directory_iterator(dir))

@@ -7,10 +7,10 @@
 #include <set>
 #include <toml++/toml.h>
 
+#include "rodflow/common/data_dir.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
 #include "rodflow/scene/scene.h"
-#include "rodflow/version.h"
 
 namespace rodflow::campaign {
 namespace {
@@ -126,14 +126,7 @@ bool valid_name(const std::string& s) {
 
 }  // namespace
 
-fs::path data_directory() {
-  if (const char* env = std::getenv("RODFLOW_DATA"); env && *env) {
-    const fs::path p(env);
-    if (fs::is_directory(p / "datasets")) return p / "datasets";
-    return p;
-  }
-  return fs::path(kSourceDir) / "datasets";
-}
+fs::path data_directory() { return rodflow::data_directory(); }  // common/data_dir.h: RODFLOW_DATA, then <exe>/../share/rodflow
 
 fs::path find_manifest(const std::string& campaign, const fs::path& data_dir) {
   fs::path p;

@@ -42,8 +42,8 @@ struct Manifest {
   std::vector<Case> cases;
 };
 
-// Where shipped data and manifests live: $RODFLOW_DATA (a datasets directory, or a source tree
-// holding datasets/) when set, else <kSourceDir>/datasets.
+// Where shipped data and manifests live: rodflow::data_directory() (common/data_dir.h:
+// $RODFLOW_DATA when set, else <exe>/../share/rodflow; docs/install.md).
 std::filesystem::path data_directory();
 
 // Reads and checks a manifest. Dump paths are taken relative to the manifest's folder when they
