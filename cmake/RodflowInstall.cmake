@@ -10,8 +10,18 @@ install(TARGETS rodflow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY datasets DESTINATION ${CMAKE_INSTALL_DATADIR}/rodflow)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.md")
 
+# The module libraries (src/CMakeLists.txt registers each), and whether one links OpenSSL.
+get_property(rodflow_modules GLOBAL PROPERTY RODFLOW_MODULES)
+set(RODFLOW_USES_OPENSSL OFF)
+foreach(module IN LISTS rodflow_modules)
+  get_target_property(module_links ${module} INTERFACE_LINK_LIBRARIES)
+  if(module_links MATCHES "OpenSSL::")
+    set(RODFLOW_USES_OPENSSL ON)
+  endif()
+endforeach()
+
 # --- CMake package
-if(OpenSSL_FOUND)  # rodflow_common links OpenSSL::Crypto where the tree finds OpenSSL
+if(RODFLOW_USES_OPENSSL)
   set(RODFLOW_FIND_OPENSSL "find_dependency(OpenSSL COMPONENTS Crypto)")
 endif()
 install(EXPORT rodflowTargets NAMESPACE rodflow:: DESTINATION ${RODFLOW_CMAKE_DIR})
@@ -23,16 +33,15 @@ install(FILES "${PROJECT_BINARY_DIR}/rodflowConfig.cmake" "${PROJECT_BINARY_DIR}
 
 # --- pkg-config: the module libraries in one link group (static, they refer to each other), then
 # what they link. Ceres and OpenMP have no .pc file on Debian: named directly.
-get_property(rodflow_pc_modules GLOBAL PROPERTY RODFLOW_MODULES)
 set(RODFLOW_PC_LIBS "")
-foreach(module IN LISTS rodflow_pc_modules ITEMS minimal_dem)
+foreach(module IN LISTS rodflow_modules ITEMS minimal_dem)
   get_target_property(module_type ${module} TYPE)
   if(module_type STREQUAL "STATIC_LIBRARY")
     string(APPEND RODFLOW_PC_LIBS " -l${module}")
   endif()
 endforeach()
 set(RODFLOW_PC_REQUIRES "hdf5 gsl eigen3 zlib nlohmann_json tomlplusplus")
-if(OpenSSL_FOUND)
+if(RODFLOW_USES_OPENSSL)
   string(APPEND RODFLOW_PC_REQUIRES " libcrypto")
 endif()
 # prefix relative to the .pc file: `cmake --install --prefix P` may choose P after configuring.
