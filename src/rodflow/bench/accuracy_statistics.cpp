@@ -21,10 +21,10 @@ using report::format_value;
 
 namespace {
 
-// The quick campaign's trajectories (not its .analysis.h5 files), in the working directory or
-// the source tree; empty when there are none. *origin says where they came from.
+// The quick campaign's trajectories (not its .analysis.h5 files) in runs/quick below the working
+// directory; empty when there are none. *origin says where they came from.
 std::vector<std::string> campaign_trajectories(std::string* origin) {
-  for (const fs::path& dir : {fs::path("runs/quick"), fs::path(kSourceDir) / "runs/quick"}) {
+  for (const fs::path& dir : {fs::path("runs/quick")}) {
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<std::string> trajs;
