@@ -21,13 +21,15 @@ target_include_directories(rodflow_schema PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rodflow_schema PUBLIC ${HDF5_LIBRARIES})
 rodflow_module(scene DEPS rodflow_geometry tomlplusplus::tomlplusplus)
 rodflow_module(io DEPS rodflow_schema rodflow_scene ZLIB::ZLIB tomlplusplus::tomlplusplus)
-rodflow_module(analysis DEPS rodflow_schema GSL::gsl Eigen3::Eigen)
-rodflow_module(fit DEPS rodflow_common rodflow_schema GSL::gsl Ceres::ceres Eigen3::Eigen)
+# stats: numerics shared by analysis and fit (line through the origin, bootstrap).
+rodflow_module(stats)
+rodflow_module(analysis DEPS rodflow_schema rodflow_stats GSL::gsl Eigen3::Eigen)
+rodflow_module(fit DEPS rodflow_common rodflow_schema rodflow_analysis rodflow_stats GSL::gsl Ceres::ceres Eigen3::Eigen)
 rodflow_module(report DEPS rodflow_common rodflow_analysis nlohmann_json::nlohmann_json)
 # bench: verification runs of the accuracy and stability benchmarks (minimal_dem + analysis + fit).
 rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report minimal_dem)
 rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene tomlplusplus::tomlplusplus)
 
 add_library(rodflow_core INTERFACE)
-target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io
+target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io rodflow_stats
                       rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_bench)

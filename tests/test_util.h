@@ -11,6 +11,10 @@
 
 namespace rodflow::test {
 
+// Named tolerances shared by the tests; a test that needs another names its own with the reason.
+inline constexpr double kRoundOff = 1e-12;     // a few operations on O(1) doubles
+inline constexpr double kSumRoundOff = 1e-9;   // sums and ratios of sums of O(1e3-1e5) doubles
+
 // |a - b| <= tol * max(1, |b|)
 inline ::testing::AssertionResult near_relative(double a, double b, double tol) {
   const double err = std::abs(a - b) / std::max(1.0, std::abs(b));

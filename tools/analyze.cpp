@@ -50,7 +50,7 @@ void apply_scene_file(const std::string& path, schema::SceneParameters& scene) {
 void register_analyze(CLI::App& root) {
   struct Options {
     std::string trajectory, output, csv, scene, window = "auto", order = "planar", derivative = "inslice";
-    double shear_start = analysis::AnalysisOptions::kUnset;
+    double shear_start = std::numeric_limits<double>::quiet_NaN();  // unset
     analysis::AnalysisOptions a;
     bool json = false;
   };
@@ -80,9 +80,11 @@ void register_analyze(CLI::App& root) {
   cmd->callback([opt] {
     const Stopwatch clock;
     analysis::AnalysisOptions o = opt->a;
-    o.order = analysis::order_definition_from_string(opt->order);
-    o.derivative = analysis::derivative_method_from_string(opt->derivative);
-    o.shear_start = opt->shear_start;
+    if (!analysis::from_string(opt->order, &o.order))
+      throw UsageError("unknown order parameter '" + opt->order + "' (expected planar, director3d or qtensor)");
+    if (!analysis::from_string(opt->derivative, &o.derivative))
+      throw UsageError("unknown derivative '" + opt->derivative + "' (expected inslice, central or spline)");
+    if (!std::isnan(opt->shear_start)) o.shear_start = opt->shear_start;
     if (opt->window != "auto") {
       try {
         std::size_t used = 0;

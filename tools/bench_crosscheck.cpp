@@ -151,8 +151,9 @@ Analyzed analyze(const fs::path& trajectory, const analysis::AnalysisOptions& op
   schema::TrajectoryReader reader(trajectory);
   const auto& all = reader.times();
   const std::size_t frames = static_cast<std::size_t>(std::upper_bound(all.begin(), all.end(), t_end + 1e-9) - all.begin());
-  if (frames == 0 || !(all[frames - 1] > options.window_start))
-    throw DataError(trajectory.string() + ": no frame in the averaging window (t > " + std::to_string(options.window_start) + ")");
+  const double window_start = options.window_start.value_or(std::numeric_limits<double>::quiet_NaN());
+  if (frames == 0 || !(all[frames - 1] > window_start))
+    throw DataError(trajectory.string() + ": no frame in the averaging window (t > " + std::to_string(window_start) + ")");
   const std::vector<double> times(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(frames));
   analysis::CaseAnalysis a(reader.header(), times, options);
   const int top = a.setup().top_wall, bottom = a.setup().bottom_wall;
@@ -418,7 +419,8 @@ void run(const Options& o) {
   ao.window_start = s.settle_time + o.window_after;
   ao.strain_kinematic = o.strain_kinematic;
   ao.strain_orientation = o.strain_orientation;
-  ao.order = analysis::order_definition_from_string(o.order);
+  if (!analysis::from_string(o.order, &ao.order))
+    throw UsageError("unknown order parameter '" + o.order + "' (expected planar, director3d or qtensor)");
   std::string why;
   if (!ao.IsValid(&why)) throw UsageError("bench crosscheck: " + why);
   // A shorter run (a LIGGGHTS run stopped early, --reuse) is compared over the common window.
@@ -448,7 +450,7 @@ void run(const Options& o) {
   for (const Quantity& q : quantities()) {
     report::Figure f;
     f.name = "crosscheck_" + q.name;
-    f.title = q.label + " by slice: minimal_dem and LIGGGHTS, window t >= " + report::format_value(ao.window_start, 4);
+    f.title = q.label + " by slice: minimal_dem and LIGGGHTS, window t >= " + report::format_value(*ao.window_start, 4);
     f.x_label = "z (d above the bottom bumps' centres)";
     f.y_label = q.label;
     f.series.push_back(series("minimal_dem", A.result.profiles, q, -0.05));
@@ -498,8 +500,8 @@ void run(const Options& o) {
   }
   md_text << "## Analysis (the same options for both)\n\n"
           << "Slices of " << report::format_value(ao.slice, 3) << " d from the bottom bumps' centres, bulk filter "
-          << report::format_value(ao.bulk, 3) << " d from the sidewalls, shear start t = " << report::format_value(ao.shear_start, 4)
-          << ", averaging window " << report::format_value(ao.window_start, 4) << " <= t <= " << report::format_value(t_end, 4) << " ("
+          << report::format_value(ao.bulk, 3) << " d from the sidewalls, shear start t = " << report::format_value(*ao.shear_start, 4)
+          << ", averaging window " << report::format_value(*ao.window_start, 4) << " <= t <= " << report::format_value(t_end, 4) << " ("
           << A.result.global.window_frames << " and " << B.result.global.window_frames << " frames), strain thresholds "
           << report::format_value(ao.strain_kinematic, 3) << " (kinematic) and " << report::format_value(ao.strain_orientation, 3)
           << " (orientation), S definition " << o.order << ", dv_x/dz in-slice fit. Errors: block-averaged standard errors in "

@@ -101,7 +101,7 @@ ordered_json summary_json(const fit::CollapseFitSummary& s) {
   j["b_err"] = s.b_err;
   j["b_err_scaled"] = s.b_err_scaled;
   j["b_ci95"] = ci_json(s.ci95);
-  j["ci_method"] = s.ci_method;
+  j["ci_method"] = s.ci_method ? fit::to_string(*s.ci_method) : "";
   j["chi2"] = s.chi2;
   j["dof"] = s.dof;
   j["chi2_dof"] = s.chi2_dof;
@@ -182,7 +182,7 @@ void run_fit(const Options& opt) {
   j["b_err"] = best.b_err;
   j["b_err_scaled"] = best.b_err_scaled;
   j["b_ci95"] = ci_json(best.ci95);
-  j["ci_method"] = best.ci_method;
+  j["ci_method"] = best.ci_method ? fit::to_string(*best.ci_method) : "";
   j["chi2_dof"] = best.chi2_dof;
   j["n_cases"] = best.n_cases;
   j["n_points"] = best.n_points;

@@ -31,7 +31,10 @@ void run_report(const Options& opt) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
       throw UsageError("--fit-derivative: '" + s + "' is not METHOD=fit.json (METHOD: inslice, central, spline)");
-    ro.derivative_fits.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+    analysis::DerivativeMethod method;
+    if (!analysis::from_string(s.substr(0, eq), &method))
+      throw UsageError("--fit-derivative: '" + s.substr(0, eq) + "' is not inslice, central or spline");
+    ro.derivative_fits.emplace_back(method, s.substr(eq + 1));
   }
   for (const auto& c : opt.cases) ro.cases.emplace_back(c);
   ro.output = opt.output;

@@ -72,11 +72,11 @@ CaseResult make_result() {
   op.slice = 2.5;
   op.bulk = 1.25;
   op.shear_start = 7.0;
-  op.window_start = std::numeric_limits<double>::quiet_NaN();
+  op.window_start.reset();
   op.auto_window_strain = 12.0;
   op.strain_kinematic = 3.0;
   op.strain_orientation = 6.0;
-  op.order = OrderDefinition::kQtensor;
+  op.order = OrderParameter::kQtensor;
   op.derivative = DerivativeMethod::kSpline;
   op.theta_bins = 18;
   op.transverse_bin = 0.5;
@@ -87,16 +87,16 @@ CaseResult make_result() {
   op.zones.min_points = 4;
   CaseSetup& s = r.setup;
   s.shear_start = 7.0;
-  s.shear_start_source = "option";
+  s.shear_start_source = ShearStartSource::kOption;
   s.window_start = 9.5;
-  s.window_source = "auto (strain)";
+  s.window_source = WindowSource::kAutoStrain;
   s.t_end = 12.0;
   s.sidewalls = true;
   s.lx = 21.0;
   s.ly = 10.0;
   s.bottom_drive = false;
   s.drive_velocity = -1.5;
-  s.drive_velocity_source = "driving wall";
+  s.drive_velocity_source = DriveVelocitySource::kDrivingWall;
   s.aspect_ratio = 2.0;
   s.kind = "cs";
   s.blocks_capped = 3;
@@ -236,7 +236,7 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(op.slice, oq.slice);
   EXPECT_EQ(op.bulk, oq.bulk);
   EXPECT_EQ(op.shear_start, oq.shear_start);
-  EXPECT_TRUE(std::isnan(op.window_start));
+  EXPECT_FALSE(op.window_start.has_value());  // unset survives the round trip
   EXPECT_EQ(op.auto_window_strain, oq.auto_window_strain);
   EXPECT_EQ(op.strain_kinematic, oq.strain_kinematic);
   EXPECT_EQ(op.strain_orientation, oq.strain_orientation);

@@ -11,6 +11,11 @@
 namespace rodflow::analysis {
 namespace {
 
+constexpr double kWhiteTau = 0.05;  // mean of 20 tau_int of 4000 white samples: sd ~0.01, 5 sd
+constexpr double kAr1Tau = 0.45;  // 10% of 4.5: Sokal's window truncates a little of the tail
+constexpr double kErrorRatio = 0.2;  // 10% of 2: each mean error of 40 seeds is ~4% uncertain
+constexpr double kRatioOfSums = 0.02;  // a ratio of sums over the whole series: sd ~0.5%, 4 sd
+
 std::vector<double> white(std::size_t n, unsigned seed, double sigma = 1.0) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> g(0.0, sigma);
@@ -32,14 +37,14 @@ std::vector<double> ar1(std::size_t n, double a, unsigned seed) {
 TEST(BlockAverage, WhiteNoiseTau) {
   double mean_tau = 0;
   for (unsigned s = 0; s < 20; ++s) mean_tau += integrated_autocorrelation_time(white(4000, s)) / 20;
-  EXPECT_NEAR(mean_tau, 0.5, 0.05);
+  EXPECT_NEAR(mean_tau, 0.5, kWhiteTau);
 }
 
 TEST(BlockAverage, Ar1Tau) {
   const double a = 0.8;  // tau_int = (1 + a)/(2(1 - a)) = 4.5
   double mean_tau = 0;
   for (unsigned s = 0; s < 20; ++s) mean_tau += integrated_autocorrelation_time(ar1(20000, a, s)) / 20;
-  EXPECT_NEAR(mean_tau, 4.5, 0.45);  // 10%: Sokal's window truncates a little of the tail
+  EXPECT_NEAR(mean_tau, 4.5, kAr1Tau);  // 10%: Sokal's window truncates a little of the tail
 }
 
 TEST(BlockAverage, ErrorShrinksAsOneOverSqrtT) {
@@ -51,7 +56,7 @@ TEST(BlockAverage, ErrorShrinksAsOneOverSqrtT) {
     e1 += block_average(white(500, 100 + s, sigma)).error / 40;
     e4 += block_average(white(2000, 200 + s, sigma)).error / 40;
   }
-  EXPECT_NEAR(e1 / e4, 2.0, 0.2);
+  EXPECT_NEAR(e1 / e4, 2.0, kErrorRatio);
   EXPECT_NEAR(e1, sigma / std::sqrt(500.0), 0.12 * sigma / std::sqrt(500.0));
   EXPECT_NEAR(e4, sigma / std::sqrt(2000.0), 0.12 * sigma / std::sqrt(2000.0));
 }
@@ -120,7 +125,7 @@ TEST(BlockSeries, RatioEstimatorError) {
     }
     const auto r = block_estimate(s, [](std::span<const double> x) { return std::vector<double>{x[0] / x[1]}; });
     ASSERT_EQ(r.size(), 1u);
-    EXPECT_NEAR(r[0].value, 1.5, 0.02);
+    EXPECT_NEAR(r[0].value, 1.5, kRatioOfSums);
     e += r[0].error / 20;
   }
   EXPECT_NEAR(e, 0.5 / std::sqrt(n_total), 0.15 * 0.5 / std::sqrt(n_total));

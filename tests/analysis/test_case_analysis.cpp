@@ -21,10 +21,12 @@
 namespace rodflow::analysis {
 namespace {
 
+constexpr double kRandomAxes = 0.03;  // 24000 random axes: S sampling sd ~0.006, 5 sd
+constexpr double kErrorRatio = 0.3;  // a ratio of two block errors, each ~10% uncertain: ~2 sd
+
 using test::BodyState;
 using test::SyntheticScene;
 
-constexpr double kExact = 1e-9;  // sums of O(1e3) doubles
 constexpr std::size_t kPerSlice = 40;
 
 // Bodies stratified in z: slice k holds kPerSlice bodies at the same relative heights, so every
@@ -77,11 +79,11 @@ TEST(CaseAnalysis, LinearFieldGivesExactShearRate) {
     });
     ASSERT_EQ(res.profiles.z.size(), 10u) << to_string(d);
     for (std::size_t k = 0; k < 10; ++k) {
-      EXPECT_NEAR(res.profiles.z[k], 2.0 * k + 1.0, 1e-12);
-      EXPECT_NEAR(res.profiles.dvdz[k], -0.05, kExact) << to_string(d) << " slice " << k;
-      EXPECT_NEAR(res.profiles.gdot[k], 0.05, kExact) << to_string(d) << " slice " << k;
-      EXPECT_NEAR(res.profiles.v[k], 1.0 - res.profiles.z[k] / 20.0, kExact);
-      EXPECT_NEAR(res.profiles.n[k], kPerSlice, 1e-12);
+      EXPECT_NEAR(res.profiles.z[k], 2.0 * k + 1.0, test::kRoundOff);
+      EXPECT_NEAR(res.profiles.dvdz[k], -0.05, test::kSumRoundOff) << to_string(d) << " slice " << k;
+      EXPECT_NEAR(res.profiles.gdot[k], 0.05, test::kSumRoundOff) << to_string(d) << " slice " << k;
+      EXPECT_NEAR(res.profiles.v[k], 1.0 - res.profiles.z[k] / 20.0, test::kSumRoundOff);
+      EXPECT_NEAR(res.profiles.n[k], kPerSlice, test::kRoundOff);
       EXPECT_EQ(res.profiles.kinematic_ok[k], 1);
     }
   }
@@ -100,15 +102,15 @@ TEST(CaseAnalysis, SpinningSpheresGiveMinusOneHalfInBothDrives) {
       b.axis = test::in_plane_axis(-80.0 + 160.0 * static_cast<double>(i % 17) / 16.0);
     });
     for (std::size_t k = 0; k < 10; ++k) {
-      EXPECT_NEAR(res.profiles.omega_paper[k] / res.profiles.gdot[k], -0.5, kExact) << bottom << " " << k;
-      EXPECT_NEAR(res.profiles.omega_y[k], 0.5 * G, kExact);
+      EXPECT_NEAR(res.profiles.omega_paper[k] / res.profiles.gdot[k], -0.5, test::kSumRoundOff) << bottom << " " << k;
+      EXPECT_NEAR(res.profiles.omega_y[k], 0.5 * G, test::kSumRoundOff);
     }
-    EXPECT_NEAR(res.global.k, 0.5, kExact) << bottom;
+    EXPECT_NEAR(res.global.k, 0.5, test::kSumRoundOff) << bottom;
     EXPECT_EQ(res.global.kinematic_slices, 10u);
     std::size_t filled = 0;
     for (std::size_t b = 0; b < res.orientation.omega_theta.size(); ++b)
       if (res.orientation.counts[b] > 0) {
-        EXPECT_NEAR(res.orientation.omega_theta[b], -0.5, kExact) << b;
+        EXPECT_NEAR(res.orientation.omega_theta[b], -0.5, test::kSumRoundOff) << b;
         ++filled;
       }
     EXPECT_GE(filled, 10u);
@@ -126,27 +128,27 @@ TEST(CaseAnalysis, PlusMinusThirtyGivesZeroAndSixTwentyFive) {
     b.axis = test::in_plane_axis(i % 2 ? 30.0 : -30.0);
   });
   for (std::size_t k = 0; k < 10; ++k) {
-    EXPECT_NEAR(res.profiles.theta_bar[k], 0.0, 1e-9);
-    EXPECT_NEAR(res.profiles.S[k], (1 + 3 * 0.5) / 4, kExact);
-    EXPECT_NEAR(res.profiles.S_director3d[k], 0.625, kExact);
-    EXPECT_NEAR(res.profiles.S_qtensor[k], 0.625, kExact);
+    EXPECT_NEAR(res.profiles.theta_bar[k], 0.0, test::kSumRoundOff);
+    EXPECT_NEAR(res.profiles.S[k], (1 + 3 * 0.5) / 4, test::kSumRoundOff);
+    EXPECT_NEAR(res.profiles.S_director3d[k], 0.625, test::kSumRoundOff);
+    EXPECT_NEAR(res.profiles.S_qtensor[k], 0.625, test::kSumRoundOff);
   }
-  EXPECT_NEAR(res.global.theta_bar, 0.0, 1e-9);
+  EXPECT_NEAR(res.global.theta_bar, 0.0, test::kSumRoundOff);
   // Talbot's mean rate from S2D = 0.5, theta_bar = 0 at R = 2: -(1/2)(1 - 0.6 * 0.5).
-  for (double t : res.profiles.talbot_rate) EXPECT_NEAR(t, -0.35, kExact);
-  EXPECT_NEAR(res.global.talbot_rate, -0.35, kExact);
-  EXPECT_NEAR(res.global.S, 0.625, kExact);
-  EXPECT_NEAR(res.global.S_planar, 0.625, kExact);
-  EXPECT_NEAR(res.global.S_director3d, 0.625, kExact);
-  EXPECT_NEAR(res.global.S_qtensor, 0.625, kExact);
+  for (double t : res.profiles.talbot_rate) EXPECT_NEAR(t, -0.35, test::kSumRoundOff);
+  EXPECT_NEAR(res.global.talbot_rate, -0.35, test::kSumRoundOff);
+  EXPECT_NEAR(res.global.S, 0.625, test::kSumRoundOff);
+  EXPECT_NEAR(res.global.S_planar, 0.625, test::kSumRoundOff);
+  EXPECT_NEAR(res.global.S_director3d, 0.625, test::kSumRoundOff);
+  EXPECT_NEAR(res.global.S_qtensor, 0.625, test::kSumRoundOff);
   // pdf: half the bodies in [-30, -25), half in [30, 35): 0.5 / 5 deg each.
-  EXPECT_NEAR(res.orientation.pdf[12], 0.1, 1e-12);
-  EXPECT_NEAR(res.orientation.pdf[24], 0.1, 1e-12);
+  EXPECT_NEAR(res.orientation.pdf[12], 0.1, test::kRoundOff);
+  EXPECT_NEAR(res.orientation.pdf[24], 0.1, test::kRoundOff);
   double integral = 0;
   for (double p : res.orientation.pdf) integral += p * 5.0;
-  EXPECT_NEAR(integral, 1.0, 1e-12);
+  EXPECT_NEAR(integral, 1.0, test::kRoundOff);
   // The transient sees the same order in every frame.
-  for (double s : res.transient.S) EXPECT_NEAR(s, 0.625, kExact);
+  for (double s : res.transient.S) EXPECT_NEAR(s, 0.625, test::kSumRoundOff);
   // Jeffery curve at the bin centres, R = 2.
   EXPECT_NEAR(res.orientation.jeffery[18], -(std::pow(std::cos(2.5 * std::numbers::pi / 180), 2) +
                                               4 * std::pow(std::sin(2.5 * std::numbers::pi / 180), 2)) / 5,
@@ -162,8 +164,8 @@ TEST(CaseAnalysis, PlusMinusEightyNineIsNinety) {
     b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
     b.axis = test::in_plane_axis(i % 2 ? 89.0 : -89.0);
   });
-  EXPECT_NEAR(res.global.theta_bar, 90.0, 1e-9);
-  EXPECT_NEAR(res.global.S_planar, 0.5 * (3 * std::pow(std::cos(std::numbers::pi / 180), 2) - 1), kExact);
+  EXPECT_NEAR(res.global.theta_bar, 90.0, test::kSumRoundOff);
+  EXPECT_NEAR(res.global.S_planar, 0.5 * (3 * std::pow(std::cos(std::numbers::pi / 180), 2) - 1), test::kSumRoundOff);
 }
 
 TEST(CaseAnalysis, RandomAxes) {
@@ -181,9 +183,9 @@ TEST(CaseAnalysis, RandomAxes) {
     const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     b.axis = {a[0] / n, a[1] / n, a[2] / n};
   });
-  EXPECT_NEAR(res.global.S_director3d, 0.0, 0.03);
-  EXPECT_NEAR(res.global.S_qtensor, 0.0, 0.03);
-  EXPECT_NEAR(res.global.S_planar, 0.25, 0.03);
+  EXPECT_NEAR(res.global.S_director3d, 0.0, kRandomAxes);
+  EXPECT_NEAR(res.global.S_qtensor, 0.0, kRandomAxes);
+  EXPECT_NEAR(res.global.S_planar, 0.25, kRandomAxes);
   // The errors are honest: the values sit within ~4 standard errors of the truth.
   EXPECT_LT(std::abs(res.global.S_director3d) / res.global.S_director3d_err, 5.0);
   EXPECT_LT(std::abs(res.global.S_planar - 0.25), 5.0 * res.global.S_planar_err + 0.005);
@@ -205,13 +207,13 @@ TEST(CaseAnalysis, MirrorFlipsThetaWithTheShearSense) {
     });
     tb[top] = res.global.theta_bar;
     pdf[top] = res.orientation.pdf;
-    for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(res.profiles.theta_bar[k], top ? 20.0 : -20.0, 1e-9);
+    for (std::size_t k = 0; k < 10; ++k) EXPECT_NEAR(res.profiles.theta_bar[k], top ? 20.0 : -20.0, test::kSumRoundOff);
   }
-  EXPECT_NEAR(tb[0], -20.0, 1e-9);
-  EXPECT_NEAR(tb[1], 20.0, 1e-9);
+  EXPECT_NEAR(tb[0], -20.0, test::kSumRoundOff);
+  EXPECT_NEAR(tb[1], 20.0, test::kSumRoundOff);
   // -27 deg lies in bin 12 = [-30, -25), -13 in bin 15; mirrored they are in bins 23 and 20.
-  EXPECT_NEAR(pdf[0][12], 0.1, 1e-12);
-  EXPECT_NEAR(pdf[0][15], 0.1, 1e-12);
+  EXPECT_NEAR(pdf[0][12], 0.1, test::kRoundOff);
+  EXPECT_NEAR(pdf[0][15], 0.1, test::kRoundOff);
   for (std::size_t b = 0; b < 36; ++b) EXPECT_EQ(pdf[1][b], pdf[0][35 - b]) << b;
 }
 
@@ -250,7 +252,7 @@ TEST(CaseAnalysis, ErrorsShrinkAsOneOverSqrtT) {
     // sigma / sqrt(bodies in the slice over the window)
     EXPECT_NEAR(err[c], sigma / std::sqrt(kPerSlice * frames[c]), 0.2 * sigma / std::sqrt(kPerSlice * frames[c]));
   }
-  EXPECT_NEAR(err[0] / err[1], 2.0, 0.3);
+  EXPECT_NEAR(err[0] / err[1], 2.0, kErrorRatio);
 }
 
 TEST(CaseAnalysis, LocalStrainCriterion) {
@@ -264,7 +266,7 @@ TEST(CaseAnalysis, LocalStrainCriterion) {
       b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
     });
     for (std::size_t k = 0; k < 10; ++k) {
-      EXPECT_NEAR(res.profiles.strain[k], 0.05 * tw, 1e-9);
+      EXPECT_NEAR(res.profiles.strain[k], 0.05 * tw, test::kSumRoundOff);
       EXPECT_EQ(res.profiles.kinematic_ok[k], tw >= 100.0) << tw;
       EXPECT_EQ(res.profiles.orientation_ok[k], tw >= 200.0) << tw;
     }
@@ -283,16 +285,16 @@ TEST(CaseAnalysis, CreepZoneLambdaIsUnbiased) {
     b.velocity = {z < 8 ? 1.0 - 0.05 * z : 0.6 * std::exp(-(z - 8) / 2.0), 0.0, 0.0};
   });
   EXPECT_TRUE(res.zones.localized);
-  EXPECT_NEAR(res.zones.creep_lo, 8.0, 1e-12);
-  EXPECT_NEAR(res.zones.shear_lo, 0.0, 1e-12);
-  EXPECT_NEAR(res.zones.shear_hi, 8.0, 1e-12);
-  EXPECT_NEAR(res.zones.creep_lambda, 2.0, 1e-9);
+  EXPECT_NEAR(res.zones.creep_lo, 8.0, test::kRoundOff);
+  EXPECT_NEAR(res.zones.shear_lo, 0.0, test::kRoundOff);
+  EXPECT_NEAR(res.zones.shear_hi, 8.0, test::kRoundOff);
+  EXPECT_NEAR(res.zones.creep_lambda, 2.0, test::kSumRoundOff);
   // v_s = V - v(first slice) with V = 1 (the moving bottom wall).
-  EXPECT_NEAR(res.zones.slip_velocity, 1.0 - res.profiles.v[0], 1e-12);
-  EXPECT_NEAR(res.profiles.v_rescaled[0], 1.0, 1e-12);
+  EXPECT_NEAR(res.zones.slip_velocity, 1.0 - res.profiles.v[0], test::kRoundOff);
+  EXPECT_NEAR(res.profiles.v_rescaled[0], 1.0, test::kRoundOff);
   for (std::size_t k = 0; k < 10; ++k) EXPECT_EQ(res.profiles.zone[k], k < 4 ? 0 : 1);
   // The creep derivative: d/dz of the fitted exponential, -v/lambda at the slice centre.
-  EXPECT_NEAR(res.profiles.dvdz_creep[6], -res.zones.creep_vc * std::exp(-(13.0 - 9.0) / 2.0) / 2.0, 1e-9);
+  EXPECT_NEAR(res.profiles.dvdz_creep[6], -res.zones.creep_vc * std::exp(-(13.0 - 9.0) / 2.0) / 2.0, test::kSumRoundOff);
   ASSERT_EQ(res.transverse.size(), 2u);
   EXPECT_EQ(res.transverse[0].zone, "shear");
   EXPECT_EQ(res.transverse[1].zone, "creep");
@@ -306,8 +308,8 @@ TEST(CaseAnalysis, LinearProfileIsAllShearZone) {
     b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
   });
   EXPECT_FALSE(res.zones.localized);
-  EXPECT_NEAR(res.zones.shear_lo, 0.0, 1e-12);
-  EXPECT_NEAR(res.zones.shear_hi, 20.0, 1e-12);
+  EXPECT_NEAR(res.zones.shear_lo, 0.0, test::kRoundOff);
+  EXPECT_NEAR(res.zones.shear_hi, 20.0, test::kRoundOff);
   ASSERT_EQ(res.transverse.size(), 1u);
   // Transverse v(y) is rescaled by its y-average: the count-weighted mean of v_rescaled is 1,
   // and the bins the bodies avoid (y < 2, y > 8) are empty.
@@ -318,7 +320,7 @@ TEST(CaseAnalysis, LinearProfileIsAllShearZone) {
       sn += t.n[b];
       sv += t.n[b] * t.v_rescaled[b];
     }
-  EXPECT_NEAR(sv / sn, 1.0, 1e-12);
+  EXPECT_NEAR(sv / sn, 1.0, test::kRoundOff);
   EXPECT_EQ(t.n[0], 0.0);
   EXPECT_EQ(t.n[9], 0.0);
 }
@@ -333,8 +335,8 @@ TEST(CaseAnalysis, TransientGlobalStrain) {
   });
   ASSERT_EQ(res.transient.time.size(), 10u);  // every driven frame, window or not
   for (std::size_t i = 0; i < 10; ++i) {
-    EXPECT_NEAR(res.transient.gamma_g[i], res.transient.time[i] / 20.0, 1e-12);  // V t / L_z
-    EXPECT_NEAR(res.transient.gamma_min[i], 0.05 * res.transient.time[i], 1e-9);
+    EXPECT_NEAR(res.transient.gamma_g[i], res.transient.time[i] / 20.0, test::kRoundOff);  // V t / L_z
+    EXPECT_NEAR(res.transient.gamma_min[i], 0.05 * res.transient.time[i], test::kSumRoundOff);
   }
   EXPECT_EQ(res.global.window_frames, 5u);
 }
@@ -363,11 +365,11 @@ TEST(CaseAnalysis, ShearStartDefaultsAndOptions) {
     place(i, b, r.scene);
     b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
   });
-  EXPECT_EQ(res.setup.shear_start_source, "first frame");
-  EXPECT_NEAR(res.setup.shear_start, 7.0, 1e-12);
+  EXPECT_EQ(res.setup.shear_start_source, ShearStartSource::kFirstFrame);
+  EXPECT_NEAR(res.setup.shear_start, 7.0, test::kRoundOff);
   EXPECT_FALSE(res.setup.notices.empty());
   // auto window: the strain 10 needs t = 200; the midpoint of [7, 16] wins.
-  EXPECT_NEAR(res.setup.window_start, 11.5, 1e-12);
+  EXPECT_NEAR(res.setup.window_start, 11.5, test::kRoundOff);
   EXPECT_TRUE(res.setup.sidewalls);  // y not periodic
   std::string why;
   AnalysisOptions bad;
@@ -376,7 +378,13 @@ TEST(CaseAnalysis, ShearStartDefaultsAndOptions) {
   EXPECT_FALSE(why.empty());
   const auto h = test::make_header(r.scene, 4);
   EXPECT_THROW(CaseAnalysis(h, std::vector<double>{0.0}, bad), UsageError);
-  EXPECT_THROW(derivative_method_from_string("forward"), UsageError);
+  DerivativeMethod m = DerivativeMethod::kCentral;
+  EXPECT_FALSE(from_string("forward", &m));
+  EXPECT_EQ(m, DerivativeMethod::kCentral);  // untouched
+  for (auto d : {DerivativeMethod::kInSlice, DerivativeMethod::kCentral, DerivativeMethod::kSpline}) {
+    ASSERT_TRUE(from_string(to_string(d), &m));
+    EXPECT_EQ(m, d);
+  }
 }
 
 TEST(CaseAnalysis, FileRoundTrip) {
@@ -396,7 +404,7 @@ TEST(CaseAnalysis, FileRoundTrip) {
   }
   schema::TrajectoryReader reader(dir / "traj.h5");
   const CaseResult res = analyze_trajectory(reader, r.options);
-  EXPECT_NEAR(res.global.S, 0.625, kExact);
+  EXPECT_NEAR(res.global.S, 0.625, test::kSumRoundOff);
   write_analysis_file(dir / "out" / "case.h5", res, reader.header(), {"traj.h5", "test", "0", "now"});
   write_analysis_csv(dir / "csv", res);
   Hdf5Reader f(dir / "out" / "case.h5");
@@ -407,7 +415,7 @@ TEST(CaseAnalysis, FileRoundTrip) {
   EXPECT_EQ(f.dataset("/profiles/gdot"), res.profiles.gdot);
   for (const char* name : {"S", "S_err", "S_planar", "S_director3d", "S_qtensor", "theta_bar", "k", "k_err", "aspect_ratio"})
     EXPECT_TRUE(std::isfinite(f.attribute("/global", name)) || std::string(name) == "S_err") << name;
-  EXPECT_NEAR(f.attribute("/global", "S"), 0.625, kExact);
+  EXPECT_NEAR(f.attribute("/global", "S"), 0.625, test::kSumRoundOff);
   EXPECT_EQ(f.attribute("/global", "aspect_ratio"), 2.0);
   EXPECT_EQ(f.dataset("/orientation/theta_edges").size(), 37u);
   for (const char* name : {"pdf", "omega_theta", "omega_theta_err", "jeffery"})

@@ -14,7 +14,9 @@
 namespace rodflow::analysis {
 namespace {
 
-constexpr double kExact = 1e-10;
+constexpr double kFiveDigits = 1e-4;  // the value printed (to 5 digits) in the comment
+
+constexpr double kSolveRoundOff = 1e-10;  // least squares and spline solves on exact polynomial data
 
 TEST(Derivatives, InSliceSlopeOfALinearField) {
   std::mt19937_64 rng(1);
@@ -24,9 +26,9 @@ TEST(Derivatives, InSliceSlopeOfALinearField) {
     const double zi = z(rng);
     s.add(zi, 0.8 - 0.13 * zi);
   }
-  EXPECT_NEAR(s.slope(), -0.13, kExact);
-  EXPECT_NEAR(s.intercept(), 0.8, kExact);
-  EXPECT_NEAR(least_squares_slope(s.n, s.sx, s.sy, s.sxx, s.sxy), -0.13, kExact);
+  EXPECT_NEAR(s.slope(), -0.13, kSolveRoundOff);
+  EXPECT_NEAR(s.intercept(), 0.8, kSolveRoundOff);
+  EXPECT_NEAR(least_squares_slope(s.n, s.sx, s.sy, s.sxx, s.sxy), -0.13, kSolveRoundOff);
   LinearSums one;
   one.add(1, 2);
   EXPECT_TRUE(std::isnan(one.slope()));
@@ -37,15 +39,15 @@ TEST(Derivatives, CentralDifferences) {
   std::vector<double> y;
   for (double xi : x) y.push_back(2 * xi * xi - xi);  // y' = 4x - 1
   const auto d = central_differences(x, y);
-  for (std::size_t k = 1; k + 1 < x.size(); ++k) EXPECT_NEAR(d[k], 4 * x[k] - 1, kExact);
-  EXPECT_NEAR(d[0], (y[1] - y[0]) / 2, kExact);  // one-sided ends
-  EXPECT_NEAR(d[4], (y[4] - y[3]) / 2, kExact);
+  for (std::size_t k = 1; k + 1 < x.size(); ++k) EXPECT_NEAR(d[k], 4 * x[k] - 1, kSolveRoundOff);
+  EXPECT_NEAR(d[0], (y[1] - y[0]) / 2, kSolveRoundOff);  // one-sided ends
+  EXPECT_NEAR(d[4], (y[4] - y[3]) / 2, kSolveRoundOff);
   // A missing slice is skipped: its neighbours are differenced across it.
   std::vector<double> y2 = y;
   y2[2] = std::nan("");
   const auto d2 = central_differences(x, y2);
   EXPECT_TRUE(std::isnan(d2[2]));
-  EXPECT_NEAR(d2[1], (y[3] - y[0]) / 6, kExact);
+  EXPECT_NEAR(d2[1], (y[3] - y[0]) / 6, kSolveRoundOff);
 }
 
 TEST(Derivatives, SplineReproducesALine) {
@@ -106,18 +108,18 @@ TEST(Derivatives, ExponentialFitOfSliceMeansIsUnbiased) {
   }
   const ExponentialFit f = fit_exponential(z, v, e, 0.0);
   ASSERT_TRUE(f.ok);
-  EXPECT_NEAR(f.lambda, l, 1e-12);
-  EXPECT_NEAR(f.v_c, std::sinh(h / (2 * l)) / (h / (2 * l)), 1e-12);  // 1.0186
-  EXPECT_NEAR(f.v_c, 1.0186, 1e-4);
-  EXPECT_NEAR(f.rms_log, 0.0, 1e-12);
+  EXPECT_NEAR(f.lambda, l, test::kRoundOff);
+  EXPECT_NEAR(f.v_c, std::sinh(h / (2 * l)) / (h / (2 * l)), test::kRoundOff);  // 1.0186
+  EXPECT_NEAR(f.v_c, 1.0186, kFiveDigits);
+  EXPECT_NEAR(f.rms_log, 0.0, test::kRoundOff);
   EXPECT_GT(f.lambda_err, 0.0);
   // Unweighted, shifted reference, and a non-positive point skipped.
   v.push_back(-0.001);
   z.push_back(17);
   const ExponentialFit g = fit_exponential(z, v, {}, 5.0);
   EXPECT_EQ(g.points, 8u);
-  EXPECT_NEAR(g.lambda, l, 1e-12);
-  EXPECT_NEAR(g.v_c, std::sinh(h / (2 * l)) / (h / (2 * l)) * std::exp(-5.0 / l), 1e-12);
+  EXPECT_NEAR(g.lambda, l, test::kRoundOff);
+  EXPECT_NEAR(g.v_c, std::sinh(h / (2 * l)) / (h / (2 * l)) * std::exp(-5.0 / l), test::kRoundOff);
 }
 
 }  // namespace

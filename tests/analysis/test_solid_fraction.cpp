@@ -11,15 +11,19 @@
 namespace rodflow::analysis {
 namespace {
 
+constexpr double kClosedForm = 1e-15;  // closed-form cap volumes of O(0.5): a few ulp
+constexpr double kVerticalLimit = 1e-9;  // u_z = 1 - 1e-12 tilts the rod by ~1.4e-6 rad: volumes move by far less
+constexpr double kLensSums = 1e-14;  // sums of closed-form sphere and lens volumes of O(1)
+
 constexpr double kQuadrature = 1e-11;  // Gauss-Legendre on analytic pieces: round-off level
 
 TEST(SolidFraction, SphereCap) {
   const double r = 0.5;
-  EXPECT_NEAR(sphere_volume_below(r, 0.0, 0.0), std::numbers::pi / 12, 1e-15);
-  EXPECT_NEAR(sphere_volume_below(r, 0.0, 1.0), std::numbers::pi / 6, 1e-15);
+  EXPECT_NEAR(sphere_volume_below(r, 0.0, 0.0), std::numbers::pi / 12, kClosedForm);
+  EXPECT_NEAR(sphere_volume_below(r, 0.0, 1.0), std::numbers::pi / 6, kClosedForm);
   EXPECT_EQ(sphere_volume_below(r, 0.0, -0.6), 0.0);
   // cap of height 0.2: pi h^2 (3r - h)/3
-  EXPECT_NEAR(sphere_volume_below(r, 0.0, -0.3), std::numbers::pi * 0.04 * 1.3 / 3, 1e-15);
+  EXPECT_NEAR(sphere_volume_below(r, 0.0, -0.3), std::numbers::pi * 0.04 * 1.3 / 3, kClosedForm);
   const auto t = geometry::make_clump_template(1.0);
   for (double zp : {-0.4, -0.1, 0.0, 0.25, 0.49})
     for (double uz : {0.0, 0.3, 1.0})
@@ -50,12 +54,12 @@ TEST(SolidFraction, ClumpSymmetryAndTotals) {
         EXPECT_NEAR(s, t.volume, kQuadrature * t.volume) << R << " " << uz << " " << dz;
       }
       const auto [lo, hi] = clump_z_extent(t, 1.0, uz);
-      EXPECT_NEAR(clump_volume_below(t, 1.0, uz, hi + 1e-9), t.volume, 1e-12);
+      EXPECT_NEAR(clump_volume_below(t, 1.0, uz, hi + 1e-9), t.volume, test::kRoundOff);
       EXPECT_EQ(clump_volume_below(t, 1.0, uz, lo - 1e-9), 0.0);
     }
     // The vertical limit is continuous.
     for (double dz : {0.2, 0.9})
-      EXPECT_NEAR(clump_volume_below(t, 0.0, 1.0 - 1e-12, dz), clump_volume_below(t, 0.0, 1.0, dz), 1e-9);
+      EXPECT_NEAR(clump_volume_below(t, 0.0, 1.0 - 1e-12, dz), clump_volume_below(t, 0.0, 1.0, dz), kVerticalLimit);
   }
 }
 
@@ -68,8 +72,8 @@ TEST(SolidFraction, VerticalRodIsCapsMinusLenses) {
   const double sphere = std::numbers::pi / 6, lens = std::numbers::pi * 2.5 * 0.25 / 12;
   // The lens (2,3) is symmetric about z = 0.25, so below z = 0.5 (> 0.25 + its half height
   // 0.25) it lies wholly below: subtract it whole.
-  EXPECT_NEAR(clump_volume_below(t, 0.0, 1.0, 0.5), 2 * sphere + sphere / 2 - 2 * lens, 1e-14);
-  EXPECT_NEAR(t.volume, 3 * sphere - 2 * lens, 1e-14);
+  EXPECT_NEAR(clump_volume_below(t, 0.0, 1.0, 0.5), 2 * sphere + sphere / 2 - 2 * lens, kLensSums);
+  EXPECT_NEAR(t.volume, 3 * sphere - 2 * lens, kLensSums);
 }
 
 TEST(SolidFraction, TiltedClumpAgainstVoxels) {

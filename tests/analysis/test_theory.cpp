@@ -13,7 +13,8 @@
 namespace rodflow::analysis {
 namespace {
 
-constexpr double kExact = 1e-12;
+constexpr double kOrbitSampling = 1e-6;  // midpoint sampling of 5 Jeffery periods: quadrature error << 1e-6
+
 
 TEST(Theory, JefferyRateTable) {
   // R: beta, rate at 0 deg, rate at 90 deg, orbit average, gdot T (REFERENCE-VALUES.md table).
@@ -27,9 +28,9 @@ TEST(Theory, JefferyRateTable) {
     EXPECT_NEAR(jeffery_orbit_average(r.R), r.avg, 1e-4) << r.R;
     EXPECT_NEAR(jeffery_period(r.R), r.period, 1e-3) << r.R;
   }
-  EXPECT_NEAR(jeffery_rate(1.0, 37.0), -0.5, kExact);  // spheres: half the shear rate
+  EXPECT_NEAR(jeffery_rate(1.0, 37.0), -0.5, test::kRoundOff);  // spheres: half the shear rate
   // -(1/2)(1 - beta cos 2 theta) is the same function.
-  EXPECT_NEAR(jeffery_rate(2.0, 25.0), -0.5 * (1 - 0.6 * std::cos(50.0 / kRadToDeg)), kExact);
+  EXPECT_NEAR(jeffery_rate(2.0, 25.0), -0.5 * (1 - 0.6 * std::cos(50.0 / kRadToDeg)), test::kRoundOff);
 }
 
 TEST(Theory, TimeSampledOrbitAtRTwo) {
@@ -43,10 +44,10 @@ TEST(Theory, TimeSampledOrbitAtRTwo) {
     m.add({std::cos(th / kRadToDeg), 0.0, std::sin(th / kRadToDeg)});
     rate += jeffery_rate(R, th) / n;
   }
-  EXPECT_NEAR(m.s2d(), 1.0 / 3.0, 1e-6);          // (R-1)/(R+1): the planar order on the orbit
-  EXPECT_NEAR(m.S_planar(), 0.5, 1e-6);           // (1 + 3 * 1/3)/4
-  EXPECT_NEAR(m.theta_bar_deg(), 0.0, 1e-6);
-  EXPECT_NEAR(rate, jeffery_orbit_average(R), 1e-6);  // -R/(R^2+1) = -0.4
+  EXPECT_NEAR(m.s2d(), 1.0 / 3.0, kOrbitSampling);          // (R-1)/(R+1): the planar order on the orbit
+  EXPECT_NEAR(m.S_planar(), 0.5, kOrbitSampling);           // (1 + 3 * 1/3)/4
+  EXPECT_NEAR(m.theta_bar_deg(), 0.0, kOrbitSampling);
+  EXPECT_NEAR(rate, jeffery_orbit_average(R), kOrbitSampling);  // -R/(R^2+1) = -0.4
 }
 
 TEST(Theory, ClosedFormOrbitSolvesTheOde) {
@@ -82,7 +83,7 @@ TEST(Theory, TimeDensityIsNormalised) {
 TEST(Theory, TalbotIdentity) {
   // On the noiseless orbit (S2D = (R-1)/(R+1), theta_bar = 0) it gives the Jeffery average.
   for (double R : {1.5, 2.0, 3.0})
-    EXPECT_NEAR(talbot_mean_rate(R, (R - 1) / (R + 1), 0.0), jeffery_orbit_average(R), kExact) << R;
+    EXPECT_NEAR(talbot_mean_rate(R, (R - 1) / (R + 1), 0.0), jeffery_orbit_average(R), test::kRoundOff) << R;
   // Stationary Fokker-Planck values of Talbot et al. (REFERENCE-VALUES.md): R, S2D, theta_bar, rate.
   struct Row { double R, s2d, tb, rate; };
   const Row rows[] = {{2, .0726, -38.0, .4947}, {2, .2865, -12.61, .4222}, {2, .332, -1.60, .4005},

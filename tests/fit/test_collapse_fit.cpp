@@ -7,10 +7,13 @@
 
 #include "fit/synthetic_cases.h"
 #include "rodflow/common/error.h"
+#include "rodflow/stats/bootstrap.h"
 #include "test_util.h"
 
 namespace rodflow::fit {
 namespace {
+
+constexpr double kChi2Dof = 0.45;  // chi2/dof of ~95 dof: 1 +- 0.15 (1 sd); 3 sd
 
 using test::make_synthetic_cases;
 using test::SyntheticSpec;
@@ -30,7 +33,7 @@ TEST(CollapseFit, RecoversKnownBInsideItsInterval) {
   EXPECT_TRUE(s.weighted);
   EXPECT_EQ(s.n_cases, 8);
   EXPECT_EQ(s.n_points, 8 * 12);
-  EXPECT_EQ(s.ci_method, "bootstrap-cases");
+  EXPECT_EQ(s.ci_method, CiMethod::kBootstrapCases);
   // One data set: the truth within 3 standard errors. (Whether the 95% interval holds the truth
   // is a 1-in-20 coin per data set; its rate is what IntervalCoverageOverSeeds tests.)
   EXPECT_LT(std::abs(s.b - spec.b), 3 * s.b_err);
@@ -39,12 +42,12 @@ TEST(CollapseFit, RecoversKnownBInsideItsInterval) {
   // 2 x 1.96 b_err within a factor 3 (8 resampled cases estimate a spread to ~30%).
   EXPECT_LT(s.ci95[0], s.b);
   EXPECT_GT(s.ci95[1], s.b);
-  const double width = s.ci95[1] - s.ci95[0], nominal = 2 * 1.959963984540054 * s.b_err;
+  const double width = s.ci95[1] - s.ci95[0], nominal = 2 * stats::kNormalQuantile95TwoSided * s.b_err;
   EXPECT_GT(width, nominal / 3);
   EXPECT_LT(width, nominal * 3);
   EXPECT_EQ(s.bootstrap_used, 200);
   // Errors equal the noise: chi2/dof of 95 dof is 1 +- 0.15 (1 sd); allow 3 sd.
-  EXPECT_NEAR(s.chi2_dof, 1.0, 0.45);
+  EXPECT_NEAR(s.chi2_dof, 1.0, kChi2Dof);
   EXPECT_GT(s.reweighting_iterations, 1);  // sigma depends on b through the S error
   ASSERT_EQ(s.cases.size(), 8u);
   for (const auto& c : s.cases) {
@@ -96,14 +99,14 @@ TEST(CollapseFit, FixedBEvaluatesWithoutFitting) {
   EXPECT_TRUE(at_truth.fixed);
   EXPECT_EQ(at_truth.b, 2.6);
   EXPECT_EQ(at_truth.dof, at_truth.n_points);
-  EXPECT_NEAR(at_truth.chi2_dof, 1.0, 0.45);
+  EXPECT_NEAR(at_truth.chi2_dof, 1.0, kChi2Dof);
   o.fixed_b = 1.5;  // far from the truth: the collapse is visibly worse
   const CollapseFitSummary wrong = CollapseFit(o).compute(cases);
   EXPECT_GT(wrong.chi2_dof, 5 * at_truth.chi2_dof);
   // The fitted b minimises chi2, so its chi2 is below the fixed-b evaluation at the truth.
   const CollapseFitSummary fitted = CollapseFit(quick_options(0)).compute(cases);
   EXPECT_LE(fitted.chi2, at_truth.chi2 + 1e-9);
-  EXPECT_EQ(fitted.ci_method, "covariance");
+  EXPECT_EQ(fitted.ci_method, CiMethod::kCovariance);
 }
 
 TEST(CollapseFit, RobustLossResistsOutliers) {
@@ -200,7 +203,7 @@ TEST(CollapseFit, SingleCaseBootstrapsSlicesAndUnweightedScalesErrors) {
   const CollapseFitSummary s = CollapseFit(quick_options(100)).compute(cases);
   ASSERT_TRUE(s.ok) << s.message;
   EXPECT_FALSE(s.weighted);
-  EXPECT_EQ(s.ci_method, "bootstrap-slices");
+  EXPECT_EQ(s.ci_method, CiMethod::kBootstrapSlices);
   // Unweighted: b_err from the scatter, comparable to the bootstrap sd (within a factor 2).
   EXPECT_GT(s.b_err, 0.5 * s.bootstrap_sd);
   EXPECT_LT(s.b_err, 2.0 * s.bootstrap_sd);
@@ -245,10 +248,11 @@ TEST(CollapseFit, FullReportListsCasesAndNotes) {
 }
 
 TEST(FitTypes, StringsRoundTrip) {
-  for (OrderParameter p : kAllOrderParameters) {
-    OrderParameter q = OrderParameter::kPlanar;
-    ASSERT_TRUE(from_string(to_string(p), &q));
-    EXPECT_EQ(p, q);
+  // OrderParameter is analysis's enum (tests/analysis/test_orientation.cpp).
+  for (CiMethod m : {CiMethod::kBootstrapCases, CiMethod::kBootstrapSlices, CiMethod::kCovariance, CiMethod::kFixed}) {
+    CiMethod q = CiMethod::kFixed;
+    ASSERT_TRUE(from_string(to_string(m), &q));
+    EXPECT_EQ(m, q);
   }
   LossKind l = LossKind::kNone;
   EXPECT_TRUE(from_string("cauchy", &l));

@@ -25,6 +25,11 @@
 namespace rodflow::fit {
 namespace {
 
+constexpr double kPullSd = 0.1;  // sd of a sample sd of 400 pulls is ~3.5%: ~3 sd
+constexpr double kChi2Dof199 = 0.35;  // chi2/dof of 199 dof has sd 0.1: 3.5 sd
+constexpr double kInverseRoundOff = 1e-14;  // S = (1 - 2k)^(1/b) inverts alpha = 1 - S^b up to rounding
+constexpr double kFiniteDifference = 1e-9;  // central differences with h = 1e-6: error ~1e-10
+
 constexpr std::array<double, 36> kNorrisY = {
     0.1,   338.8, 118.1, 888.0, 9.2,   228.1, 668.5, 998.5, 449.1, 778.9, 559.2, 0.3,
     0.1,   778.1, 668.8, 339.3, 448.9, 10.8,  557.7, 228.3, 998.0, 888.8, 119.6, 0.3,
@@ -121,7 +126,7 @@ TEST(CaseFit, RecoversSlopeAndItsError) {
   }
   const double mean = sum / runs, sd = std::sqrt(sum2 / runs - mean * mean);
   EXPECT_LT(std::abs(mean), 0.2);
-  EXPECT_NEAR(sd, 1.0, 0.1);
+  EXPECT_NEAR(sd, 1.0, kPullSd);
 }
 
 TEST(CaseFit, UnweightedUsesScatterAndSkipsBadSlices) {
@@ -160,7 +165,7 @@ TEST(CaseFit, EffectiveVarianceIncludesShearRateErrors) {
   ASSERT_TRUE(f.ok);
   EXPECT_GT(f.iterations, 1);
   // chi2/dof of 199 dof has sd 0.1: within 0.35 (3.5 sd) of 1.
-  EXPECT_NEAR(f.chi2_dof, 1.0, 0.35);
+  EXPECT_NEAR(f.chi2_dof, 1.0, kChi2Dof199);
   CaseFitOptions no_gdot;
   no_gdot.use_gdot_errors = false;
   EXPECT_GT(fit_case_slope(c, no_gdot).chi2_dof, 100.0);  // ignoring them is visibly wrong
@@ -178,11 +183,11 @@ TEST(CaseFit, ImpliedOrderInvertsEq2) {
   // alpha = 1 - S^b with S = 0.7, b = 2.6: alpha = 0.6044 (REFERENCE-VALUES.md), k = alpha / 2.
   const double b = 2.6, S = 0.7, k = (1 - std::pow(S, b)) / 2;
   const ImpliedOrder o = implied_order(k, 0.001, b);
-  EXPECT_NEAR(o.S, S, 1e-14);  // exact inverse up to rounding
+  EXPECT_NEAR(o.S, S, kInverseRoundOff);  // exact inverse up to rounding
   // dS/dk = -(2/b)(1 - 2k)^(1/b - 1) by finite differences (h = 1e-6: error ~1e-10).
   const double h = 1e-6;
   const double fd = (implied_order(k + h, 0, b).S - implied_order(k - h, 0, b).S) / (2 * h);
-  EXPECT_NEAR(o.S_err, std::abs(fd) * 0.001, 1e-9);
+  EXPECT_NEAR(o.S_err, std::abs(fd) * 0.001, kFiniteDifference);
   EXPECT_EQ(implied_order(0.6, 0.01, b).S, 0.0);  // alpha > 1: no hampering
   EXPECT_EQ(implied_order(-0.1, 0.01, b).S, 1.0);
 }

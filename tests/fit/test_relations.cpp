@@ -11,6 +11,9 @@
 namespace rodflow::fit {
 namespace {
 
+constexpr double kTableDigits = 2e-4;  // the Fokker-Planck table is printed to 4 digits
+constexpr double kChi2Dof = 0.45;  // chi2/dof of ~95 dof: 1 +- 0.15 (1 sd); 3 sd
+
 TEST(Relations, JefferyOrbitAverage) {
   // -R/(R^2 + 1): R = 2 -> -0.4, R = 4 -> -4/17 = -0.235294..., R = 1 -> -1/2 (spheres).
   EXPECT_DOUBLE_EQ(jeffery_orbit_ratio(2.0), -0.4);
@@ -25,9 +28,9 @@ TEST(Relations, TalbotIdentityMatchesFokkerPlanckTable) {
   //   R = 4, Pe = 100: .2448, S2D = .582, theta_bar = -3.22 deg
   //     -> (1/2)(1 - 0.88235 * 0.582 * cos(6.44 deg)) = 0.24481
   // The table's rounding (4 digits) bounds the agreement: 2e-4.
-  EXPECT_NEAR(-talbot_ratio(2.0, 0.2865, -12.61), 0.4222, 2e-4);
-  EXPECT_NEAR(-talbot_ratio(4.0, 0.582, -3.22), 0.2448, 2e-4);
-  EXPECT_NEAR(-talbot_ratio(2.0, 0.0726, -38.0), 0.4947, 2e-4);  // Pe = 1
+  EXPECT_NEAR(-talbot_ratio(2.0, 0.2865, -12.61), 0.4222, kTableDigits);
+  EXPECT_NEAR(-talbot_ratio(4.0, 0.582, -3.22), 0.2448, kTableDigits);
+  EXPECT_NEAR(-talbot_ratio(2.0, 0.0726, -38.0), 0.4947, kTableDigits);  // Pe = 1
   // Planar S <-> S2D: axes at +-30 deg give S2D = 0.5 and planar S = 0.625.
   EXPECT_DOUBLE_EQ(s2d_from_planar(0.625), 0.5);
   EXPECT_DOUBLE_EQ(s2d_from_planar(0.25), 0.0);  // random in-plane axes
@@ -48,7 +51,7 @@ TEST(Relations, Eq2CollapsesSyntheticDataAndJefferyDoesNot) {
                         talbot = find("talbot");
   ASSERT_TRUE(eq2.available && jeffery.available && spheres.available && talbot.available);
   EXPECT_EQ(eq2.n_points, 8 * 12);
-  EXPECT_NEAR(eq2.chi2_dof, 1.0, 0.45);  // the true model with the true errors
+  EXPECT_NEAR(eq2.chi2_dof, 1.0, kChi2Dof);  // the true model with the true errors
   EXPECT_GT(jeffery.chi2_dof, 10 * eq2.chi2_dof);
   EXPECT_GT(spheres.chi2_dof, 10 * eq2.chi2_dof);
   EXPECT_LT(eq2.case_spread, 0.5 * jeffery.case_spread);

@@ -21,6 +21,8 @@
 namespace rodflow::report {
 namespace {
 
+constexpr double kEq2Roughly = 0.05;  // the synthetic S carries an offset of 0.07: Eq. 2 holds only roughly
+
 namespace fs = std::filesystem;
 
 constexpr double kB = 2.6;          // the exponent the synthetic omega follow (paper's value)
@@ -261,7 +263,7 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
     EXPECT_EQ(row[13], format_with_error(2 * k, 2 * k_err));
     EXPECT_EQ(row[14], "6/8");
     if (s.R != 1.0) {
-      EXPECT_NEAR(k, (1 - std::pow(s.S0 - 0.07, kB)) / 2, 0.05);  // Eq. 2 holds roughly
+      EXPECT_NEAR(k, (1 - std::pow(s.S0 - 0.07, kB)) / 2, kEq2Roughly);  // Eq. 2 holds roughly
     }
   }
 

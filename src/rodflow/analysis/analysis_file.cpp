@@ -137,8 +137,8 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     const std::string a = "/parameters/analysis";
     w.attribute(a, "slice", op.slice);
     w.attribute(a, "bulk", op.bulk);
-    w.attribute(a, "shear_start_option", op.shear_start);
-    w.attribute(a, "window_start_option", op.window_start);
+    w.attribute(a, "shear_start_option", op.shear_start.value_or(std::numeric_limits<double>::quiet_NaN()));
+    w.attribute(a, "window_start_option", op.window_start.value_or(std::numeric_limits<double>::quiet_NaN()));
     w.attribute(a, "auto_window_strain", op.auto_window_strain);
     w.attribute(a, "strain_kinematic", op.strain_kinematic);
     w.attribute(a, "strain_orientation", op.strain_orientation);
@@ -154,16 +154,16 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     const CaseSetup& s = r.setup;
     const std::string st = "/parameters/setup";
     w.attribute(st, "shear_start", s.shear_start);
-    w.attribute(st, "shear_start_source", s.shear_start_source);
+    w.attribute(st, "shear_start_source", to_string(s.shear_start_source));
     w.attribute(st, "window_start", s.window_start);
-    w.attribute(st, "window_source", s.window_source);
+    w.attribute(st, "window_source", window_source_description(s.window_source, op.auto_window_strain));
     w.attribute(st, "t_end", s.t_end);
     w.attribute(st, "sidewalls", s.sidewalls ? 1.0 : 0.0);
     w.attribute(st, "lx", s.lx);
     w.attribute(st, "ly", s.ly);
     w.attribute(st, "drive", s.bottom_drive ? "bottom" : "top");
     w.attribute(st, "drive_velocity", s.drive_velocity);
-    w.attribute(st, "drive_velocity_source", s.drive_velocity_source);
+    w.attribute(st, "drive_velocity_source", to_string(s.drive_velocity_source));
     w.attribute(st, "aspect_ratio", s.aspect_ratio);
     w.attribute(st, "kind", s.kind);
     w.attribute(st, "blocks_capped", static_cast<double>(s.blocks_capped));
@@ -339,17 +339,15 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   const std::string a = "/parameters/analysis";
   op.slice = f.attribute(a, "slice");
   op.bulk = f.attribute(a, "bulk");
-  op.shear_start = f.attribute(a, "shear_start_option");
-  op.window_start = f.attribute(a, "window_start_option");
+  if (const double v = f.attribute(a, "shear_start_option"); !std::isnan(v)) op.shear_start = v;
+  if (const double v = f.attribute(a, "window_start_option"); !std::isnan(v)) op.window_start = v;
   op.auto_window_strain = f.attribute(a, "auto_window_strain");
   op.strain_kinematic = f.attribute(a, "strain_kinematic");
   op.strain_orientation = f.attribute(a, "strain_orientation");
-  try {
-    op.order = order_definition_from_string(f.string_attribute(a, "order_parameter"));
-    op.derivative = derivative_method_from_string(f.string_attribute(a, "derivative"));
-  } catch (const UsageError& e) {
-    throw DataError(file + ": " + a + ": " + e.what());
-  }
+  if (const std::string w = f.string_attribute(a, "order_parameter"); !from_string(w, &op.order))
+    throw DataError(file + ": " + a + ": unknown order parameter '" + w + "' (expected planar, director3d or qtensor)");
+  if (const std::string w = f.string_attribute(a, "derivative"); !from_string(w, &op.derivative))
+    throw DataError(file + ": " + a + ": unknown derivative '" + w + "' (expected inslice, central or spline)");
   op.theta_bins = as_size(f.attribute(a, "theta_bins"));
   op.transverse_bin = f.attribute(a, "transverse_bin");
   op.min_bodies = f.attribute(a, "min_bodies");
@@ -361,16 +359,19 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   CaseSetup& s = r.setup;
   const std::string st = "/parameters/setup";
   s.shear_start = f.attribute(st, "shear_start");
-  s.shear_start_source = f.string_attribute(st, "shear_start_source");
+  if (const std::string w = f.string_attribute(st, "shear_start_source"); !from_string(w, &s.shear_start_source))
+    throw DataError(file + ": " + st + ": unknown shear_start_source '" + w + "'");
   s.window_start = f.attribute(st, "window_start");
-  s.window_source = f.string_attribute(st, "window_source");
+  if (const std::string w = f.string_attribute(st, "window_source"); !from_string(w, &s.window_source))
+    throw DataError(file + ": " + st + ": unknown window_source '" + w + "'");
   s.t_end = f.attribute(st, "t_end");
   s.sidewalls = f.attribute(st, "sidewalls") != 0.0;
   s.lx = f.attribute(st, "lx");
   s.ly = f.attribute(st, "ly");
   s.bottom_drive = f.string_attribute(st, "drive") != "top";
   s.drive_velocity = f.attribute(st, "drive_velocity");
-  s.drive_velocity_source = f.string_attribute(st, "drive_velocity_source");
+  if (const std::string w = f.string_attribute(st, "drive_velocity_source"); !from_string(w, &s.drive_velocity_source))
+    throw DataError(file + ": " + st + ": unknown drive_velocity_source '" + w + "'");
   s.aspect_ratio = f.attribute(st, "aspect_ratio");
   s.kind = f.string_attribute(st, "kind");
   s.blocks_capped = as_size(f.attribute(st, "blocks_capped"));

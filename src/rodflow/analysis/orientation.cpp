@@ -1,31 +1,14 @@
+// Orientation statistics: long axes, axial means and the three S definitions (orientation.h; paper Eq. 1).
 #include "rodflow/analysis/orientation.h"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 
-#include "rodflow/common/error.h"
-
 namespace rodflow::analysis {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-}
-
-std::string to_string(OrderDefinition d) {
-  switch (d) {
-    case OrderDefinition::kPlanar: return "planar";
-    case OrderDefinition::kDirector3d: return "director3d";
-    case OrderDefinition::kQtensor: return "qtensor";
-  }
-  return "planar";
-}
-
-OrderDefinition order_definition_from_string(const std::string& s) {
-  if (s == "planar") return OrderDefinition::kPlanar;
-  if (s == "director3d") return OrderDefinition::kDirector3d;
-  if (s == "qtensor") return OrderDefinition::kQtensor;
-  throw UsageError("unknown order parameter '" + s + "' (expected planar, director3d or qtensor)");
 }
 
 std::array<double, 3> long_axis(std::span<const double, 4> q) {
@@ -102,11 +85,11 @@ double OrientationMoments::S_qtensor() const {
   return es.eigenvalues()(2);
 }
 
-double OrientationMoments::S(OrderDefinition d) const {
+double OrientationMoments::S(OrderParameter d) const {
   switch (d) {
-    case OrderDefinition::kPlanar: return S_planar();
-    case OrderDefinition::kDirector3d: return S_director3d();
-    case OrderDefinition::kQtensor: return S_qtensor();
+    case OrderParameter::kPlanar: return S_planar();
+    case OrderParameter::kDirector3d: return S_director3d();
+    case OrderParameter::kQtensor: return S_qtensor();
   }
   return kNaN;
 }

@@ -1,7 +1,7 @@
 // Orientation statistics of rods in the xz (shear) plane: the long-axis angle theta, its axial
 // (circular, period 180 deg) mean theta_bar and the nematic order S with three definitions.
 //
-// Conventions (DESIGN.md §3; paper Sec. II, Eq. 1):
+// Conventions (docs/conventions.md; paper Sec. II, Eq. 1):
 //   - u = R(q) e_x: the body x axis (the rod axis, geometry/clump_template.h) rotated by the unit
 //     body-to-space quaternion q = (w, x, y, z), scalar first.
 //   - theta = atan2(u_z, u_x), counter-clockwise positive with x to the right and z up, folded
@@ -21,11 +21,9 @@
 #include <span>
 #include <string>
 
-namespace rodflow::analysis {
+#include "rodflow/analysis/order_parameter.h"
 
-enum class OrderDefinition { kPlanar, kDirector3d, kQtensor };
-std::string to_string(OrderDefinition d);
-OrderDefinition order_definition_from_string(const std::string& s);  // UsageError when unknown
+namespace rodflow::analysis {
 
 inline constexpr double kRadToDeg = 57.295779513082320876798;
 
@@ -53,7 +51,7 @@ struct OrientationMoments {
   double s2d() const;
   // theta_bar in degrees, (-90, 90]; NaN when empty.
   double theta_bar_deg() const;
-  double S(OrderDefinition d) const;
+  double S(OrderParameter d) const;
   double S_planar() const;
   double S_director3d() const;
   double S_qtensor() const;

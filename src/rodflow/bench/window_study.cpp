@@ -16,7 +16,7 @@ std::vector<WindowRow> window_study(const std::filesystem::path& path, const std
   const auto& times = reader.times();
   if (times.size() < 2) throw DataError(path.string() + ": fewer than 2 frames");
   // The steady start: the window the analysis would choose on the whole run.
-  double steady = base.window_start;
+  double steady = base.window_start.value_or(std::numeric_limits<double>::quiet_NaN());
   if (std::isnan(steady)) {
     analysis::CaseAnalysis probe(reader.header(), times, base);
     steady = probe.setup().window_start;

@@ -1,4 +1,5 @@
-// Global collapse fit of b (collapse_fit.h): residuals, reweighting loop, covariance, bootstrap.
+// Global collapse fit of b (collapse_fit.h; paper Eq. 2): residuals, reweighting loop, covariance; the
+// interval from the case bootstrap (stats/bootstrap.h).
 #include "rodflow/fit/collapse_fit.h"
 
 #include <ceres/ceres.h>
@@ -8,9 +9,9 @@
 #include <cstdio>
 #include <memory>
 #include <numeric>
-#include <random>
 
 #include "rodflow/common/error.h"
+#include "rodflow/stats/bootstrap.h"
 
 namespace rodflow::fit {
 namespace {
@@ -120,13 +121,25 @@ SolveOutcome solve_b(const std::vector<CollapsePoint>& points, const std::vector
   return out;
 }
 
-// Type-7 (linear interpolation) quantile of sorted values.
-double quantile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return kNaN;
-  const double h = (static_cast<double>(sorted.size()) - 1) * q;
-  const std::size_t lo = static_cast<std::size_t>(std::floor(h));
-  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+// The bootstrap's resampling units: the point indices of each case with usable slices, or each
+// slice on its own when only one case has any (the summary's ci_method and notes say which).
+std::vector<std::vector<int>> resampling_units(const std::vector<CollapsePoint>& points, std::size_t n_cases,
+                                               CollapseFitSummary* s) {
+  std::vector<std::vector<int>> by_case(n_cases);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    by_case[static_cast<std::size_t>(points[k].case_index)].push_back(static_cast<int>(k));
+  std::vector<std::vector<int>> units;
+  for (auto& v : by_case)
+    if (!v.empty()) units.push_back(v);
+  if (units.size() >= 2) {
+    s->ci_method = CiMethod::kBootstrapCases;
+    return units;
+  }
+  units.clear();
+  for (std::size_t k = 0; k < points.size(); ++k) units.push_back({static_cast<int>(k)});
+  s->ci_method = CiMethod::kBootstrapSlices;
+  s->notes.push_back("one case with usable slices: the bootstrap resamples slices");
+  return units;
 }
 
 int decimals_for(double error) {
@@ -145,9 +158,9 @@ bool CollapseFitOptions::IsValid(std::string* why) const {
     return false;
   };
   if (!(loss_scale > 0)) return fail("loss_scale must be positive");
-  if (!(min_b > 0) || !(max_b > min_b)) return fail("need 0 < min_b < max_b");
+  if (!(min_b > 0) || !(max_b > min_b)) return fail("min_b and max_b must satisfy 0 < min_b < max_b");
   if (!(initial_b >= min_b && initial_b <= max_b)) return fail("initial_b must lie in [min_b, max_b]");
-  if (fixed_b && !(*fixed_b > 0 && std::isfinite(*fixed_b))) return fail("fixed b must be positive and finite");
+  if (fixed_b && !(*fixed_b > 0 && std::isfinite(*fixed_b))) return fail("fixed_b must be positive and finite");
   if (max_reweighting_iterations < 1) return fail("max_reweighting_iterations must be at least 1");
   if (!(reweighting_tolerance > 0)) return fail("reweighting_tolerance must be positive");
   if (bootstrap_samples < 0) return fail("bootstrap_samples must be >= 0");
@@ -238,7 +251,7 @@ CollapseFitSummary CollapseFit::compute(const std::vector<CaseProfile>& cases) c
     s.b_err = 0;
     s.b_err_scaled = 0;
     s.ci95 = {s.b, s.b};
-    s.ci_method = "fixed";
+    s.ci_method = CiMethod::kFixed;
     s.dof = s.n_points;
     s.ok = true;
     s.message = "evaluated at fixed b";
@@ -295,57 +308,33 @@ CollapseFitSummary CollapseFit::compute(const std::vector<CaseProfile>& cases) c
   // Bootstrap: resample whole cases (or slices when there is one case), refit from b.
   s.bootstrap_requested = o.bootstrap_samples;
   if (o.bootstrap_samples == 0) {
-    s.ci95 = {s.b - 1.959963984540054 * s.b_err_scaled, s.b + 1.959963984540054 * s.b_err_scaled};
-    s.ci_method = "covariance";
+    s.ci95 = stats::normal_interval95(s.b, s.b_err_scaled);
+    s.ci_method = CiMethod::kCovariance;
     return s;
   }
-  std::vector<std::vector<int>> by_case(cases.size());
-  for (std::size_t k = 0; k < points.size(); ++k) by_case[static_cast<std::size_t>(points[k].case_index)].push_back(static_cast<int>(k));
-  std::vector<std::vector<int>> units;
-  for (auto& v : by_case)
-    if (!v.empty()) units.push_back(v);
-  if (units.size() < 2) {
-    units.clear();
-    for (int k : all) units.push_back({k});
-    s.ci_method = "bootstrap-slices";
-    s.notes.push_back("one case with usable slices: the bootstrap resamples slices");
-  } else {
-    s.ci_method = "bootstrap-cases";
-  }
-  std::mt19937_64 rng(o.seed);
+  const std::vector<std::vector<int>> units = resampling_units(points, cases.size(), &s);
   CollapseFitOptions ob = o;
   ob.max_reweighting_iterations = std::min(o.max_reweighting_iterations, 10);
-  std::vector<double> samples;
-  samples.reserve(static_cast<std::size_t>(o.bootstrap_samples));
-  std::vector<int> use;
-  for (int sample = 0; sample < o.bootstrap_samples; ++sample) {
-    use.clear();
-    for (std::size_t u = 0; u < units.size(); ++u) {
-      const auto& unit = units[rng() % units.size()];
-      use.insert(use.end(), unit.begin(), unit.end());
-    }
-    if (use.size() < 2) continue;
-    const SolveOutcome f = solve_b(points, use, ob, s.weighted, s.b);
-    if (f.ok) samples.push_back(f.b);
-  }
-  s.bootstrap_used = static_cast<int>(samples.size());
-  if (samples.size() < 20) {
-    s.notes.push_back("bootstrap: only " + std::to_string(samples.size()) + " converged samples; interval from the covariance");
-    s.ci95 = {s.b - 1.959963984540054 * s.b_err_scaled, s.b + 1.959963984540054 * s.b_err_scaled};
-    s.ci_method = "covariance";
+  stats::BootstrapOptions bo;
+  bo.samples = o.bootstrap_samples;
+  bo.seed = o.seed;
+  bo.small_sample_correction = o.bootstrap_small_sample_correction;
+  const stats::BootstrapResult boot =
+      stats::percentile_bootstrap(units, s.b, bo, [&](const std::vector<int>& use) -> std::optional<double> {
+        if (use.size() < 2) return std::nullopt;
+        const SolveOutcome f = solve_b(points, use, ob, s.weighted, s.b);
+        return f.ok ? std::optional<double>(f.b) : std::nullopt;
+      });
+  s.bootstrap_used = boot.used;
+  if (!boot.enough) {
+    s.notes.push_back("bootstrap: only " + std::to_string(boot.used) + " converged samples; interval from the covariance");
+    s.ci95 = stats::normal_interval95(s.b, s.b_err_scaled);
+    s.ci_method = CiMethod::kCovariance;
     return s;
   }
-  std::sort(samples.begin(), samples.end());
-  s.ci95 = {quantile(samples, 0.025), quantile(samples, 0.975)};
-  if (o.bootstrap_small_sample_correction) {
-    const double n = static_cast<double>(units.size()), widen = std::sqrt(n / (n - 1));
-    s.ci95 = {s.b + widen * (s.ci95[0] - s.b), s.b + widen * (s.ci95[1] - s.b)};
-  }
-  const double mean = std::accumulate(samples.begin(), samples.end(), 0.0) / static_cast<double>(samples.size());
-  double var = 0;
-  for (double v : samples) var += (v - mean) * (v - mean);
-  s.bootstrap_mean = mean;
-  s.bootstrap_sd = std::sqrt(var / static_cast<double>(samples.size() - 1));
+  s.ci95 = boot.interval;
+  s.bootstrap_mean = boot.mean;
+  s.bootstrap_sd = boot.sd;
   if (s.bootstrap_sd < 0.5 * s.b_err_scaled) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
@@ -406,13 +395,13 @@ std::string CollapseFitSummary::FullReport() const {
   std::string out;
   char buf[320];
   std::snprintf(buf, sizeof buf, "collapse fit (paper Eq. 2), S definition %s, residual %s, loss %s%s\n",
-                to_string(order_parameter), to_string(residual), to_string(loss), weighted ? ", weighted" : ", unweighted");
+                to_string(order_parameter).c_str(), to_string(residual), to_string(loss), weighted ? ", weighted" : ", unweighted");
   out += buf;
   out += "  " + BriefReport() + "\n";
   if (ok && !fixed) {
     std::snprintf(buf, sizeof buf,
                   "  b = %.6g; covariance error %.3g (x max(1, sqrt(chi2/dof)) = %.3g); interval %s [%.6g, %.6g]\n", b,
-                  b_err, b_err_scaled, ci_method.c_str(), ci95[0], ci95[1]);
+                  b_err, b_err_scaled, ci_method ? to_string(*ci_method) : "", ci95[0], ci95[1]);
     out += buf;
     if (bootstrap_requested > 0) {
       std::snprintf(buf, sizeof buf, "  bootstrap: %d of %d samples, mean %.6g, sd %.3g\n", bootstrap_used,

@@ -19,7 +19,7 @@
 // scatter (covariance times chi2/dof).
 //
 // Uncertainty: b_err from the Ceres covariance at the solution; a 95% percentile interval from a
-// bootstrap that resamples whole cases with replacement (slices within a case are correlated
+// bootstrap (stats/bootstrap.h) that resamples whole cases with replacement (slices within a case are correlated
 // through the case's S and flow; with a single case it resamples slices and says so), widened
 // about b by sqrt(n/(n-1)) for n resampled units (bootstrap_small_sample_correction); chi2/dof
 // with dof = points - 1; per-case residual RMS. fixed_b evaluates the same quantities at a given
@@ -92,7 +92,7 @@ struct CollapseFitSummary {
   double b_err = CaseProfile::kUnknown;         // Ceres covariance (scaled by chi2/dof when unweighted)
   double b_err_scaled = CaseProfile::kUnknown;  // b_err * max(1, sqrt(chi2/dof))
   std::array<double, 2> ci95 = {CaseProfile::kUnknown, CaseProfile::kUnknown};
-  std::string ci_method;  // "bootstrap-cases", "bootstrap-slices", "covariance", "fixed"
+  std::optional<CiMethod> ci_method;  // unset when the fit failed
   double chi2 = CaseProfile::kUnknown;
   int dof = 0;
   double chi2_dof = CaseProfile::kUnknown;

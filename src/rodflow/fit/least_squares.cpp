@@ -11,7 +11,7 @@ bool SolverSettings::IsValid(std::string* why) const {
     return false;
   }
   if (!(function_tolerance >= 0) || !(gradient_tolerance >= 0) || !(parameter_tolerance >= 0)) {
-    *why = "solver: tolerances must be non-negative";
+    *why = "solver: function_tolerance, gradient_tolerance and parameter_tolerance must be >= 0";
     return false;
   }
   return true;

@@ -3,15 +3,6 @@
 
 namespace rodflow::fit {
 
-const char* to_string(OrderParameter p) {
-  switch (p) {
-    case OrderParameter::kPlanar: return "planar";
-    case OrderParameter::kDirector3d: return "director3d";
-    case OrderParameter::kQtensor: return "qtensor";
-  }
-  return "unknown";
-}
-
 const char* to_string(LossKind l) {
   switch (l) {
     case LossKind::kNone: return "none";
@@ -30,34 +21,43 @@ const char* to_string(ResidualKind r) {
   return "unknown";
 }
 
-bool from_string(std::string_view word, OrderParameter* out) {
-  for (OrderParameter p : kAllOrderParameters) {
-    if (word == to_string(p)) {
-      *out = p;
+const char* to_string(CiMethod m) {
+  switch (m) {
+    case CiMethod::kBootstrapCases: return "bootstrap-cases";
+    case CiMethod::kBootstrapSlices: return "bootstrap-slices";
+    case CiMethod::kCovariance: return "covariance";
+    case CiMethod::kFixed: return "fixed";
+  }
+  return "unknown";
+}
+
+namespace {
+template <class E, std::size_t N>
+bool parse(std::string_view word, const E (&all)[N], E* out) {
+  for (E e : all) {
+    if (word == to_string(e)) {
+      *out = e;
       return true;
     }
   }
   return false;
 }
+}  // namespace
 
 bool from_string(std::string_view word, LossKind* out) {
-  for (LossKind l : {LossKind::kNone, LossKind::kHuber, LossKind::kCauchy}) {
-    if (word == to_string(l)) {
-      *out = l;
-      return true;
-    }
-  }
-  return false;
+  constexpr LossKind all[] = {LossKind::kNone, LossKind::kHuber, LossKind::kCauchy};
+  return parse(word, all, out);
 }
 
 bool from_string(std::string_view word, ResidualKind* out) {
-  for (ResidualKind r : {ResidualKind::kAbsolute, ResidualKind::kRelative, ResidualKind::kLog}) {
-    if (word == to_string(r)) {
-      *out = r;
-      return true;
-    }
-  }
-  return false;
+  constexpr ResidualKind all[] = {ResidualKind::kAbsolute, ResidualKind::kRelative, ResidualKind::kLog};
+  return parse(word, all, out);
+}
+
+bool from_string(std::string_view word, CiMethod* out) {
+  constexpr CiMethod all[] = {CiMethod::kBootstrapCases, CiMethod::kBootstrapSlices, CiMethod::kCovariance,
+                              CiMethod::kFixed};
+  return parse(word, all, out);
 }
 
 }  // namespace rodflow::fit

@@ -1,31 +1,36 @@
-// Enums of the fit module and their one pair of string conversions (the only place where the
-// command line's words meet the library's enums; see /work/shared/STYLE.md item 3).
+// Enums of the fit module and their one pair of string conversions each (the only place where
+// the command line's words meet the library's enums).
 //
-//   OrderParameter  which nematic order parameter S enters alpha = 1 - S^b (paper Eq. 2):
-//                   planar | director3d | qtensor (DESIGN.md §3; the paper's Eq. 1 is ambiguous).
+//   OrderParameter  which nematic order parameter S enters alpha = 1 - S^b (paper Eq. 2): the one
+//                   enum of analysis/order_parameter.h (planar | director3d | qtensor; the three
+//                   definitions in docs/conventions.md).
 //   LossKind        robust loss on the normalised residuals: none | huber | cauchy.
 //   ResidualKind    absolute | relative | log (see collapse_fit.h for the three definitions).
+//   CiMethod        how the 95% interval of b was made: bootstrap-cases | bootstrap-slices |
+//                   covariance (b +- 1.96 b_err) | fixed (b given, no interval).
 #pragma once
-#include <array>
-#include <string>
 #include <string_view>
+
+#include "rodflow/analysis/order_parameter.h"
 
 namespace rodflow::fit {
 
-enum class OrderParameter { kPlanar = 0, kDirector3d = 1, kQtensor = 2 };
-inline constexpr std::array<OrderParameter, 3> kAllOrderParameters = {
-    OrderParameter::kPlanar, OrderParameter::kDirector3d, OrderParameter::kQtensor};
+using analysis::kAllOrderParameters;
+using analysis::OrderParameter;
+using analysis::to_string;
+using analysis::from_string;
 
 enum class LossKind { kNone, kHuber, kCauchy };
 enum class ResidualKind { kAbsolute, kRelative, kLog };
+enum class CiMethod { kBootstrapCases, kBootstrapSlices, kCovariance, kFixed };
 
-const char* to_string(OrderParameter p);
 const char* to_string(LossKind l);
 const char* to_string(ResidualKind r);
+const char* to_string(CiMethod m);
 
 // Parse a word; return false (leaving *out untouched) when the word is not one of the names.
-bool from_string(std::string_view word, OrderParameter* out);
 bool from_string(std::string_view word, LossKind* out);
 bool from_string(std::string_view word, ResidualKind* out);
+bool from_string(std::string_view word, CiMethod* out);
 
 }  // namespace rodflow::fit

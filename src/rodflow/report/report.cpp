@@ -77,20 +77,15 @@ bool ReportOptions::IsValid(std::string* why) const {
     if (why) *why = w;
     return false;
   };
-  if (fit.empty()) return bad("no fit result: give --fit fit.json");
-  if (cases.empty()) return bad("no cases: give the analysis files (.h5) the fit was made from");
-  if (output.empty()) return bad("no output directory: give -o reports/NAME/");
+  if (fit.empty()) return bad("fit: no fit result file");
+  if (cases.empty()) return bad("cases: no analysis files (.h5) the fit was made from");
+  if (output.empty()) return bad("output: no report directory");
   if (without_trailing_separator(output).filename() == "." || without_trailing_separator(output).filename() == "..")
-    return bad("-o: '" + output.string() + "' does not name a directory");
-  std::set<std::string> methods;
+    return bad("output: '" + output.string() + "' does not name a directory");
+  std::set<analysis::DerivativeMethod> methods;
   for (const auto& [m, f] : derivative_fits) {
-    try {
-      (void)analysis::derivative_method_from_string(m);
-    } catch (const UsageError&) {
-      return bad("--fit-derivative: '" + m + "' is not inslice, central or spline");
-    }
-    if (!methods.insert(m).second) return bad("--fit-derivative: " + m + " is given twice");
-    if (f.empty()) return bad("--fit-derivative " + m + "=: no file");
+    if (!methods.insert(m).second) return bad("derivative_fits: " + analysis::to_string(m) + " is given twice");
+    if (f.empty()) return bad("derivative_fits: " + analysis::to_string(m) + " has no file");
   }
   return true;
 }
@@ -114,7 +109,8 @@ ReportSummary write_report(const ReportOptions& options) {
   const FitResult fit = read_fit_result(options.fit);
   inputs.push_back(record("fit", options.fit));
   std::vector<std::pair<std::string, FitResult>> derivative_fits;
-  for (const auto& [m, f] : options.derivative_fits) {
+  for (const auto& [method, f] : options.derivative_fits) {
+    const std::string m = analysis::to_string(method);
     derivative_fits.emplace_back(m, read_fit_result(f));
     inputs.push_back(record("fit (--derivative " + m + ")", f));
     if (derivative_fits.back().second.order_parameter != fit.order_parameter)

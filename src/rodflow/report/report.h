@@ -19,11 +19,13 @@
 #include <utility>
 #include <vector>
 
+#include "rodflow/analysis/analysis_options.h"
+
 namespace rodflow::report {
 
 struct ReportOptions {
   std::filesystem::path fit;                                               // fit.json
-  std::vector<std::pair<std::string, std::filesystem::path>> derivative_fits;  // {inslice|central|spline, fit.json}
+  std::vector<std::pair<analysis::DerivativeMethod, std::filesystem::path>> derivative_fits;  // {method, fit.json}
   std::vector<std::filesystem::path> cases;                                // analysis files
   std::filesystem::path output;                                            // reports/<name>/
   std::string title;            // "" : "rodflow report: <name>"
