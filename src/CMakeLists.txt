@@ -26,8 +26,10 @@ rodflow_module(fit DEPS rodflow_common rodflow_schema GSL::gsl Ceres::ceres Eige
 rodflow_module(report DEPS rodflow_common rodflow_analysis nlohmann_json::nlohmann_json)
 # bench: verification runs of the accuracy and stability benchmarks (minimal_dem + analysis + fit).
 rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report minimal_dem)
-rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene tomlplusplus::tomlplusplus)
+# run: one minimal_dem run streamed to its trajectory (`rodflow simulate`).
+rodflow_module(run DEPS rodflow_common rodflow_schema rodflow_scene minimal_dem)
+rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_report tomlplusplus::tomlplusplus)
 
 add_library(rodflow_core INTERFACE)
 target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io
-                      rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_bench)
+                      rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_bench rodflow_run)

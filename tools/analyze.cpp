@@ -12,6 +12,7 @@
 #include "rodflow/analysis/analysis_file.h"
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
+#include "rodflow/common/input_file.h"
 #include "rodflow/schema/h5md_file.h"
 #include "rodflow/version.h"
 
@@ -56,14 +57,13 @@ void register_analyze(CLI::App& root) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand("analyze", "Slice profiles, orientation statistics, zones and transient of one trajectory");
-  cmd->add_option("trajectory", opt->trajectory, "trajectory .h5 (minimal_dem or an import)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("trajectory", opt->trajectory, "trajectory .h5 (minimal_dem or an import)")->required();
   cmd->add_option("-o,--output", opt->output, "analysis file (.h5), written atomically")->required();
   cmd->add_option("--slice", opt->a.slice, "slice thickness, d")->capture_default_str();
   cmd->add_option("--bulk", opt->a.bulk, "sidewall margin of the bulk filter, d (ignored without sidewalls)")->capture_default_str();
   cmd->add_option("--shear-start", opt->shear_start,
                   "time the drive started (default: the trajectory's scene, else --scene's settle_time, else the first frame)");
-  cmd->add_option("--scene", opt->scene, "scene TOML supplying keys the trajectory lacks (settle_time, aspect_ratio, ly, v_tilde)")
-      ->check(CLI::ExistingFile);
+  cmd->add_option("--scene", opt->scene, "scene TOML supplying keys the trajectory lacks (settle_time, aspect_ratio, ly, v_tilde)");
   cmd->add_option("--window-start", opt->window, "start of the averaging window: a time, or auto")->capture_default_str();
   cmd->add_option("--window-strain", opt->a.auto_window_strain, "auto window: global strain to reach first")->capture_default_str();
   cmd->add_option("--strain-kinematic", opt->a.strain_kinematic, "local strain for kinematic_ok (0 accepts all)")->capture_default_str();
@@ -94,6 +94,9 @@ void register_analyze(CLI::App& root) {
     }
     std::string why;
     if (!o.IsValid(&why)) throw UsageError(why);
+    require_input_file(opt->trajectory);
+    if (!opt->scene.empty()) require_input_file(opt->scene);
+    prepare_output_directory(opt->output, notice_line);
     schema::TrajectoryReader reader(opt->trajectory);
     schema::TrajectoryHeader header = reader.header();
     if (!opt->scene.empty()) apply_scene_file(opt->scene, header.scene);

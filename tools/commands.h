@@ -33,4 +33,7 @@ void register_bench_crosscheck(CLI::App& bench);  // tools/bench_crosscheck.cpp
 // The command line as typed, for provenance.
 const std::string& command_line();
 
+// Prints "rodflow: notice: MESSAGE" on stderr (one line).
+void notice_line(const std::string& message);
+
 }  // namespace rodflow::tools

@@ -8,6 +8,7 @@
 
 #include "commands.h"
 #include "rodflow/common/error.h"
+#include "rodflow/common/input_file.h"
 #include "rodflow/io/liggghts_import.h"
 
 namespace rodflow::tools {
@@ -63,7 +64,7 @@ void register_import(CLI::App& root) {
   cmd->add_option("dumps", opt->inputs, "dump files (one or many frames each; ordered by timestep)")->required();
   cmd->add_option("-o,--output", opt->output, "output trajectory (.h5)")->required();
   cmd->add_option("--dt", opt->dt, "time step: time = step * dt (default: the scene's [run] dt, else time = step)");
-  cmd->add_option("--scene", opt->scene, "scene TOML: [scene] aspect_ratio, spheres_per_clump and [run] dt are used")->check(CLI::ExistingFile);
+  cmd->add_option("--scene", opt->scene, "scene TOML: [scene] aspect_ratio, spheres_per_clump and [run] dt are used");
   cmd->add_option("--spheres-per-clump", opt->spheres_per_clump,
                   "without a mol column: N consecutive atom ids per clump (default: the scene's template, else 1)");
   cmd->add_option("--grain-types", opt->grain_types, "atom types of grains (default 1); others are walls")->delimiter(',');
@@ -97,6 +98,9 @@ void register_import(CLI::App& root) {
       };
     std::string why;
     if (!o.IsValid(&why)) throw UsageError(why);
+    for (const auto& p : o.inputs) require_input_file(p);
+    if (o.scene) require_input_file(*o.scene);
+    prepare_output_directory(o.output, notice_line);
     auto clear_progress = [&] {
       if (*progress_shown) std::fputs("\r\033[K", stderr);
     };

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "rodflow/common/input_file.h"
 #include "rodflow/schema/h5md_file.h"
 
 namespace rodflow::tools {
@@ -23,6 +24,7 @@ void register_inspect(CLI::App& root) {
   cmd->add_flag("--observables", opt->observables,
                 "also print the per-frame observables and the mean grain velocity (CSV table; JSON: \"per_frame\")");
   cmd->callback([opt] {
+    require_input_file(opt->path);
     schema::TrajectoryReader reader(opt->path);
     const auto& h = reader.header();
     const std::size_t frames = reader.frames();

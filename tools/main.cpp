@@ -11,6 +11,7 @@ namespace {
 std::string g_command_line;
 }
 const std::string& command_line() { return g_command_line; }
+void notice_line(const std::string& message) { std::cerr << "rodflow: notice: " << message << "\n"; }
 }  // namespace rodflow::tools
 
 int main(int argc, char** argv) {

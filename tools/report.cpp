@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "rodflow/common/error.h"
+#include "rodflow/common/input_file.h"
 #include "rodflow/report/report.h"
 
 namespace rodflow::tools {
@@ -26,15 +27,19 @@ struct Options {
 
 void run_report(const Options& opt) {
   report::ReportOptions ro;
+  require_input_file(opt.fit);
+  for (const auto& c : opt.cases) require_input_file(c);
   ro.fit = opt.fit;
   for (const std::string& s : opt.derivative_fits) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == s.size())
       throw UsageError("--fit-derivative: '" + s + "' is not METHOD=fit.json (METHOD: inslice, central, spline)");
     ro.derivative_fits.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+    require_input_file(ro.derivative_fits.back().second);
   }
   for (const auto& c : opt.cases) ro.cases.emplace_back(c);
   ro.output = opt.output;
+  prepare_output_directory(ro.output, notice_line);
   ro.title = opt.title;
   ro.command_line = command_line();
   const report::ReportSummary s = report::write_report(ro);

@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/error.h"
+#include "rodflow/common/input_file.h"
 #include "rodflow/geometry/clump_template.h"
 #include "rodflow/scene/scene.h"
 
@@ -37,6 +38,7 @@ void register_scene(CLI::App& root) {
     } catch (const DataError& e) {
       throw UsageError(e.what());  // the values came from the command line
     }
+    prepare_output_directory(opt->output, notice_line);
     write_text_atomically(opt->output, scene::to_toml(s));
     const auto t = geometry::make_clump_template(s.aspect_ratio, s.spheres_per_clump);
     if (opt->json) {

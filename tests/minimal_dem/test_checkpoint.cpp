@@ -214,11 +214,13 @@ TEST(Checkpoint, SimulateKilledAndResumedIsBitIdentical) {
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
   ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "simulate was not killed mid-run";
 
-  // The killed run's trajectory keeps every frame it committed, identical to the reference's.
+  // The killed run's trajectory in progress (OUTPUT.partial, renamed to OUTPUT only at the end)
+  // keeps every frame it committed, identical to the reference's.
   const std::int64_t at = read_checkpoint(ck).frames_written;
   std::size_t killed_frames = 0;
+  EXPECT_FALSE(std::filesystem::exists(traj)) << "the output appears only when the run is complete";
   {
-    schema::TrajectoryReader killed(traj), ref(dir / "ref.h5");
+    schema::TrajectoryReader killed(traj + ".partial"), ref(dir / "ref.h5");
     killed_frames = killed.frames();
     EXPECT_GE(killed_frames, static_cast<std::size_t>(at));
     EXPECT_LT(killed_frames, ref.frames());

@@ -95,9 +95,10 @@ ChildResult run(const std::vector<std::string>& argv, const ChildOptions& option
 
   const auto t0 = std::chrono::steady_clock::now();
   pid_t pid = 0;
-  const bool has_slash = argv[0].find('/') != std::string::npos;
-  const int rc = has_slash ? posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, c_argv.data(), c_env.data())
-                           : posix_spawnp(&pid, argv[0].c_str(), &fa, nullptr, c_argv.data(), c_env.data());
+  const std::string program = options.program.empty() ? argv[0] : options.program.string();
+  const bool has_slash = program.find('/') != std::string::npos;
+  const int rc = has_slash ? posix_spawn(&pid, program.c_str(), &fa, nullptr, c_argv.data(), c_env.data())
+                           : posix_spawnp(&pid, program.c_str(), &fa, nullptr, c_argv.data(), c_env.data());
   posix_spawn_file_actions_destroy(&fa);
   if (capture) close(pipe_fd[1]);
   if (rc != 0) {

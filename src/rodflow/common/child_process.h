@@ -20,6 +20,8 @@ struct ChildOptions {
   std::filesystem::path working_dir;  // empty: this process's
   std::vector<std::pair<std::string, std::string>> environment;  // set (overriding) in the child
   bool append = false;                // open stdout_file / stderr_file for appending
+  std::filesystem::path program;      // the program to start; empty: argv[0] (which the child
+                                      // then sees as its name, e.g. "rodflow" for self_executable())
 };
 
 struct ChildResult {

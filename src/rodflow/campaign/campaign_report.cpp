@@ -1,0 +1,110 @@
+// The Campaign section of a campaign's report and campaign.csv (campaign_report.h).
+#include "rodflow/campaign/campaign_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace rodflow::campaign {
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+// The cells of one case shared by the Markdown table and the CSV ("" where they do not apply).
+struct CaseCells {
+  std::string kind, R, bodies, steps, cost, rate;
+};
+CaseCells cells(const CasePlan& p, const CaseRun& r) {
+  const Case& c = *p.spec;
+  return {c.simulated ? c.preset : "dump",
+          c.simulated ? fmt("%g", p.aspect_ratio) : "",
+          c.simulated ? std::to_string(p.bodies) : "",
+          c.simulated ? std::to_string(p.steps) : "",
+          c.simulated ? fmt("%.4g", p.cost) : "",
+          r.rate > 0 ? fmt("%.3g", r.rate) : ""};
+}
+
+}  // namespace
+
+std::string to_string(Source s) {
+  switch (s) {
+    case Source::kSimulated: return "simulated";
+    case Source::kReused: return "reused";
+    case Source::kImported: return "imported";
+  }
+  return "imported";
+}
+
+std::string hms(double s) {
+  if (!std::isfinite(s) || s < 0) s = 0;
+  const long t = std::lround(s);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+  return buf;
+}
+
+double simulated_cost(const CampaignRecord& rec) {
+  double cost = 0;
+  for (std::size_t i = 0; i < rec.plans->size(); ++i)
+    if ((*rec.runs)[i].source == Source::kSimulated) cost += (*rec.plans)[i].cost;
+  return cost;
+}
+
+std::string campaign_section(const CampaignRecord& rec, const std::string& manifest_text) {
+  const Manifest& m = *rec.manifest;
+  const auto& plans = *rec.plans;
+  const auto& runs = *rec.runs;
+  std::ostringstream md;
+  md << "\n## Campaign\n\n";
+  md << "Written by `rodflow reproduce`: every case ran through the subcommands (`rodflow scene` library, `rodflow "
+        "simulate`, `rodflow import liggghts`, `rodflow analyze`, `rodflow fit`, `rodflow report`) spawned from the "
+        "same binary; their outputs are in the work directory.\n\n";
+  md << "- campaign: `" << m.name << "` (" << m.title << ")\n";
+  md << "- manifest: `" << rec.manifest_path.string() << "`, sha256 `" << m.sha256 << "`\n";
+  md << "- work directory: `" << rec.work.string() << "`\n";
+  md << "- command line: `" << rec.command_line << "`\n";
+  md << "- wall time: " << fmt("%.1f", rec.wall_seconds) << " s in all (fit " << fmt("%.1f", rec.fit_seconds)
+     << " s, report " << fmt("%.1f", rec.report_seconds) << " s)\n";
+  double sum_cost = 0;
+  for (const auto& p : plans) sum_cost += p.cost;
+  md << "- cost: " << fmt("%.4g", sum_cost) << " grain-sphere steps in the campaign, " << fmt("%.4g", simulated_cost(rec))
+     << " simulated at this run\n\n";
+  md << "| case | kind | in fit | trajectory | R | N_p | steps | grain-sphere steps | simulate/import s | analyze s | "
+        "grain-sphere steps/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const Case& c = *plans[i].spec;
+    const CaseRun& r = runs[i];
+    const CaseCells x = cells(plans[i], r);
+    const std::string produce =
+        r.source != Source::kReused
+            ? fmt("%.1f", r.produce_seconds)
+            : (r.earlier_seconds > 0 ? "0 (reused; simulated in " + fmt("%.1f", r.earlier_seconds) + ")" : "0 (reused)");
+    md << "| " << c.name << " | " << x.kind << " | " << (c.in_fit ? "yes" : "no") << " | " << to_string(r.source)
+       << " | " << x.R << " | " << x.bodies << " | " << x.steps << " | " << x.cost << " | " << produce << " | "
+       << fmt("%.1f", r.analyze_seconds) << " | " << x.rate << " |\n";
+  }
+  md << "\nThe manifest as run:\n\n```toml\n" << manifest_text << "```\n";
+  return md.str();
+}
+
+CsvTable campaign_table(const CampaignRecord& rec) {
+  CsvTable t;
+  t.header = {"case",  "kind",  "in_fit", "source", "aspect_ratio", "bodies", "grain_spheres", "steps", "grain_sphere_steps",
+              "produce_seconds", "analyze_seconds", "grain_sphere_steps_per_second", "earlier_simulate_seconds"};
+  for (std::size_t i = 0; i < rec.plans->size(); ++i) {
+    const CasePlan& p = (*rec.plans)[i];
+    const CaseRun& r = (*rec.runs)[i];
+    const CaseCells x = cells(p, r);
+    t.rows.push_back({p.spec->name, x.kind, p.spec->in_fit ? "1" : "0", to_string(r.source), x.R, x.bodies,
+                      p.spec->simulated ? std::to_string(p.bodies * p.spheres_per_body) : "", x.steps, x.cost,
+                      fmt("%.3f", r.source == Source::kReused ? 0.0 : r.produce_seconds), fmt("%.3f", r.analyze_seconds),
+                      x.rate, r.earlier_seconds > 0 ? fmt("%.3f", r.earlier_seconds) : ""});
+  }
+  return t;
+}
+
+}  // namespace rodflow::campaign

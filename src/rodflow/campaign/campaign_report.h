@@ -1,0 +1,54 @@
+// What `rodflow reproduce` adds to the report of a campaign (docs/campaign.md): the "Campaign"
+// section at the end of report.md (manifest path and SHA-256, work directory, command line, wall
+// times; per case its trajectory source, R, N_p, steps, cost in grain-sphere steps, wall seconds
+// and measured rate; the manifest text) and campaign.csv, the same table (campaign_csv.h).
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "rodflow/campaign/campaign_csv.h"
+#include "rodflow/campaign/plan.h"
+
+namespace rodflow::campaign {
+
+// Where a case's trajectory came from.
+enum class Source { kSimulated, kReused, kImported };
+std::string to_string(Source source);
+
+// What running one case took.
+struct CaseRun {
+  Source source = Source::kImported;
+  double produce_seconds = 0, analyze_seconds = 0;
+  double rate = 0;             // measured grain-sphere steps/s (simulated, or the earlier run of a reused one)
+  double earlier_seconds = 0;  // reused: the wall time of the run that simulated it (0: unknown)
+  nlohmann::json analysis;     // what `rodflow analyze --json` printed
+};
+
+// The campaign as run, for its report section.
+struct CampaignRecord {
+  const Manifest* manifest = nullptr;
+  std::filesystem::path manifest_path;  // as found (find_manifest)
+  std::filesystem::path work;
+  std::string command_line;
+  double wall_seconds = 0, fit_seconds = 0, report_seconds = 0;
+  const std::vector<CasePlan>* plans = nullptr;
+  const std::vector<CaseRun>* runs = nullptr;
+};
+
+// "H:MM:SS" (negative or non-finite: 0:00:00).
+std::string hms(double seconds);
+
+// Grain-sphere steps simulated at this run (the cases whose source is kSimulated).
+double simulated_cost(const CampaignRecord& record);
+
+// The Markdown section appended to report.md (starts with "\n## Campaign\n"), ending with the
+// manifest text (manifest_text: the file's bytes).
+std::string campaign_section(const CampaignRecord& record, const std::string& manifest_text);
+
+// campaign.csv: one row per case.
+CsvTable campaign_table(const CampaignRecord& record);
+
+}  // namespace rodflow::campaign

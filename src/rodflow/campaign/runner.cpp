@@ -1,0 +1,286 @@
+// `rodflow reproduce` as a library entry point: the plan, the dry run and the campaign run
+// through child processes of this binary (runner.h).
+#include "rodflow/campaign/runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "rodflow/common/atomic_output.h"
+#include "rodflow/common/child_process.h"
+#include "rodflow/common/clock.h"
+#include "rodflow/common/error.h"
+#include "rodflow/common/input_file.h"
+#include "rodflow/report/directory_output.h"
+
+namespace rodflow::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+using Args = std::vector<std::string>;
+
+nlohmann::json read_json_file(const fs::path& p, const std::string& what) {
+  try {
+    return nlohmann::json::parse(read_input_file(p));
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(p.string() + ": " + what + ": not JSON (" + e.what() + ")");
+  }
+}
+
+// Runs `rodflow ARGS...` (this binary), its stdout to out_file, its stderr inherited.
+void run_self(const Args& args, const fs::path& out_file, const std::string& what) {
+  Args argv{"rodflow"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  process::ChildOptions o;
+  o.program = process::self_executable();
+  o.stdout_file = out_file;
+  process::run_checked(argv, what, o);
+}
+
+void append(Args& to, const Args& more) { to.insert(to.end(), more.begin(), more.end()); }
+
+// The trajectory of one simulated case: simulated now, or reused.
+void produce_simulated(const CasePlan& p, bool simulate, const Args& thread_args, const fs::path& work,
+                       const std::string& what, CaseRun& run) {
+  const Case& c = *p.spec;
+  const fs::path log = work / (c.name + ".simulate.json");
+  if (!simulate) {
+    run.source = Source::kReused;
+    try {  // what the run that made it cost, when its `rodflow simulate --json` output is there
+      const nlohmann::json j = nlohmann::json::parse(read_input_file(log));
+      run.earlier_seconds = j.value("wall_seconds", 0.0);
+      run.rate = j.value("grain_sphere_steps_per_second", 0.0);
+    } catch (const std::exception&) {
+      run.earlier_seconds = 0;
+    }
+    return;
+  }
+  const Stopwatch sw;
+  Args args{"simulate", p.scene_file.string(), "-o", p.trajectory.string(), "--json"};
+  append(args, thread_args);
+  run_self(args, log, what);
+  run.produce_seconds = sw.seconds();
+  run.source = Source::kSimulated;
+  run.rate = read_json_file(log, "rodflow simulate --json").value("grain_sphere_steps_per_second", 0.0);
+}
+
+void import_dumps(const CasePlan& p, const fs::path& work, const std::string& what, CaseRun& run) {
+  const Case& c = *p.spec;
+  const Stopwatch sw;
+  Args args{"import", "liggghts"};
+  for (const auto& d : c.dumps) args.push_back(d.string());
+  append(args, {"-o", p.trajectory.string(), "--json"});
+  append(args, to_arguments(c.import));
+  run_self(args, work / (c.name + ".import.json"), what);
+  run.produce_seconds = sw.seconds();
+  run.source = Source::kImported;
+}
+
+// The analysis options of a case with --derivative replaced by method.
+Args with_derivative(const Options& analysis, const std::string& method) {
+  const Args extra = to_arguments(analysis);
+  Args a;
+  for (std::size_t k = 0; k < extra.size(); ++k) {
+    if (extra[k] == "--derivative") {
+      ++k;
+      continue;
+    }
+    a.push_back(extra[k]);
+  }
+  append(a, {"--derivative", method});
+  return a;
+}
+
+// b's systematic uncertainty from the shear-rate derivative (paper: not stated): the fit cases
+// analysed again with each other --derivative method and fitted alike. Returns METHOD=fit.json.
+Args derivative_fits(const CampaignPlan& plan, const std::vector<CaseRun>& runs, const Args& fit_extra,
+                     const std::function<void(const std::string&)>& say) {
+  std::string main_method = "inslice";
+  for (std::size_t i = 0; i < plan.cases.size(); ++i)
+    if (plan.cases[i].spec->in_fit && runs[i].analysis.contains("derivative") && runs[i].analysis["derivative"].is_string()) {
+      main_method = runs[i].analysis["derivative"].get<std::string>();
+      break;
+    }
+  const bool any_in_fit = std::any_of(plan.cases.begin(), plan.cases.end(), [](const auto& p) { return p.spec->in_fit; });
+  Args fits;
+  for (const char* method : {"inslice", "central", "spline"}) {
+    if (method == main_method || !any_in_fit) continue;
+    say(std::string("[reproduce] b with --derivative ") + method);
+    Args args{"fit"};
+    for (const auto& p : plan.cases) {
+      if (!p.spec->in_fit) continue;
+      const fs::path out = plan.work / (p.spec->name + "." + method + ".analysis.h5");
+      Args a{"analyze", p.trajectory.string(), "-o", out.string(), "--json"};
+      append(a, with_derivative(p.spec->analysis, method));
+      run_self(a, plan.work / (p.spec->name + "." + method + ".analyze.json"),
+               p.spec->name + ": analyze --derivative " + method);
+      args.push_back(out.string());
+    }
+    const fs::path out = plan.work / (std::string("fit.") + method + ".json");
+    append(args, {"-o", out.string()});
+    append(args, fit_extra);
+    run_self(args, plan.work / (std::string("fit.") + method + ".out"),
+             plan.manifest.path.string() + ": fit --derivative " + method);
+    fits.push_back(std::string(method) + "=" + out.string());
+  }
+  return fits;
+}
+
+}  // namespace
+
+bool RunnerOptions::IsValid(std::string* why) const {
+  auto fail = [why](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
+  if (campaign.empty()) return fail("campaign: a name or a manifest file is needed");
+  if (!(rate > 0) || !std::isfinite(rate)) return fail("rate must be positive (--rate)");
+  if (threads && *threads < 0) return fail("threads must be >= 0");
+  return true;
+}
+
+void plan_campaign(const RunnerOptions& o, CampaignPlan& plan) {
+  std::string why;
+  if (!o.IsValid(&why)) throw UsageError(why);
+  const fs::path data_dir = data_directory();
+  plan.manifest_path = find_manifest(o.campaign, data_dir);
+  plan.manifest = read_manifest(plan.manifest_path, data_dir);
+  plan.work = o.work ? *o.work : fs::path("runs") / plan.manifest.name;
+  plan.output = o.output ? *o.output : fs::path("reports") / plan.manifest.name;
+  plan.cases.clear();
+  plan.total_cost = 0;
+  for (const auto& c : plan.manifest.cases) {
+    plan.cases.push_back(plan_case(plan.manifest, c, plan.work));
+    plan.total_cost += plan.cases.back().cost;
+  }
+}
+
+DryRun dry_run(const CampaignPlan& plan, const RunnerOptions& o) {
+  DryRun d;
+  for (const auto& p : plan.cases) {
+    std::string state = "import";
+    if (p.spec->simulated) {
+      const auto r = check_trajectory(p);
+      state = o.resimulate || r.state != Reuse::kReusable ? "simulate" : "reuse";
+      if (r.state == Reuse::kForeign) state = "blocked: " + p.trajectory.string() + " " + r.reason;
+      if (state == "simulate") d.pending_cost += p.cost;
+    }
+    d.cases.push_back({state});
+  }
+  return d;
+}
+
+std::size_t CampaignSummary::count(Source source) const {
+  return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [&](const CaseRun& r) { return r.source == source; }));
+}
+
+CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
+  const Stopwatch clock;
+  const Manifest& m = plan.manifest;
+  const fs::path& work = plan.work;
+  const std::size_t n = plan.cases.size();
+  auto say = [&](const std::string& line) {
+    if (o.progress) o.progress(line);
+  };
+  fs::create_directories(work);
+  // Remaining simulation cost, for the ETA; analyses are small next to it.
+  double remaining = 0;
+  std::vector<bool> to_simulate(n, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& p = plan.cases[i];
+    if (!p.spec->simulated) continue;
+    const auto r = check_trajectory(p);
+    if (r.state == Reuse::kForeign)
+      throw DataError(p.trajectory.string() + ": " + r.reason +
+                      "; it is not a work file of this campaign: move it away or choose another --work");
+    to_simulate[i] = o.resimulate || r.state != Reuse::kReusable;
+    if (to_simulate[i]) remaining += p.cost;
+    if (r.state == Reuse::kStale) say("rodflow reproduce: " + p.trajectory.string() + " will be re-simulated: " + r.reason);
+  }
+  double rate = o.rate, measured_cost = 0, measured_seconds = 0;
+  auto progress = [&](std::size_t i, const std::string& stage) {
+    say("[reproduce " + std::to_string(i + 1) + "/" + std::to_string(n) + "] " + plan.cases[i].spec->name + ": " + stage +
+        "  elapsed " + hms(clock.seconds()) + "  ETA " + hms(remaining / rate));
+  };
+  const Args thread_args = o.threads ? Args{"--threads", std::to_string(*o.threads)} : Args{};
+
+  CampaignSummary s;
+  s.runs.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const CasePlan& p = plan.cases[i];
+    const Case& c = *p.spec;
+    CaseRun& run = s.runs[i];
+    const std::string what = m.path.string() + ": case '" + c.name + "'";
+    if (c.simulated) {
+      if (!fs::exists(p.scene_file) || read_input_file(p.scene_file) != p.scene_toml)
+        write_text_atomically(p.scene_file, p.scene_toml);
+      char stage[160];
+      if (to_simulate[i])
+        std::snprintf(stage, sizeof stage, "simulate (%s, R = %g, %lld bodies, %lld steps, %.3g grain-sphere steps)",
+                      c.preset.c_str(), p.aspect_ratio, static_cast<long long>(p.bodies),
+                      static_cast<long long>(p.steps), p.cost);
+      progress(i, to_simulate[i] ? std::string(stage) : "reuse " + p.trajectory.string() + " (complete, same scene sha256)");
+      produce_simulated(p, to_simulate[i], thread_args, work, what, run);
+      if (to_simulate[i]) {
+        measured_cost += p.cost;
+        measured_seconds += run.produce_seconds;
+        remaining -= p.cost;
+        rate = measured_cost / std::max(1e-9, measured_seconds);  // includes set-up and output
+      }
+    } else {
+      progress(i, "import " + std::to_string(c.dumps.size()) + " dump file(s)");
+      import_dumps(p, work, what, run);
+    }
+    progress(i, "analyze");
+    const Stopwatch sw;
+    Args args{"analyze", p.trajectory.string(), "-o", p.analysis.string(), "--json"};
+    append(args, to_arguments(c.analysis));
+    const fs::path log = work / (c.name + ".analyze.json");
+    run_self(args, log, what);
+    run.analyze_seconds = sw.seconds();
+    run.analysis = read_json_file(log, "rodflow analyze --json");
+  }
+
+  // Fit over the cases with fit = true, report over all.
+  say("[reproduce] fit and report  elapsed " + hms(clock.seconds()));
+  const Stopwatch fit_clock;
+  const fs::path fit_json = work / "fit.json";
+  Args fit_args{"fit"};
+  for (const auto& p : plan.cases)
+    if (p.spec->in_fit) fit_args.push_back(p.analysis.string());
+  append(fit_args, {"-o", fit_json.string()});
+  const Args fit_extra = to_arguments(m.fit);
+  append(fit_args, fit_extra);
+  run_self(fit_args, work / "fit.out", m.path.string() + ": fit");
+  s.fit = read_json_file(fit_json, "rodflow fit");
+  const Args derivatives = derivative_fits(plan, s.runs, fit_extra, [&](const std::string& line) {
+    say(line + "  elapsed " + hms(clock.seconds()));
+  });
+  const double fit_seconds = fit_clock.seconds();
+
+  const Stopwatch report_clock;
+  const fs::path staged = work / "report";
+  Args report_args{"report", "--fit", fit_json.string()};
+  for (const auto& p : plan.cases) report_args.push_back(p.analysis.string());
+  for (const auto& d : derivatives) append(report_args, {"--fit-derivative", d});
+  append(report_args, {"-o", staged.string(), "--title", m.title, "--json"});
+  run_self(report_args, work / "report.json", m.path.string() + ": report");
+  s.report = read_json_file(work / "report.json", "rodflow report --json");
+  const double report_seconds = report_clock.seconds();
+
+  // The campaign's own page section and table, then the directory into place as a whole.
+  s.wall_seconds = clock.seconds();
+  const CampaignRecord record{&m, plan.manifest_path, work, o.command_line, s.wall_seconds, fit_seconds,
+                              report_seconds, &plan.cases, &s.runs};
+  s.simulated_cost = simulated_cost(record);
+  report::DirectoryOutput out(plan.output);
+  fs::copy(staged, out.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  write_text_atomically(out.path() / "report.md",
+                        read_input_file(staged / "report.md") +
+                            campaign_section(record, read_input_file(plan.manifest_path)));
+  write_text_atomically(out.path() / "campaign.csv", format_csv(campaign_table(record)));
+  out.commit();
+  return s;
+}
+
+}  // namespace rodflow::campaign
