@@ -18,9 +18,6 @@ void register_deck(CLI::App& root);      // tools/deck.cpp
 void register_fit(CLI::App& root);       // tools/fit.cpp
 void register_report(CLI::App& root);    // tools/report.cpp
 void register_reproduce(CLI::App& root);  // tools/reproduce.cpp (campaigns)
-// Later subcommands (each in its own file, registered in main.cpp once it exists):
-// register_scene, register_simulate (minimal_dem), register_analyze, register_fit,
-// register_report, register_reproduce, register_deck.
 
 // Children of `rodflow bench` (tools/bench_<name>.cpp), registered in bench.cpp.
 void register_bench_import(CLI::App& bench);

@@ -39,10 +39,13 @@ void run_report(const Options& opt) {
   }
   for (const auto& c : opt.cases) ro.cases.emplace_back(c);
   ro.output = opt.output;
-  prepare_output_directory(ro.output, notice_line);
+  // A failed report leaves no trace: the output's folder is created (by the report) only on success.
+  const auto folder = ro.output.parent_path();
+  const bool new_folder = !folder.empty() && !std::filesystem::exists(folder);
   ro.title = opt.title;
   ro.command_line = command_line();
   const report::ReportSummary s = report::write_report(ro);
+  if (new_folder) notice_line("created directory " + folder.string() + " for " + ro.output.string());
   if (opt.json) {
     nlohmann::ordered_json j;
     j["output"] = s.output.string();

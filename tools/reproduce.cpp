@@ -49,8 +49,10 @@ void register_reproduce(CLI::App& root) {
         campaign::print_dry_run(plan, dry, o, std::cout);
       return;
     }
-    prepare_output_directory(plan.output, notice_line);
+    const auto folder = plan.output.parent_path();  // created by the runner, only on success
+    const bool new_folder = !folder.empty() && !std::filesystem::exists(folder);
     const campaign::CampaignSummary s = campaign::reproduce(plan, o);
+    if (new_folder) notice_line("created directory " + folder.string() + " for " + plan.output.string());
     if (opt->json)
       std::cout << campaign::to_json(plan, s).dump(2) << "\n";
     else

@@ -169,7 +169,8 @@ TEST(LiggghtsDeck, CommandLineWritesTheFolder) {
     EXPECT_TRUE(std::filesystem::exists(dir / "deck" / f)) << f;
   args = "deck ";
   args.append((dir / "missing.toml").string()).append(" -o ").append((dir / "deck2").string());
-  EXPECT_EQ(test::run_rodflow(args, &out), 2) << out;
+  EXPECT_EQ(test::run_rodflow(args, &out), 1) << out;  // a missing input is a data error, as everywhere
+  EXPECT_NE(out.find("missing.toml: No such file or directory"), std::string::npos) << out;
 }
 
 // The scale-out round trip (a few tens of seconds): LIGGGHTS on 2 MPI ranks runs a tiny deck,

@@ -442,7 +442,7 @@ TEST(LiggghtsImport, BadInputExitsOneWithFileAndLineAndLeavesNoOutput) {
        "sphere_count.txt:20: clump mol 3 has 2 spheres, expected 3 (as most clumps)"},
       {"not_a_dump.txt", "id type x y z\n1 1 0 0 0\n",
        "not_a_dump.txt:1: not a LAMMPS dump: expected 'ITEM: TIMESTEP', found 'id type x y z'"},
-      {"missing.txt", "", "missing.txt: cannot open: No such file or directory"},
+      {"missing.txt", "", "missing.txt: No such file or directory"},
   };
   const std::string existing = "an existing file that must survive\n";
   for (const auto& c : cases) {

@@ -32,7 +32,7 @@ void run_self(const Args& args, const fs::path& out_file, const std::string& wha
   Args argv{"rodflow"};
   argv.insert(argv.end(), args.begin(), args.end());
   process::ChildOptions o;
-  o.program = process::self_executable();
+  o.program = "/proc/self/exe";  // the running binary itself, even if a rebuild has replaced its file since
   o.stdout_file = out_file;
   process::run_checked(argv, what, o);
 }
