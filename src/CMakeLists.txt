@@ -36,11 +36,13 @@ rodflow_module(report DEPS rodflow_common rodflow_analysis nlohmann_json::nlohma
 # bench: the benchmarks behind `rodflow bench` (speed, accuracy, stability, the LIGGGHTS cross-check).
 rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report rodflow_io rodflow_scene rodflow_schema minimal_dem
                OpenMP::OpenMP_CXX)
-rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene tomlplusplus::tomlplusplus)
+# run: one minimal_dem run streamed to its trajectory (`rodflow simulate`).
+rodflow_module(run DEPS rodflow_common rodflow_schema rodflow_scene minimal_dem)
+rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_report tomlplusplus::tomlplusplus)
 
 add_library(rodflow_core INTERFACE)
 target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_physics rodflow_schema rodflow_scene rodflow_io rodflow_stats
-                      rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_bench)
+                      rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_bench rodflow_run)
 
 # --- install (docs/install.md): every module library and its headers, rodflow_core as rodflow::core.
 add_library(rodflow::core ALIAS rodflow_core)

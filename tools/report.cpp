@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "rodflow/common/error.h"
+#include "rodflow/common/input_file.h"
 #include "rodflow/report/report.h"
 
 namespace rodflow::tools {
@@ -26,6 +27,8 @@ struct Options {
 
 void run_report(const Options& opt) {
   report::ReportOptions ro;
+  require_input_file(opt.fit);
+  for (const auto& c : opt.cases) require_input_file(c);
   ro.fit = opt.fit;
   for (const std::string& s : opt.derivative_fits) {
     const auto eq = s.find('=');
@@ -35,12 +38,17 @@ void run_report(const Options& opt) {
     if (!analysis::from_string(s.substr(0, eq), &method))
       throw UsageError("--fit-derivative: '" + s.substr(0, eq) + "' is not inslice, central or spline");
     ro.derivative_fits.emplace_back(method, s.substr(eq + 1));
+    require_input_file(ro.derivative_fits.back().second);
   }
   for (const auto& c : opt.cases) ro.cases.emplace_back(c);
   ro.output = opt.output;
+  // A failed report leaves no trace: the output's folder is created (by the report) only on success.
+  const auto folder = ro.output.parent_path();
+  const bool new_folder = !folder.empty() && !std::filesystem::exists(folder);
   ro.title = opt.title;
   ro.command_line = command_line();
   const report::ReportSummary s = report::write_report(ro);
+  if (new_folder) notice_line("created directory " + folder.string() + " for " + ro.output.string());
   if (opt.json) {
     nlohmann::ordered_json j;
     j["output"] = s.output.string();
