@@ -10,6 +10,7 @@ endif()
 
 option(RODFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RODFLOW_TESTS "Build the GoogleTest suite" ON)
+option(RODFLOW_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; see tests/fuzz/README.md)" OFF)
 # The DEM engine (minimal_dem/) built for the CPU of the build machine, with fused multiply-add
 # (-march=native -ffp-contract=fast): about 10% faster per step. Turn off for binaries that must
 # run on other machines (packages). Results stay bit-identical for any thread count and across

@@ -5,6 +5,8 @@ set -euo pipefail
 packages=(g++ cmake make pkg-config zlib1g-dev libhdf5-dev libeigen3-dev libgsl-dev libceres-dev
           libgtest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev gnuplot-nox
           liggghts openmpi-bin python3-numpy)
+# --fuzz: also clang and its libFuzzer, for the fuzz build (tests/fuzz/README.md).
+[ "${1:-}" = "--fuzz" ] && packages+=(clang-14 libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

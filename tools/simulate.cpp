@@ -29,6 +29,7 @@
 #include "commands.h"
 #include "minimal_dem/checkpoint.h"
 #include "minimal_dem/preparation.h"
+#include "rodflow/common/atomic_output.h"
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
@@ -212,6 +213,11 @@ void register_simulate(CLI::App& root) {
     const int threads = opt->threads >= 0 ? opt->threads : s.threads;
     if (threads > 0) omp_set_num_threads(threads);
     Stopwatch clock;
+
+    // One writer per trajectory and checkpoint: a second run on either is refused, naming this one.
+    const OutputLock output_lock(opt->output);
+    std::optional<OutputLock> checkpoint_lock;
+    if (!opt->checkpoint.empty()) checkpoint_lock.emplace(opt->checkpoint);
 
     // A checkpoint to resume from (refused when it belongs to another scene).
     std::optional<dem::Checkpoint> resume;

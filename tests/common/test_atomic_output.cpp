@@ -1,14 +1,18 @@
 // Atomic outputs (common/atomic_output.h): commit renames into place, an uncommitted output
 // leaves the old file untouched and no temporary, and the temporaries of killed processes of
 // this host are removed by the next output to the same path (those of live processes stay).
+// One writer per output: a second process is refused with a message naming the first, also
+// after the first was killed the next writer goes ahead; failures name the user's path and errno.
 #include "rodflow/common/atomic_output.h"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <fstream>
 #include <string>
 
+#include "rodflow/common/error.h"
 #include "test_util.h"
 
 namespace rodflow {
@@ -85,6 +89,100 @@ TEST(AtomicOutput, RemovesTemporariesOfDeadProcessesOnly) {
   write_text_atomically(target, "done");
   EXPECT_FALSE(fs::exists(stale));
   EXPECT_EQ(read(target), "done");
+}
+
+// A child process that holds an AtomicOutput on path until it is killed. Returns its pid once
+// the output is taken.
+pid_t child_holding(const fs::path& path) {
+  int ready[2];
+  if (pipe(ready) != 0) return -1;
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(ready[0]);
+    AtomicOutput out(path);
+    const char c = 'x';
+    if (::write(ready[1], &c, 1) != 1) _exit(1);
+    for (;;) pause();
+  }
+  close(ready[1]);
+  char c = 0;
+  const bool ok = ::read(ready[0], &c, 1) == 1;
+  close(ready[0]);
+  return ok ? pid : -1;
+}
+
+std::string error_of_writing(const fs::path& path) {
+  try {
+    write_text_atomically(path, "second");
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AtomicOutput, SecondWriterIsRefusedNamingTheFirst) {
+  test::TempDir dir;
+  const fs::path target = dir / "out.h5";
+  write(target, "old");
+  const pid_t first = child_holding(target);
+  ASSERT_GT(first, 0);
+  const std::string message = error_of_writing(target);
+  EXPECT_NE(message.find(target.string() + ": being written by another process (pid " + std::to_string(first) + " on "),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("refusing a second writer"), std::string::npos) << message;
+  EXPECT_EQ(read(target), "old");
+  // Killed (SIGKILL cannot be caught): the lock goes with the process, and its lock file and
+  // temporary do not stop the next writer.
+  kill(first, SIGKILL);
+  int status = 0;
+  waitpid(first, &status, 0);
+  EXPECT_TRUE(fs::exists(lock_path_of(target)));
+  EXPECT_EQ(error_of_writing(target), "");
+  EXPECT_EQ(read(target), "second");
+  EXPECT_EQ(entries(dir.path()), 1u) << "the lock file and the killed writer's temporary must be gone";
+}
+
+TEST(AtomicOutput, LockIsReentrantWithinAProcess) {
+  // simulate holds its checkpoint's lock for the whole run and rewrites the checkpoint.
+  test::TempDir dir;
+  const fs::path target = dir / "ck.h5";
+  OutputLock run(target);
+  write_text_atomically(target, "one");
+  write_text_atomically(target, "two");
+  EXPECT_EQ(read(target), "two");
+  EXPECT_TRUE(fs::exists(run.lock_path())) << "still held by run";
+  const pid_t pid = fork();
+  if (pid == 0) {  // another process is refused while run holds it
+    try {
+      OutputLock again(target);
+    } catch (const DataError&) {
+      _exit(3);
+    }
+    _exit(0);
+  }
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+}
+
+TEST(AtomicOutput, CreationFailureNamesTheOutputAndTheReason) {
+  test::TempDir dir;
+  // A name that fits, whose temporary (name.tmp.<host>.<pid>.<n>) is too long for the file system.
+  const fs::path long_name = dir / (std::string(240, 'a') + ".h5");
+  try {
+    AtomicOutput out(long_name);
+    ADD_FAILURE() << "created " << out.temporary_path();
+  } catch (const DataError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(long_name.string() + ": cannot create file: File name too long (temporary ", 0),
+              0u)
+        << e.what();
+  }
+  // A parent that is a file.
+  write(dir / "plain", "x");
+  const std::string message = error_of_writing(dir / "plain" / "out.txt");
+  EXPECT_EQ(message.rfind((dir / "plain" / "out.txt").string() + ": cannot create its directory", 0), 0u) << message;
+  EXPECT_NE(message.find("Not a directory"), std::string::npos) << message;
 }
 
 }  // namespace

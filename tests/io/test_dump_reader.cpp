@@ -134,6 +134,40 @@ TEST(DumpReader, TruncatedLastFrameIsDroppedWithAWarning) {
   EXPECT_EQ(c.warnings.size(), 1u);
 }
 
+// A count the rest of the file cannot hold is refused before anything is allocated for it
+// (std::bad_alloc for 2^40 atoms, 725 MB for 5,000,000 in a 202-byte file, before the check).
+TEST(DumpReader, AtomCountLargerThanTheFileCanHoldIsRefusedBeforeAllocating) {
+  const std::string huge = replace(kSmall, "ATOMS\n2\n", "ATOMS\n1099511627776\n");
+  EXPECT_EQ(error_of(huge).substr(0, 44), "bad.txt:4: NUMBER OF ATOMS is 1099511627776 ") << error_of(huge);
+  const std::string five_million = replace(kSmall, "ATOMS\n2\n", "ATOMS\n5000000\n");
+  const std::string message = error_of(five_million);
+  EXPECT_NE(message.find("bad.txt:4: NUMBER OF ATOMS is 5000000 but the rest of the file"), std::string::npos) << message;
+  EXPECT_NE(message.find("truncated or corrupt dump"), std::string::npos) << message;
+  // The same through gzip: the bound is the compressed rest times deflate's largest expansion.
+  test::TempDir dir;
+  test::write_gz(dir / "five.gz", five_million);
+  try {
+    read_all(dir / "five.gz");
+    ADD_FAILURE() << "5,000,000 atoms in a gzip file of " << std::filesystem::file_size(dir / "five.gz") << " bytes accepted";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("five.gz:4: NUMBER OF ATOMS is 5000000"), std::string::npos) << e.what();
+  }
+  // After complete frames, such a frame is a truncated last frame: dropped with a warning.
+  test::write_file(dir / "two.txt", std::string(kSmall) + replace(five_million, "100\n", "200\n"));
+  const auto c = read_all(dir / "two.txt");
+  EXPECT_EQ(c.frames.size(), 1u);
+  ASSERT_EQ(c.warnings.size(), 1u);
+  EXPECT_NE(c.warnings[0].find("two.txt:20: warning: the last frame (timestep 200, line 12) is truncated (NUMBER OF ATOMS is "
+                               "5000000"),
+            std::string::npos)
+      << c.warnings[0];
+  // A count the file holds exactly still reads (the last row without its newline).
+  std::string exact = kSmall;
+  exact.pop_back();
+  test::write_file(dir / "exact.txt", exact);
+  EXPECT_EQ(read_all(dir / "exact.txt").frames.size(), 1u);
+}
+
 TEST(DumpReader, BadInputNamesFileAndLine) {
   EXPECT_EQ(error_of(""), "bad.txt:1: empty file");
   EXPECT_EQ(error_of("hello\n"), "bad.txt:1: not a LAMMPS dump: expected 'ITEM: TIMESTEP', found 'hello'");

@@ -66,6 +66,7 @@ UnionProperties union_of_collinear_spheres(std::span<const double> centres_in, d
 
 int default_sphere_count(double R) {
   if (!(R >= 1.0)) throw UsageError("clump: aspect ratio must be >= 1, got " + std::to_string(R));
+  if (!(R < 1e6)) throw UsageError("clump: aspect ratio must be < 1e6 (2e6 spheres), got " + std::to_string(R));
   if (R == 1.0) return 1;
   for (const auto& pc : kPaperCounts)
     if (std::abs(R - pc.aspect_ratio) < 1e-9) return pc.spheres;

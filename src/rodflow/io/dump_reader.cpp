@@ -1,5 +1,6 @@
 #include "rodflow/io/dump_reader.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -221,6 +222,7 @@ bool DumpReader::read_header(DumpFrame& frame) {
   std::string_view line;
   bool seen_timestep = false, seen_box = false;
   std::int64_t natoms = -1;
+  std::int64_t natoms_line = 0;
   // A header line always has a newline after it: without one the file was cut short.
   auto need_line = [&](const char* what) {
     if (read_line(line) && lines_.ended_with_newline()) return true;
@@ -264,6 +266,7 @@ bool DumpReader::read_header(DumpFrame& frame) {
       const std::string_view t = trim(line);
       if (!parse_int(t.data(), t.data() + t.size(), natoms) || natoms < 0)
         fail("number of atoms '" + std::string(t.substr(0, 40)) + "' is not a non-negative integer");
+      natoms_line = lines_.line_number();
     } else if (starts_with(item, "BOX BOUNDS")) {
       const auto flags = split(item.substr(10));
       for (auto fl : flags)
@@ -303,6 +306,7 @@ bool DumpReader::read_header(DumpFrame& frame) {
       frame.has_force = has_slot(c.slots, Slot::kFx);
       frame.has_radius = has_slot(c.slots, Slot::kRadius);
       frame.has_mass = has_slot(c.slots, Slot::kMass);
+      if (!rows_fit(frame, static_cast<std::uint64_t>(natoms), natoms_line)) return false;
       size_frame(frame, static_cast<std::size_t>(natoms));
       return true;
     } else {
@@ -316,6 +320,24 @@ bool DumpReader::read_header(DumpFrame& frame) {
       }
     }
   }
+}
+
+// A row of k fields takes at least 2 k bytes (one character and one blank or newline each), so
+// the rest of the file bounds the atom count before anything is allocated for it. A count past
+// that bound is refused (DataError at the NUMBER OF ATOMS line) in the first frame, and drops
+// the frame as truncated (warned) after complete ones, as a dump cut off while written does.
+bool DumpReader::rows_fit(const DumpFrame& frame, std::uint64_t natoms, std::int64_t natoms_line) {
+  const std::uint64_t fields = std::max<std::size_t>(1, columns_->slots.size());
+  const std::uint64_t remaining = lines_.remaining_bytes_bound();
+  if (remaining == UINT64_MAX || natoms <= (remaining / 2 + 1) / fields) return true;
+  const std::uint64_t most = (remaining / 2 + 1) / fields;
+  const std::string why = "NUMBER OF ATOMS is " + std::to_string(natoms) + " but the rest of the file (" +
+                          std::to_string(remaining) + " bytes at most) can hold at most " + std::to_string(most) +
+                          " rows of " + std::to_string(fields) + " fields";
+  if (frames_ == 0)
+    throw DataError(lines_.path() + ":" + std::to_string(natoms_line) + ": " + why + ": truncated or corrupt dump");
+  truncated(&frame, why + ", line " + std::to_string(natoms_line));
+  return false;
 }
 
 // Reads n rows. Returns false when the file ends first (truncated frame, warned).

@@ -12,6 +12,8 @@
 // Errors: DataError with one line "FILE:LINE: what is wrong" (missing column, non-numeric or
 // non-finite field, wrong field count, rows disagreeing with NUMBER OF ATOMS, not a dump).
 // A frame cut off by the end of the file is dropped with a warning (truncated last frame).
+// An atom count larger than the rest of the file could hold is refused before allocating for it
+// (an error in the first frame, a truncated last frame after complete ones).
 #pragma once
 #include <array>
 #include <cstdint>
@@ -82,6 +84,7 @@ class DumpReader {
   struct Columns;
   bool read_line(std::string_view& line);
   bool read_header(DumpFrame& frame);
+  bool rows_fit(const DumpFrame& frame, std::uint64_t natoms, std::int64_t natoms_line);
   bool read_rows(DumpFrame& frame, std::size_t n);
   void truncated(const DumpFrame* frame, const std::string& what);  // frame: null before its TIMESTEP
   [[noreturn]] void fail(const std::string& what) const;

@@ -21,11 +21,30 @@ LineReader::LineReader(const std::filesystem::path& path, std::size_t block)
     : path_(path.string()), block_(std::max<std::size_t>(block, 4096)) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) throw DataError(path_ + ": cannot read: is a directory");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && std::filesystem::is_regular_file(path, ec)) {
+    file_size_ = size;
+    // A small file needs no 4 MB block (zeroing it costs more than reading the file): 64 times
+    // its size still takes a plain file, or most gzip files, in one read.
+    block_ = std::max<std::size_t>(4096, std::min<std::uint64_t>(block_, 64 * std::max<std::uint64_t>(size, 1)));
+  }
   gzFile f = gzopen(path_.c_str(), "rb");
   if (!f) throw DataError(path_ + ": cannot open: " + std::strerror(errno));
   gzbuffer(f, block_ >= kZlibBuffer ? kZlibBuffer : static_cast<unsigned>(block_));
   gz_ = f;
   buffer_.resize(block_);
+}
+
+std::uint64_t LineReader::remaining_bytes_bound() const {
+  if (file_size_ == UINT64_MAX) return UINT64_MAX;
+  const std::uint64_t buffered = end_ - begin_;  // read from the file, not yet handed out
+  // gzdirect is 1 for a file that is not gzip (known once the first block was read).
+  if (bytes_ > 0 && gzdirect(as_gz(gz_)) == 1) return file_size_ > bytes_ ? file_size_ - bytes_ + buffered : buffered;
+  const z_off_t raw = gzoffset(as_gz(gz_));  // compressed bytes taken by zlib so far
+  const std::uint64_t left = raw >= 0 && static_cast<std::uint64_t>(raw) < file_size_ ? file_size_ - raw : 0;
+  const std::uint64_t held = 2 * std::uint64_t{kZlibBuffer};  // zlib's output buffer is twice its input buffer
+  if (left > (UINT64_MAX - held - buffered) / kMaxDeflateRatio) return UINT64_MAX;
+  return left * kMaxDeflateRatio + held + buffered;
 }
 
 LineReader::~LineReader() {

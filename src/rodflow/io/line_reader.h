@@ -32,7 +32,15 @@ class LineReader {
   bool ended_with_newline() const { return last_had_newline_; }
   // Decompressed bytes consumed so far.
   std::uint64_t bytes() const { return bytes_; }
+  // An upper bound on the bytes still to be handed out after the line last returned: exact for
+  // a plain file; for a gzip file, the compressed bytes left times deflate's largest expansion
+  // (kMaxDeflateRatio) plus what zlib may hold decompressed. Used to refuse sizes a file cannot
+  // hold before allocating for them. UINT64_MAX when the file's size is unknown (a pipe).
+  std::uint64_t remaining_bytes_bound() const;
   const std::string& path() const { return path_; }
+
+  // deflate expands at most 1032:1 (258-byte matches coded in 2 bits: zlib's technical notes).
+  static constexpr std::uint64_t kMaxDeflateRatio = 1032;
 
  private:
   bool refill();
@@ -47,6 +55,7 @@ class LineReader {
   bool last_had_newline_ = true;
   std::int64_t line_number_ = 0;
   std::uint64_t bytes_ = 0;
+  std::uint64_t file_size_ = UINT64_MAX;  // bytes on disk, UINT64_MAX when unknown
 };
 
 }  // namespace rodflow::io
