@@ -8,6 +8,7 @@
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 rodflow="${1:-${RODFLOW:-$root/build/tools/rodflow}}"
+rodflow="$(realpath "$rodflow" 2>/dev/null || echo "$rodflow")"
 timeout_s="${TIMEOUT:-20}"
 work="$(mktemp -d /tmp/rodflow-matrix-XXXXXX)"
 mounted=""
@@ -21,7 +22,7 @@ trap cleanup EXIT
 # ---- good inputs to start from: the shipped clump shear-cell dump, its import, analysis, fit
 cd "$work"
 dump="$root/datasets/liggghts/cs_clump_R2/dump.cs_clump.txt.gz"
-"$rodflow" import liggghts "$dump" -o good.h5 --dt 1e-5 >/dev/null 2>&1 || { echo "import of $dump failed" >&2; exit 1; }
+"$rodflow" import liggghts "$dump" -o good.h5 --dt 1e-5 >/dev/null 2>err.txt || { cat err.txt >&2; exit 1; }
 "$rodflow" analyze good.h5 -o good.analysis.h5 --strain-kinematic 0 --strain-orientation 0 --window-start 0 >/dev/null 2>&1 ||
   { echo "analyze failed" >&2; exit 1; }
 "$rodflow" fit good.analysis.h5 -o good.fit.json --bootstrap 0 >/dev/null 2>&1 || { echo "fit failed" >&2; exit 1; }
@@ -84,7 +85,7 @@ row() {
   timeout -s KILL "$timeout_s" "$rodflow" "$@" >/dev/null 2>err.txt
   status=$?
   local first lines note=""
-  first="$(head -n 1 err.txt | LC_ALL=C tr -c '[:print:]' '?' | cut -c1-140 | sed "s#$work/##g; s#$root/##g; s#|#\\\\|#g")"
+  first="$(head -n 1 err.txt | LC_ALL=C tr -c '[:print:]\n' '?' | cut -c1-140 | sed "s#$work/##g; s#$root/##g; s#|#\\\\|#g")"
   lines="$(wc -l < err.txt)"
   [[ $status -eq 137 ]] && note="killed after ${timeout_s} s (still running); "
   [[ $status -gt 128 && $status -ne 137 ]] && note="crashed (signal $((status - 128))); "

@@ -178,11 +178,13 @@ TEST(AtomicOutput, CreationFailureNamesTheOutputAndTheReason) {
               0u)
         << e.what();
   }
-  // A parent that is a file.
+  // A parent that is a file, and a missing directory that cannot be made.
   write(dir / "plain", "x");
   const std::string message = error_of_writing(dir / "plain" / "out.txt");
-  EXPECT_EQ(message.rfind((dir / "plain" / "out.txt").string() + ": cannot create its directory", 0), 0u) << message;
-  EXPECT_NE(message.find("Not a directory"), std::string::npos) << message;
+  EXPECT_EQ(message.rfind((dir / "plain" / "out.txt").string() + ": cannot create file: Not a directory", 0), 0u) << message;
+  const std::string deeper = error_of_writing(dir / "plain" / "sub" / "out.txt");
+  EXPECT_EQ(deeper.rfind((dir / "plain" / "sub" / "out.txt").string() + ": cannot create its directory", 0), 0u) << deeper;
+  EXPECT_NE(deeper.find("Not a directory"), std::string::npos) << deeper;
 }
 
 }  // namespace
