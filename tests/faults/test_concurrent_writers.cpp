@@ -29,7 +29,9 @@ void expect_second_refused(const std::vector<std::string>& first, const fs::path
   EXPECT_NE(refused.err.find(locked.string() + ": being written by another process (pid " + std::to_string(pid) + " on "),
             std::string::npos)
       << refused.err;
-  if (finish_first) EXPECT_EQ(o.exit_code, 0) << o.err;
+  if (finish_first) {
+    EXPECT_EQ(o.exit_code, 0) << o.err;
+  }
 }
 
 TEST(ConcurrentWriters, TwoImportsToOneOutput) {
