@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "rodflow/common/error.h"
 #include "rodflow/bench/crosscheck.h"
 
 namespace rodflow::tools {
@@ -45,7 +46,8 @@ void register_bench_crosscheck(CLI::App& bench) {
   cmd->add_flag("--json", opt->json, "print JSON");
   cmd->callback([opt] {
     opt->run.damping_velocity = scene::damping_velocity_from_string(opt->damping_velocity);
-    opt->run.order = analysis::order_definition_from_string(opt->order);
+    if (!analysis::from_string(opt->order, &opt->run.order))
+      throw rodflow::UsageError("unknown order parameter '" + opt->order + "' (expected planar, director3d or qtensor)");
     const bench::CrosscheckOutcome r = bench::run_crosscheck(opt->run, command_line());
     if (opt->json)
       std::cout << bench::crosscheck_json(r.run, opt->run.output, r.work_dir);

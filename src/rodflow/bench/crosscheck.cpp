@@ -2,6 +2,7 @@
 #include "rodflow/bench/crosscheck.h"
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -83,9 +84,9 @@ Analyzed analyze(const fs::path& trajectory, const analysis::AnalysisOptions& op
   const auto& all = reader.times();
   const std::size_t frames =
       static_cast<std::size_t>(std::upper_bound(all.begin(), all.end(), t_end + 1e-9) - all.begin());
-  if (frames == 0 || !(all[frames - 1] > options.window_start))
-    throw DataError(trajectory.string() + ": no frame in the averaging window (t > " +
-                    std::to_string(options.window_start) + ")");
+  const double window_start = options.window_start.value_or(std::numeric_limits<double>::quiet_NaN());
+  if (frames == 0 || !(all[frames - 1] > window_start))
+    throw DataError(trajectory.string() + ": no frame in the averaging window (t > " + std::to_string(window_start) + ")");
   const std::vector<double> times(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(frames));
   analysis::CaseAnalysis a(reader.header(), times, options);
   const int top = a.setup().top_wall, bottom = a.setup().bottom_wall;
@@ -301,7 +302,7 @@ CrosscheckOutcome run_crosscheck(const CrosscheckOptions& o, const std::string& 
   write_text_atomically(dir / "profiles_liggghts.csv", profiles_csv(B.result.profiles));
   write_text_atomically(dir / "scene.toml", scene::to_toml(s));
   for (const ProfileQuantity& q : compared_profiles()) {
-    const report::Figure f = profile_figure(q, A.result.profiles, B.result.profiles, ao.window_start);
+    const report::Figure f = profile_figure(q, A.result.profiles, B.result.profiles, *ao.window_start);
     const report::RenderResult rr = report::render(f, dir / "figures");
     if (!rr.rendered) run.figure_note = rr.message;
     run.figures.push_back(f.name);

@@ -33,7 +33,7 @@ struct CrosscheckOptions {
   double window_after = 10.0;  // driven time before the averaging window opens
   double strain_kinematic = 0.0, strain_orientation = 0.0;
   scene::DampingVelocity damping_velocity = scene::DampingVelocity::kHalfStep;
-  analysis::OrderDefinition order = analysis::OrderDefinition::kPlanar;
+  analysis::OrderParameter order = analysis::OrderParameter::kPlanar;
   std::int64_t seed = 1;
   int ranks = 1;    // LIGGGHTS MPI ranks
   int threads = 0;  // minimal_dem threads (0: 1 when side by side, else its default)

@@ -76,8 +76,8 @@ void analysis_section(std::ostream& md, const CrosscheckRun& r) {
   const analysis::AnalysisOptions& ao = r.analysis;
   md << "## Analysis (the same options for both)\n\n"
      << "Slices of " << format_value(ao.slice, 3) << " d from the bottom bumps' centres, bulk filter "
-     << format_value(ao.bulk, 3) << " d from the sidewalls, shear start t = " << format_value(ao.shear_start, 4)
-     << ", averaging window " << format_value(ao.window_start, 4) << " <= t <= " << format_value(r.window_end, 4) << " ("
+     << format_value(ao.bulk, 3) << " d from the sidewalls, shear start t = " << format_value(*ao.shear_start, 4)
+     << ", averaging window " << format_value(*ao.window_start, 4) << " <= t <= " << format_value(r.window_end, 4) << " ("
      << r.minimal_dem.window_frames << " and " << r.liggghts.window_frames << " frames), strain thresholds "
      << format_value(ao.strain_kinematic, 3) << " (kinematic) and " << format_value(ao.strain_orientation, 3)
      << " (orientation), S definition " << analysis::to_string(ao.order)

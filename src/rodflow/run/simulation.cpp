@@ -283,6 +283,10 @@ fs::path in_progress_path(const fs::path& output) {
 SimulateSummary simulate(const SimulateOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw UsageError("simulate: " + why);
+  // One writer per trajectory and checkpoint: a second run on either is refused, naming this one.
+  const OutputLock output_lock(options.output);
+  std::optional<OutputLock> checkpoint_lock;
+  if (options.checkpoint) checkpoint_lock.emplace(*options.checkpoint);
   TrajectoryOutput out(options.output, options.checkpoint.has_value());
   try {
     return run_scene(options, out);
