@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "rodflow/analysis/analysis_file.h"
+#include "rodflow/common/atomic_output.h"
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/input_file.h"
@@ -100,6 +101,7 @@ void register_analyze(CLI::App& root) {
     require_input_file(opt->trajectory);
     if (!opt->scene.empty()) require_input_file(opt->scene);
     prepare_output_directory(opt->output, notice_line);
+    const OutputLock lock(opt->output);  // one writer per output, from the start of the run
     if (!opt->scene.empty()) (void)scene::load_file(opt->scene);  // validated exactly as simulate validates it
     schema::TrajectoryReader reader(opt->trajectory);
     schema::TrajectoryHeader header = reader.header();

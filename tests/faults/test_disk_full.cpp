@@ -32,9 +32,8 @@ TEST(DiskFull, Import) {
   expect_failed_cleanly(o, disk, "cs.h5", "old output");
 }
 
-// Disabled until the HDF5 error stack is silenced on the import path (issue 17 item 1, branch
-// formats): the import prints a 51-line HDF5-DIAG stack with the reason inside it.
-TEST(DiskFull, DISABLED_ImportSaysOneLine) {
+// Regression (issue 17 item 1): the import printed a 51-line HDF5-DIAG stack with the reason inside it.
+TEST(DiskFull, ImportSaysOneLine) {
   SmallDisk disk(kDiskBytes);
   SKIP_WITHOUT_DISK(disk);
   const Outcome o = run_rodflow_argv({"import", "liggghts", inputs().dump, "-o", disk / "cs.h5", "--dt", "1e-5"});
@@ -43,11 +42,10 @@ TEST(DiskFull, DISABLED_ImportSaysOneLine) {
   EXPECT_NE(o.first_line().find("cs.h5"), std::string::npos) << o.err;
 }
 
-// Disabled until the analysis file's writer closes its failed HDF5 file before exit (the defect
-// of issue 17 item 1, in analysis/hdf5_table: branch formats): on a full disk analyze prints
-// "TEMPORARY: cannot close the file", naming the temporary and no errno, then segfaults (signal 11)
+// Regression (issue 17 item 1, the analysis file's writer): on a full disk analyze printed
+// "TEMPORARY: cannot close the file", naming the temporary and no errno, then segfaulted (signal 11)
 // at exit.
-TEST(DiskFull, DISABLED_Analyze) {
+TEST(DiskFull, Analyze) {
   SmallDisk disk(kDiskBytes);
   SKIP_WITHOUT_DISK(disk);
   write_text(disk / "cs.analysis.h5", "old output");
@@ -74,9 +72,8 @@ TEST(DiskFull, Report) {
   EXPECT_EQ(listing(disk.path()), (std::set<std::string>{"filler", "report"})) << "temporary report directory left";
 }
 
-// Disabled until simulate closes its failed HDF5 file before exit (issue 17 item 1, branch
-// formats): it segfaults (exit 139) in H5F__close_cb at library shutdown after "flush failed".
-TEST(DiskFull, DISABLED_Simulate) {
+// Regression (issue 17 item 1): simulate segfaulted (exit 139) in H5F__close_cb at library shutdown after "flush failed".
+TEST(DiskFull, Simulate) {
   SmallDisk disk(kDiskBytes);
   SKIP_WITHOUT_DISK(disk);
   write_text(disk / "sim.h5", "old output");

@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include "faults/fault_run.h"
+#include "rodflow/common/atomic_output.h"
 
 namespace rodflow::faults {
 namespace {
@@ -41,11 +42,9 @@ TEST(SigKill, Analyze) {
   const fs::path out = dir / "cs.analysis.h5";
   write_text(out, "old output");
   const std::vector<std::string> args{"analyze", inputs().trajectory, "-o", out};
-  // The analysis file is written in the last few milliseconds: killed while it reads instead
-  // (0.3 s in; the whole run takes over a second).
-  const auto start = std::chrono::steady_clock::now();
-  kill_while_writing(args, [&] { return std::chrono::steady_clock::now() - start > std::chrono::milliseconds(300); }, out,
-                     out, "old output");
+  // analyze locks its output when it starts and writes the analysis file in its last milliseconds:
+  // killed as soon as the lock file appears, i.e. while it reads the trajectory.
+  kill_while_writing(args, [&] { return fs::exists(lock_path_of(out)); }, out, out, "old output");
   const Outcome again = run_rodflow_argv(args);
   EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(listing(dir.path()), std::set<std::string>{"cs.analysis.h5"}) << "temporaries of the killed run left";
@@ -67,10 +66,10 @@ TEST(SigKill, Report) {
   for (const auto& name : listing(dir.path())) EXPECT_TRUE(name == "report" || name.rfind(".report.tmp", 0) == 0) << name;
 }
 
-// Disabled until simulate writes its trajectory atomically (issue 17 item 6, branch runflow): it
-// truncates an existing output at start, so a run killed early leaves a few frames of the new
+// Regression (issue 17 item 6): simulate truncated an existing output at start, so a run killed
+// early left a few frames of the new
 // run instead of the old trajectory.
-TEST(SigKill, DISABLED_Simulate) {
+TEST(SigKill, Simulate) {
   test::TempDir dir;
   const fs::path out = dir / "sim.h5";
   write_text(out, "old output");

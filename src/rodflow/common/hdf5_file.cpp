@@ -19,8 +19,7 @@ void Writer::close() {
   if (!file_.valid()) return;
   const herr_t flushed = H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
   const std::string reason = flushed < 0 ? system_error_text() : "";
-  const herr_t closed = H5Fclose(file_.get());
-  file_ = Handle();  // closed (or failed to close): no identifier outlives this call
+  const herr_t closed = H5Fclose(file_.release());  // closed (or failed to close) exactly once
   if (flushed < 0 || closed < 0)
     throw DataError(name_ + ": cannot close the file" + (reason.empty() ? "" : " (" + reason + ")"));
 }
