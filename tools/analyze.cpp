@@ -1,12 +1,11 @@
 // rodflow analyze TRAJ -o OUT.h5: the per-case analysis (analysis/case_analysis.h) of one
-// trajectory into the analysis file of DESIGN.md §8 (atomic), optional CSV tables, and a one-line
+// trajectory into the analysis file of docs/analysis-file.md (atomic), optional CSV tables, and a one-line
 // summary (or JSON) with the global S, theta_bar, k and the number of usable slices. Notices
 // (defaults taken because the trajectory lacks a scene key) go to stderr.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "commands.h"
 #include "rodflow/analysis/analysis_file.h"
@@ -14,6 +13,7 @@
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/input_file.h"
+#include "rodflow/io/scene_hints.h"
 #include "rodflow/scene/scene.h"
 #include "rodflow/schema/h5md_file.h"
 #include "rodflow/version.h"
@@ -23,29 +23,6 @@ namespace {
 
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-}
-
-// Scene keys the analysis uses, from a scene TOML (DESIGN.md §8), where the trajectory has none:
-// shear_start = [run] settle_time (the drive starts after the deposition), aspect_ratio, ly, lx,
-// v_tilde, kind.
-void apply_scene_file(const std::string& path, schema::SceneParameters& scene) {
-  toml::table t;
-  try {
-    t = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw UsageError("--scene " + path + ": " + std::string(e.description()));
-  }
-  auto set = [&](const char* section, const char* key, const char* as) {
-    if (scene.numbers.count(as)) return;
-    if (auto v = t[section][key].value<double>()) scene.numbers[as] = *v;
-  };
-  set("run", "settle_time", "shear_start");
-  set("scene", "aspect_ratio", "aspect_ratio");
-  set("scene", "ly", "ly");
-  set("scene", "v_tilde", "v_tilde");
-  if (auto lx = t["scene"]["lx"].value<double>(); lx && *lx > 0 && !scene.numbers.count("lx")) scene.numbers["lx"] = *lx;
-  if (!scene.strings.count("kind"))
-    if (auto k = t["scene"]["kind"].value<std::string>()) scene.strings["kind"] = *k;
 }
 
 }  // namespace
@@ -105,7 +82,7 @@ void register_analyze(CLI::App& root) {
     if (!opt->scene.empty()) (void)scene::load_file(opt->scene);  // validated exactly as simulate validates it
     schema::TrajectoryReader reader(opt->trajectory);
     schema::TrajectoryHeader header = reader.header();
-    if (!opt->scene.empty()) apply_scene_file(opt->scene, header.scene);
+    if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
     analysis::CaseAnalysis a(header, reader.times(), o);
     reader.for_each(0, reader.frames(), [&](const schema::Frame& f) { a.accumulate(f); });
     const analysis::CaseResult r = a.reduce();

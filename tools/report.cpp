@@ -1,5 +1,5 @@
 // rodflow report: the Markdown report, LaTeX and CSV tables and gnuplot figures of a fitted
-// campaign (src/rodflow/report/report.h; DESIGN.md §8 "Reports"; paper Figs. 2-5, Eq. 2):
+// campaign (src/rodflow/report/report.h; docs/report.md; paper Figs. 2-5, Eq. 2):
 //   rodflow report --fit fit.json CASE.analysis.h5... -o reports/NAME/
 //                  [--fit-derivative central=fit_central.json ...] [--title T] [--json]
 // Prints one summary line (or the summary as JSON). Bad input: one line naming the file, exit 1;

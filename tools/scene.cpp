@@ -1,4 +1,4 @@
-// rodflow scene: writes a complete scene file (DESIGN.md §8) from a preset, with every default
+// rodflow scene: writes a complete scene file (docs/scene-file.md) from a preset, with every default
 // written out and the derived values (N_p, Lx, Ly for y-periodic scenes, dt) filled in.
 #include <cstdio>
 #include <iostream>

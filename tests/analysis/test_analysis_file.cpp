@@ -1,4 +1,4 @@
-// The analysis file (DESIGN.md §8 "Analysis file"): write_analysis_file -> read_analysis_file gives
+// The analysis file (docs/analysis-file.md): write_analysis_file -> read_analysis_file gives
 // back every dataset and attribute (a round trip with distinct values in every field), and bad
 // files are DataErrors naming the file (not HDF5, not an analysis file, a missing dataset).
 #include <hdf5.h>

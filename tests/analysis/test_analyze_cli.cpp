@@ -51,9 +51,9 @@ TEST(AnalyzeCli, SyntheticTrajectory) {
   Hdf5Reader f(dir / "a.h5");
   const auto gdot = f.dataset("/profiles/gdot");
   ASSERT_EQ(gdot.size(), 10u);
-  for (double g : gdot) EXPECT_NEAR(g, 0.05, 1e-9);
-  EXPECT_NEAR(f.attribute("/global", "k"), 0.5, 1e-9);  // omega_y = dv_x/dz / 2
-  EXPECT_NEAR(f.attribute("/global", "theta_bar"), 0.0, 1e-9);
+  for (double g : gdot) EXPECT_NEAR(g, 0.05, test::kSumRoundOff);  // sums over 400 bodies x 12 frames
+  EXPECT_NEAR(f.attribute("/global", "k"), 0.5, test::kSumRoundOff);  // omega_y = dv_x/dz / 2
+  EXPECT_NEAR(f.attribute("/global", "theta_bar"), 0.0, test::kSumRoundOff);
   const std::string csv = read_text(dir / "csv" / "profiles.csv");
   EXPECT_EQ(csv.rfind("z,z_mean,n,v,v_err,dvdz", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 11);  // header + 10 slices
@@ -155,7 +155,7 @@ TEST(AnalyzeCli, ShippedLiggghtsCsDump) {
   const auto pdf = f.dataset("/orientation/pdf");
   double integral = 0;
   for (double p : pdf) integral += p * 5.0;
-  EXPECT_NEAR(integral, 1.0, 1e-12);
+  EXPECT_NEAR(integral, 1.0, test::kRoundOff);  // 36 bins normalised to 1
   EXPECT_GT(f.scalar("/zones/slip_velocity"), 0.0);
   EXPECT_EQ(f.string_attribute("/parameters/provenance", "trajectory_source"), "liggghts import");
 }

@@ -2,7 +2,7 @@
 // on a linear field, central differences on a quadratic, the smoothing spline reproducing a line
 // for every lambda and following a smooth curve, and the exponential fit of slice-averaged
 // exp(-z/lambda) giving lambda exactly with the amplitude inflated by sinh(h/2l)/(h/2l)
-// (REFERENCE-VALUES.md: 1.0186 at lambda = 3d, h = 2d).
+// (docs/reference-values.md: 1.0186 at lambda = 3d, h = 2d).
 #include "rodflow/analysis/derivatives.h"
 
 #include <cmath>

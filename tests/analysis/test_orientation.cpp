@@ -1,6 +1,6 @@
-// Orientation statistics with exact answers (REFERENCE-VALUES.md, "Order parameters"): theta
+// Orientation statistics with exact answers (docs/reference-values.md, "Order parameters"): theta
 // from a quaternion and its fold, the axial mean at +-30 and +-89 deg, the three S definitions,
-// random 2D and 3D axes, and the mirror convention (DESIGN.md §3).
+// random 2D and 3D axes, and the mirror convention (docs/conventions.md).
 #include "rodflow/analysis/orientation.h"
 
 #include <cmath>

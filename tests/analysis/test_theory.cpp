@@ -1,5 +1,5 @@
 // Jeffery orbits and the Talbot et al. (2024) mean rate against exact values
-// (REFERENCE-VALUES.md, "Jeffery orbits"): the rate at 0 and 90 deg, the orbit average, a
+// (docs/reference-values.md, "Jeffery orbits"): the rate at 0 and 90 deg, the orbit average, a
 // time-sampled orbit at R = 2 (S2D = (R-1)/(R+1) = 1/3, planar S = (1 + 3/3)/4 = 1/2), the
 // closed-form orbit against an RK4 integration of d theta/dt, and the Talbot identity.
 #include "rodflow/analysis/theory.h"
@@ -17,7 +17,7 @@ constexpr double kOrbitSampling = 1e-6;  // midpoint sampling of 5 Jeffery perio
 
 
 TEST(Theory, JefferyRateTable) {
-  // R: beta, rate at 0 deg, rate at 90 deg, orbit average, gdot T (REFERENCE-VALUES.md table).
+  // R: beta, rate at 0 deg, rate at 90 deg, orbit average, gdot T (docs/reference-values.md table).
   struct Row { double R, beta, r0, r90, avg, period; };
   const Row rows[] = {{1.2, .1803, -.4098, -.5902, -.4918, 12.776}, {2, .6, -.2, -.8, -.4, 15.708},
                       {4, .8824, -.0588, -.9412, -.2353, 26.704}};
@@ -84,7 +84,7 @@ TEST(Theory, TalbotIdentity) {
   // On the noiseless orbit (S2D = (R-1)/(R+1), theta_bar = 0) it gives the Jeffery average.
   for (double R : {1.5, 2.0, 3.0})
     EXPECT_NEAR(talbot_mean_rate(R, (R - 1) / (R + 1), 0.0), jeffery_orbit_average(R), test::kRoundOff) << R;
-  // Stationary Fokker-Planck values of Talbot et al. (REFERENCE-VALUES.md): R, S2D, theta_bar, rate.
+  // Stationary Fokker-Planck values of Talbot et al. (docs/reference-values.md): R, S2D, theta_bar, rate.
   struct Row { double R, s2d, tb, rate; };
   const Row rows[] = {{2, .0726, -38.0, .4947}, {2, .2865, -12.61, .4222}, {2, .332, -1.60, .4005},
                       {4, .4306, -14.76, .3347}, {4, .582, -3.22, .2448}};

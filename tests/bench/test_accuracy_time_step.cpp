@@ -9,6 +9,7 @@ namespace rodflow::bench {
 namespace {
 
 constexpr double kRoundOff = 1e-12;  // a quotient of two constructed numbers
+constexpr double kCancellation = 1e-9;  // tc / tc_ref - 1 = 0.99 - 1 cancels two digits; loose above ~1e-16
 
 TimeStepPoint point(double fraction) {
   TimeStepPoint p;
@@ -59,7 +60,7 @@ TEST(AccuracyTimeStep, FigureLeavesOutZeroErrors) {
   ASSERT_EQ(f.series.size(), 5u);
   EXPECT_EQ(f.series[0].x.size(), 2u);
   EXPECT_NEAR(f.series[0].x[0], 1.5, kRoundOff);   // wall seconds per simulated time unit
-  EXPECT_NEAR(f.series[2].y[0], 0.01, 1e-9);       // |t_c error|, plotted as a magnitude
+  EXPECT_NEAR(f.series[2].y[0], 0.01, kCancellation);  // |t_c error|, plotted as a magnitude
   EXPECT_TRUE(f.series[4].x.empty());              // the ledger closed exactly
   EXPECT_EQ(f.x_label, "wall seconds per simulated time unit (sheared cell, 60 clumps)");
 }

@@ -1,4 +1,4 @@
-// Test helper: writes a tiny rodflow analysis file (DESIGN.md §8 "Analysis file": /profiles,
+// Test helper: writes a tiny rodflow analysis file (docs/analysis-file.md: /profiles,
 // /global, /parameters with the interface names) with the HDF5 C API, so the fit's reader and
 // `rodflow fit` can be tested without the analysis module. Only the datasets the fits read.
 #pragma once

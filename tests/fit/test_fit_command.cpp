@@ -1,5 +1,5 @@
 // `rodflow fit` end to end: synthetic analysis files and CSV tables with a known b in, the fit
-// result JSON of DESIGN.md §8 and the one-line summary out; bad input exits 1 with one line
+// result JSON of docs/fit-result.md and the one-line summary out; bad input exits 1 with one line
 // naming the file, bad options exit 2, and no output file is left behind on failure.
 #include <fstream>
 #include <nlohmann/json.hpp>

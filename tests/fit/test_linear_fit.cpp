@@ -180,7 +180,7 @@ TEST(CaseFit, TooFewSlicesIsNotOk) {
 }
 
 TEST(CaseFit, ImpliedOrderInvertsEq2) {
-  // alpha = 1 - S^b with S = 0.7, b = 2.6: alpha = 0.6044 (REFERENCE-VALUES.md), k = alpha / 2.
+  // alpha = 1 - S^b with S = 0.7, b = 2.6: alpha = 0.6044 (docs/reference-values.md), k = alpha / 2.
   const double b = 2.6, S = 0.7, k = (1 - std::pow(S, b)) / 2;
   const ImpliedOrder o = implied_order(k, 0.001, b);
   EXPECT_NEAR(o.S, S, kInverseRoundOff);  // exact inverse up to rounding

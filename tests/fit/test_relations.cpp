@@ -1,5 +1,5 @@
 // The comparison relations (relations.h) against the reference values of Jeffery orbits and the
-// noisy 2D Jeffery model (REFERENCE-VALUES.md, recomputed in the comments), and on synthetic
+// noisy 2D Jeffery model (docs/reference-values.md, recomputed in the comments), and on synthetic
 // data that obey Eq. 2 (where eq2 collapses the cases and Jeffery does not).
 #include "rodflow/fit/relations.h"
 
@@ -22,7 +22,7 @@ TEST(Relations, JefferyOrbitAverage) {
 }
 
 TEST(Relations, TalbotIdentityMatchesFokkerPlanckTable) {
-  // Stationary noisy-Jeffery values (REFERENCE-VALUES.md, printed to 3-4 digits):
+  // Stationary noisy-Jeffery values (docs/reference-values.md, printed to 3-4 digits):
   //   R = 2, Pe = 10: <rate>/gdot = .4222, S2D = .2865, theta_bar = -12.61 deg
   //     -> (1/2)(1 - 0.6 * 0.2865 * cos(-25.22 deg)) = (1/2)(1 - 0.15552) = 0.42224
   //   R = 4, Pe = 100: .2448, S2D = .582, theta_bar = -3.22 deg

@@ -56,7 +56,7 @@ TEST(ClumpTemplate, TableOneMassRatios) {
     EXPECT_EQ(t.spheres, n[i]) << "R = " << R[i];
     EXPECT_LE(std::abs(t.mass_ratio - mp[i]), 0.005 + 1e-12) << "R = " << R[i] << ": " << t.mass_ratio;
   }
-  // REFERENCE-VALUES.md: R = 2 with 3 spheres is exactly 2.375 (19/8).
+  // docs/reference-values.md: R = 2 with 3 spheres is exactly 2.375 (19/8).
   EXPECT_NEAR(make_clump_template(2.0).mass_ratio, 2.375, kSumRoundOff);
 }
 

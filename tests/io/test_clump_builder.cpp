@@ -13,6 +13,11 @@ namespace {
 
 // Values are printed with %.12g in the fixtures: 1e-9 is far above that rounding.
 constexpr double kPrinted = 1e-9;
+constexpr double kUnitNorm = 1e-14;  // |q|^2 of a normalised quaternion: four squares of O(1) numbers, a few ulps
+constexpr double kNoTwist = 1e-15;   // the minimal rotation's x component is 0 by construction
+constexpr double kAxis = 1e-8;  // two %.12g sphere positions (~10) differenced over 1.0, then the quaternion
+constexpr double kExactWall = 1e-12;  // the fixture's bumps sit at short decimals (1 + 2.5 i, z 10.5), printed exactly
+constexpr double kExact = 0.0;        // a count of spheres, an exact integer
 
 DumpFrame parse(const std::string& text) {
   test::TempDir dir;
@@ -56,10 +61,10 @@ TEST(Quaternion, MapsBodyXToTheAxis) {
     const double n = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     for (double& x : u) x /= n;
     const auto q = quaternion_from_axis(u);
-    EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-14);
+    EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, kUnitNorm);
     const auto x = rotate(q, {1, 0, 0});
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR(x[a], u[a], 1e-12);
-    EXPECT_NEAR(q[1], 0.0, 1e-15);  // minimal rotation: no twist about body x
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(x[a], u[a], test::kRoundOff);
+    EXPECT_NEAR(q[1], 0.0, kNoTwist);  // minimal rotation: no twist about body x
   }
 }
 
@@ -95,14 +100,14 @@ void check_against_truth(const test::SyntheticScene& s, const test::DumpStyle& s
     const auto q = std::array<double, 4>{out.orientation[4 * k], out.orientation[4 * k + 1], out.orientation[4 * k + 2],
                                          out.orientation[4 * k + 3]};
     const auto u = rotate(q, {1, 0, 0});
-    for (int a = 0; a < 3; ++a) EXPECT_NEAR(u[a], c.axis[a], 1e-8) << k;
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(u[a], c.axis[a], kAxis) << k;
   }
   EXPECT_NEAR(out.walls[0].position[2], 0.0, kPrinted);
   EXPECT_NEAR(out.walls[1].position[2], 10.5, kPrinted);
   EXPECT_NEAR(out.walls[1].velocity[0], 0.5, kPrinted);
   double ke = 0;
   for (const auto& c : s.clumps) ke += 0.5 * 2.375 * (c.velocity[0] * c.velocity[0] + c.velocity[1] * c.velocity[1] + c.velocity[2] * c.velocity[2]);
-  EXPECT_TRUE(test::near_relative(out.observables[0], ke, 1e-9));
+  EXPECT_TRUE(test::near_relative(out.observables[0], ke, kPrinted));
 }
 
 TEST(ClumpBuilder, CentresVelocitiesAxesFromMol) {
@@ -173,9 +178,9 @@ TEST(ClumpBuilder, WallTypesAndIgnoredAtoms) {
   EXPECT_EQ(layout.ignored_atoms, 4u);
   const auto info = describe_walls(layout, f);
   EXPECT_EQ(info[0].kind, "bumpy");
-  EXPECT_NEAR(info[0].geometry[0], 2.5, 1e-12);  // lattice spacing
-  EXPECT_NEAR(info[0].geometry[2], 4.0, 0);      // sphere count
-  EXPECT_NEAR(info[0].geometry[3], 10.5, 1e-12);  // z
+  EXPECT_NEAR(info[0].geometry[0], 2.5, kExactWall);  // lattice spacing
+  EXPECT_NEAR(info[0].geometry[2], 4.0, kExact);      // sphere count
+  EXPECT_NEAR(info[0].geometry[3], 10.5, kExactWall);  // z
   o.grain_types = {};
   std::string why;
   EXPECT_FALSE(o.IsValid(&why));

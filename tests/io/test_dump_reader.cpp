@@ -89,9 +89,9 @@ TEST(DumpReader, ScaledAndUnwrappedCoordinates) {
   std::string t = replace(kSmall, "ATOMS mass vx x id y type z", "ATOMS mass vx xs id ysu type zu");
   test::write_file(dir / "d.txt", t);
   const auto f = read_all(dir / "d.txt").frames.at(0);
-  EXPECT_NEAR(f.x[0], 15.0, 1e-12);    // xs 1.5 of [0, 10]
-  EXPECT_NEAR(f.x[1], -0.5, 1e-12);    // ysu 0.25 of [-1, 1]
-  EXPECT_NEAR(f.x[2], 3.0, 1e-12);     // zu as is
+  EXPECT_NEAR(f.x[0], 15.0, test::kRoundOff);    // xs 1.5 of [0, 10]
+  EXPECT_NEAR(f.x[1], -0.5, test::kRoundOff);    // ysu 0.25 of [-1, 1]
+  EXPECT_NEAR(f.x[2], 3.0, test::kRoundOff);     // zu as is
   EXPECT_FALSE(f.unwrapped[0]);
   EXPECT_TRUE(f.unwrapped[1]);
   EXPECT_TRUE(f.unwrapped[2]);

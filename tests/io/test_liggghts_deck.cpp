@@ -83,16 +83,17 @@ TEST(LiggghtsDeck, EveryPairHasTheScenesRestitution) {
              kt = matrix(in, "kt");
   const double mp = geometry::make_clump_template(2.0).mass;  // 2.375
   const double m_bump = 1.2 * 60 * mp / 12;                   // top-wall sphere: M_w / 12 bumps
-  // The deck prints 10 significant digits: e is met to ~1e-9.
-  EXPECT_NEAR(restitution(kn[0], mp / 2, gn[0]), 0.7, 1e-8);                         // grain-grain (1,1)
-  EXPECT_NEAR(restitution(kn[1], mp, gn[1]), 0.7, 1e-8);                             // grain-bottom bump (1,2)
+  constexpr double kDeckRestitution = 1e-8;  // the deck prints 10 significant digits: e is met to ~1e-9
+  constexpr double kDeckRatio = 1e-9;        // kt / kn of two numbers printed with 10 significant digits
+  EXPECT_NEAR(restitution(kn[0], mp / 2, gn[0]), 0.7, kDeckRestitution);  // grain-grain (1,1)
+  EXPECT_NEAR(restitution(kn[1], mp, gn[1]), 0.7, kDeckRestitution);      // grain-bottom bump (1,2)
   // grain-top bump (1,3): the wall moves rigidly, so the contact's reduced mass has the whole M_w;
   // LIGGGHTS's damping force meff_bump gamman v is the rate (meff_bump / m_rigid) gamman at m_rigid.
   const double m_wall = 1.2 * 60 * mp, m_rigid = mp * m_wall / (mp + m_wall), meff_bump = mp * m_bump / (mp + m_bump);
-  EXPECT_NEAR(restitution(kn[2], m_rigid, gn[2] * meff_bump / m_rigid), 0.7, 1e-8);
-  EXPECT_NEAR(restitution(kn[3], mp, gn[3]), 0.7, 1e-8);                             // grain-sidewall (1,4)
+  EXPECT_NEAR(restitution(kn[2], m_rigid, gn[2] * meff_bump / m_rigid), 0.7, kDeckRestitution);
+  EXPECT_NEAR(restitution(kn[3], mp, gn[3]), 0.7, kDeckRestitution);      // grain-sidewall (1,4)
   EXPECT_EQ(gn[1], gn[4]);  // symmetric
-  EXPECT_NEAR(kt[0] / kn[0], 2.0 / 7.0, 1e-9);
+  EXPECT_NEAR(kt[0] / kn[0], 2.0 / 7.0, kDeckRatio);
   EXPECT_EQ(mu[3], s.mu_w);
   EXPECT_EQ(mu[0], s.mu_p);
 }

@@ -21,10 +21,18 @@ namespace {
 namespace fs = std::filesystem;
 
 // The shipped dumps print %g (6 significant digits): a centre (mean of 3 spheres) or an
-// axis component computed from them differs from the importer's only by double rounding, but
-// against values recomputed from other columns only the 6-digit bound (~1e-4) holds.
+// axis component computed from them differs from the importer's only by double rounding
+// (values recomputed from other columns: kPrintedDistance below).
 constexpr double kSameArithmetic = 1e-12;
-constexpr double kSixDigits = 2e-4;
+// Values read back without recomputation (time = step dt, the template's exact union mass and
+// offsets, one sphere's own coordinates) use test::kRoundOff.
+constexpr double kUnwrapX = 1e-9;         // x summed in another order, wrapped into the box, unwrapped with image * 21
+constexpr double kAxisRoundTrip = 1e-9;   // the importer's axis goes through the quaternion and back (a few roundings)
+constexpr double kPrintedDistance = 1e-4;  // a distance of %g-printed positions: up to 5e-5 per coordinate of order 10
+constexpr double kReadmeDecimals = 0.01;  // the dataset README quotes the top wall height to 2 decimals
+constexpr double kMonteCarloMass = 5e-4;  // LIGGGHTS's Monte Carlo clump masses scatter by a few 1e-4 (2.37624 in CS)
+constexpr double kFixturePrinted = 1e-9;  // the synthetic fixtures print %.12g (xs times L = 10 too): far above that
+constexpr double kBitIdentical = 0.0;     // the same clumps through the same code, only the text laid out differently
 
 // ---- an independent, deliberately naive reader of a few frames of the CS dump -----------
 struct NaiveAtom {
@@ -110,11 +118,11 @@ TEST(LiggghtsImport, ShippedConfinedShearDump) {
   ASSERT_EQ(h.bodies(), 500u);
   EXPECT_EQ(r.steps().front(), 355000);
   EXPECT_EQ(r.steps().back(), 600000);
-  EXPECT_NEAR(r.times().back(), 12.0, 1e-12);
+  EXPECT_NEAR(r.times().back(), 12.0, test::kRoundOff);
   ASSERT_EQ(h.templates.size(), 1u);
   EXPECT_EQ(h.templates[0].spheres, 3);
-  EXPECT_NEAR(h.templates[0].offsets[1] - h.templates[0].offsets[0], 0.5, 1e-12);
-  EXPECT_NEAR(h.mass[0], 2.375, 1e-12);  // exact union, not LIGGGHTS's Monte Carlo 2.376
+  EXPECT_NEAR(h.templates[0].offsets[1] - h.templates[0].offsets[0], 0.5, test::kRoundOff);
+  EXPECT_NEAR(h.mass[0], 2.375, test::kRoundOff);  // exact union, not LIGGGHTS's Monte Carlo 2.376
   EXPECT_EQ(h.boundary[0], schema::Boundary::kPeriodic);
   EXPECT_EQ(h.boundary[1], schema::Boundary::kNone);
   EXPECT_EQ(h.scene.number("sidewalls", -1), 1.0);
@@ -131,7 +139,7 @@ TEST(LiggghtsImport, ShippedConfinedShearDump) {
   EXPECT_EQ(h.walls[1].name, "top");
   EXPECT_EQ(h.walls[0].geometry[2], 98.0);
   EXPECT_EQ(h.walls[1].geometry[2], 98.0);
-  EXPECT_NEAR(h.walls[0].geometry[0], 1.5, 1e-4);  // lattice spacing
+  EXPECT_NEAR(h.walls[0].geometry[0], 1.5, kPrintedDistance);  // lattice spacing
 
   // Centres, axes and walls against the naive reader on the first and last frames.
   const auto naive = naive_read(test::shipped("cs"), {0, 49});
@@ -163,18 +171,18 @@ TEST(LiggghtsImport, ShippedConfinedShearDump) {
       }
       const std::size_t b = static_cast<std::size_t>(mol - 1);
       ASSERT_EQ(h.id[b], mol);
-      EXPECT_NEAR(f.position[3 * b] + f.image[3 * b] * 21.0, c[0], 1e-9) << mol;
+      EXPECT_NEAR(f.position[3 * b] + f.image[3 * b] * 21.0, c[0], kUnwrapX) << mol;
       EXPECT_NEAR(f.position[3 * b + 1], c[1], kSameArithmetic) << mol;
       EXPECT_NEAR(f.position[3 * b + 2], c[2], kSameArithmetic) << mol;
       const double len = std::hypot(last[0] - first[0], last[1] - first[1], last[2] - first[2]);
-      EXPECT_NEAR(len, 1.0, 1e-4);  // sphere spacing 1.0 end to end
+      EXPECT_NEAR(len, 1.0, kPrintedDistance);  // sphere spacing 1.0 end to end
       const auto u = body_x(f, b);
-      for (int a = 0; a < 3; ++a) EXPECT_NEAR(u[a], (last[a] - first[a]) / len, 1e-9) << mol;
+      for (int a = 0; a < 3; ++a) EXPECT_NEAR(u[a], (last[a] - first[a]) / len, kAxisRoundTrip) << mol;
     }
   }
   // The top wall settles from 7.29 to 6.04 (README of the dataset).
-  EXPECT_NEAR(r.read(0).walls[1].position[2], 7.29, 0.01);
-  EXPECT_NEAR(r.read(49).walls[1].position[2], 6.04, 0.01);
+  EXPECT_NEAR(r.read(0).walls[1].position[2], 7.29, kReadmeDecimals);
+  EXPECT_NEAR(r.read(49).walls[1].position[2], 6.04, kReadmeDecimals);
 }
 
 TEST(LiggghtsImport, SummaryOfTheShippedDumpViaTheLibrary) {
@@ -187,9 +195,9 @@ TEST(LiggghtsImport, SummaryOfTheShippedDumpViaTheLibrary) {
   EXPECT_EQ(s.frames, 50u);
   EXPECT_EQ(s.bodies, 500u);
   EXPECT_EQ(s.aspect_ratio, 2.0);
-  EXPECT_NEAR(s.template_mass, 2.375, 1e-12);
+  EXPECT_NEAR(s.template_mass, 2.375, test::kRoundOff);
   ASSERT_TRUE(s.mass_column.has_value());
-  EXPECT_NEAR(*s.mass_column, 2.376, 0.0005);
+  EXPECT_NEAR(*s.mass_column, 2.376, kMonteCarloMass);
   EXPECT_LT(s.worst_rigidity, 1e-4);  // spacing 0.5 / 1.0 within 1e-4
   EXPECT_GT(s.worst_rigidity, 0.0);
   EXPECT_EQ(s.worst_omega_disagreement, 0.0);
@@ -228,8 +236,8 @@ TEST(LiggghtsImport, ShippedValidationDumps) {
   EXPECT_EQ(a.header().templates[0].spheres, 1);
   EXPECT_EQ(a.header().templates[0].aspect_ratio, 1.0);
   EXPECT_TRUE(a.header().walls.empty());
-  EXPECT_NEAR(a.read(0).position[2], 0.6, 1e-12);
-  EXPECT_NEAR(a.read(0).velocity[2], -1.0, 1e-12);
+  EXPECT_NEAR(a.read(0).position[2], 0.6, test::kRoundOff);
+  EXPECT_NEAR(a.read(0).velocity[2], -1.0, test::kRoundOff);
   // val_b (5000 frames of 2 clumps, %.10g): parsed and built without writing, to keep the test short.
   ImportOptions o;
   o.inputs = {test::shipped("val_b")};
@@ -239,7 +247,7 @@ TEST(LiggghtsImport, ShippedValidationDumps) {
   EXPECT_EQ(b.bodies, 2u);
   EXPECT_EQ(b.aspect_ratio, 2.0);
   EXPECT_LT(b.worst_rigidity, 1e-8);  // 10 significant digits
-  EXPECT_NEAR(*b.mass_column, 2.3752, 0.0005);  // the two clumps' Monte Carlo masses 2.374845, 2.375613
+  EXPECT_NEAR(*b.mass_column, 2.3752, kMonteCarloMass);  // the two clumps' Monte Carlo masses 2.374845, 2.375613
 }
 
 // ---- synthetic dumps --------------------------------------------------------------------
@@ -306,13 +314,13 @@ TEST(LiggghtsImport, NoMolShuffledOneFilePerFrameGivesTheSameClumps) {
   EXPECT_NE(out.find("3 consecutive atom ids per clump"), std::string::npos) << out;
   const Imported mol = read_back(dir / "mol.h5"), ids = read_back(dir / "ids.h5");
   EXPECT_EQ(ids.header.id, (std::vector<std::int64_t>(mol.header.id)));  // mol k = k-th clump by id
-  expect_same_bodies(mol, ids, 0.0);
-  EXPECT_NEAR(ids.frames[2].time, 10.0, 1e-12);
+  expect_same_bodies(mol, ids, kBitIdentical);
+  EXPECT_NEAR(ids.frames[2].time, 10.0, test::kRoundOff);
   // And both agree with the scene's truth (the last frame: unwrap x with the image).
   for (std::size_t k = 0; k < 40; ++k)
     for (int a = 0; a < 3; ++a) {
       const double unwrapped = ids.frames[2].position[3 * k + a] + (a == 0 ? 10.0 * ids.frames[2].image[3 * k] : 0.0);
-      EXPECT_NEAR(unwrapped, scenes[2].clumps[k].centre[a], 1e-9);
+      EXPECT_NEAR(unwrapped, scenes[2].clumps[k].centre[a], kFixturePrinted);
     }
 }
 
@@ -333,8 +341,8 @@ TEST(LiggghtsImport, ScaledCoordinatesAndUnknownItems) {
     ASSERT_EQ(cli(quoted(dir / (name + ".txt")) + " -o " + quoted(dir / (name + ".h5")) + " --dt 1", &out), 0) << out;
   }
   const Imported plain_i = read_back(dir / "plain.h5");
-  expect_same_bodies(plain_i, read_back(dir / "xs.h5"), 1e-9);  // %.12g of xs times L = 10
-  expect_same_bodies(plain_i, read_back(dir / "xsu.h5"), 1e-9);
+  expect_same_bodies(plain_i, read_back(dir / "xs.h5"), kFixturePrinted);  // %.12g of xs times L = 10
+  expect_same_bodies(plain_i, read_back(dir / "xsu.h5"), kFixturePrinted);
 }
 
 TEST(LiggghtsImport, RepeatedTimestepKeepsTheLaterFrame) {
@@ -351,7 +359,7 @@ TEST(LiggghtsImport, RepeatedTimestepKeepsTheLaterFrame) {
       << out;
   EXPECT_NE(out.find("warning: timestep 5000 repeats the frame at"), std::string::npos) << out;
   ASSERT_EQ(cli(quoted(dir / "ref.txt") + " -o " + quoted(dir / "ref.h5") + " --dt 1", &out), 0) << out;
-  expect_same_bodies(read_back(dir / "ref.h5"), read_back(dir / "dup.h5"), 0.0);
+  expect_same_bodies(read_back(dir / "ref.h5"), read_back(dir / "dup.h5"), kBitIdentical);
 }
 
 TEST(LiggghtsImport, TimestepGoingBackReplacesTheLaterFrames) {
@@ -372,7 +380,7 @@ TEST(LiggghtsImport, TimestepGoingBackReplacesTheLaterFrames) {
   EXPECT_NE(out.find("goes back"), std::string::npos) << out;
   EXPECT_NE(out.find("\"frames_parsed\": 5"), std::string::npos) << out;
   ASSERT_EQ(cli(quoted(dir / "ref.txt") + " -o " + quoted(dir / "ref.h5") + " --dt 1", &out), 0) << out;
-  expect_same_bodies(read_back(dir / "ref.h5"), read_back(dir / "r.h5"), 0.0);
+  expect_same_bodies(read_back(dir / "ref.h5"), read_back(dir / "r.h5"), kBitIdentical);
 }
 
 TEST(LiggghtsImport, TruncatedLastFrameIsDroppedWithAWarning) {
@@ -402,7 +410,7 @@ TEST(LiggghtsImport, SceneFileGivesTheTemplateAndDt) {
       << out;
   const Imported s = read_back(dir / "s.h5");
   EXPECT_EQ(s.header.bodies(), 40u);  // 3 spheres per clump from the scene's R = 2 template
-  EXPECT_NEAR(s.frames[2].time, 0.2, 1e-12);
+  EXPECT_NEAR(s.frames[2].time, 0.2, test::kRoundOff);
   EXPECT_NE(s.header.scene.toml.find("aspect_ratio = 2.0"), std::string::npos);
   EXPECT_EQ(out.find("notice"), std::string::npos) << out;  // dt came from the scene
 }

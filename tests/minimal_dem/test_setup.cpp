@@ -1,5 +1,5 @@
 // Scenes to engine (minimal_dem/setup.h): the bump lattice, and the shipped LIGGGHTS
-// validation runs (../shared/datasets/liggghts/README.md, LIGGGHTS-PUBLIC 3.8.0) reproduced by
+// validation runs (datasets/liggghts/README.md, LIGGGHTS-PUBLIC 3.8.0) reproduced by
 // custom scenes with LIGGGHTS's conventions: damping meff * gamman (hooke/stiffness,
 // absolute_damping off), meff = the particle's mass for a wall, damping on the half-step
 // velocity, dt = 1e-5.

@@ -27,7 +27,7 @@ scene::Scene custom(const std::string& toml) { return scene::resolve(scene::from
 
 TEST(System, TorqueFreeSymmetricClumpPrecession) {
   // R = 2 clump, no contacts, no gravity: L is constant; in the body frame the transverse
-  // angular velocity turns at ((I_x - I_p)/I_p) omega_x (REFERENCE-VALUES.md, tau = 0), and the
+  // angular velocity turns at ((I_x - I_p)/I_p) omega_x (docs/reference-values.md, tau = 0), and the
   // rotational energy is constant. 1e5 steps of dt = 1e-3.
   const scene::Scene s = custom(R"(
 [scene]
@@ -67,7 +67,7 @@ angular_velocity = [3.0, 1.0, 0.0]
   const double t = steps * setup.dt;
   const double phi = (I.x - I.y) / I.y * 3.0 * t;
   EXPECT_NEAR(wb.x, 3.0, kRoundOff);
-  // (omega_y + i omega_z) = (1 + 0 i) exp(i phi) (REFERENCE-VALUES.md; Euler's equations
+  // (omega_y + i omega_z) = (1 + 0 i) exp(i phi) (docs/reference-values.md; Euler's equations
   // d omega_y/dt = -Omega omega_z, d omega_z/dt = Omega omega_y, Omega = (I_x - I_p)/I_p omega_x).
   EXPECT_NEAR(std::hypot(wb.y, wb.z), 1.0, kRoundOff);
   const double got = std::atan2(wb.z, wb.y);

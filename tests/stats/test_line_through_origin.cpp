@@ -13,6 +13,7 @@ namespace rodflow::stats {
 namespace {
 
 constexpr double kRoundOff = 1e-14;  // a handful of products and one division of O(1) doubles
+constexpr double kSqrtRoundOff = 1e-7;  // the sqrt of a round-off chi2: ~sqrt(1e-16) = 1e-8
 
 TEST(LineThroughOrigin, ExactLine) {
   const std::vector<double> x = {0.5, 1.0, 2.0, 4.0}, w = {1, 1, 1, 1};
@@ -23,7 +24,7 @@ TEST(LineThroughOrigin, ExactLine) {
   EXPECT_EQ(f.points, 4u);
   EXPECT_TRUE(test::near_relative(f.slope, -0.3, kRoundOff));
   EXPECT_NEAR(f.chi2_dof, 0.0, kRoundOff);
-  EXPECT_NEAR(f.slope_err, 0.0, 1e-7);  // sqrt of a round-off chi2: ~sqrt(1e-16)
+  EXPECT_NEAR(f.slope_err, 0.0, kSqrtRoundOff);
 }
 
 TEST(LineThroughOrigin, KnownErrorsAndBirgeRatio) {

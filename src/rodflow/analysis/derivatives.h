@@ -1,4 +1,4 @@
-// Shear rate dv_x/dz from slice data, three ways (DESIGN.md §8 `--derivative`), and the
+// Shear rate dv_x/dz from slice data, three ways (docs/analysis-file.md, `--derivative`), and the
 // exponential creep fit (paper Sec. III, Fig. 2a: v decays exponentially away from the shear zone).
 //
 //   - LinearSums: the ordinary least-squares line y = a + b x from additive sums (n, sum x,
@@ -21,7 +21,7 @@
 //   - fit_exponential: v = v_c exp(-(x - x_c)/lambda) by weighted least squares on ln v with
 //     sigma(ln v) = v_err / v (points with v <= 0 are skipped). Averaging exp(-z/lambda) over
 //     slices of width h multiplies every slice mean by the same sinh(h/2lambda)/(h/2lambda), so
-//     lambda is unbiased (REFERENCE-VALUES.md, "Profiles from slices").
+//     lambda is unbiased (docs/reference-values.md, "Profiles from slices").
 #pragma once
 #include <cstddef>
 #include <span>

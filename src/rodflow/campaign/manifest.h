@@ -7,7 +7,7 @@
 //   [[case]] name = "..."  dumps = ["liggghts/.../dump.txt.gz"]  [case.import] ...  (shipped dump)
 //            fit = false (optional: the case is a row of the report but not in the fit of b)
 //            [case.analysis] ...
-// Scene keys are those of `rodflow scene --set` (DESIGN.md §8); analysis, import and fit keys are
+// Scene keys are those of `rodflow scene --set` (docs/scene-file.md); analysis, import and fit keys are
 // the long options of `rodflow analyze`, `rodflow import liggghts` and `rodflow fit` without the
 // leading dashes (`-` or `_`). Unknown keys and wrong types are DataErrors naming the file and key.
 #pragma once

@@ -3,7 +3,7 @@
 // scene::resolve, scene::to_toml), its cost in grain-sphere steps (minimal_dem's work measure:
 // steps x spheres), the frames its trajectory must hold, the work file names, and whether an
 // existing trajectory can be reused: a rodflow minimal_dem trajectory whose provenance records the
-// SHA-256 of the same scene text and which holds every frame of the run (DESIGN.md §4: a killed
+// SHA-256 of the same scene text and which holds every frame of the run (docs/trajectory-schema.md: a killed
 // run keeps its complete frames, so a short file is a run to redo).
 #pragma once
 #include <cstdint>

@@ -1,5 +1,5 @@
 // CaseProfile: the per-slice profiles of one case (one run), as the fits need them — a
-// structure of arrays with fixed column names (those of the analysis file, DESIGN.md §8) and a
+// structure of arrays with fixed column names (those of the analysis file, docs/analysis-file.md) and a
 // validate() that throws when the columns disagree.
 //
 // Columns (one value per slice; an empty optional column means "not given"):

@@ -8,7 +8,7 @@
 //   talbot    -(1/2)(1 - beta S2D cos 2 theta_bar), beta = (R^2 - 1)/(R^2 + 1), the exact
 //             mean rate of the noisy 2D Jeffery equation (Talbot et al., Phys. Rev. E 110 (2024),
 //             arXiv:2403.06795), with S2D = |<exp 2i theta>| = (4 S_planar - 1)/3 from the planar
-//             order parameter (S_planar = 1/4 + (3/4) S2D, DESIGN.md §3) and theta_bar the slice's
+//             order parameter (S_planar = 1/4 + (3/4) S2D, docs/conventions.md) and theta_bar the slice's
 //             axial mean orientation [deg].
 // For each relation: chi2/dof of (omega - pred gdot)/sigma with sigma^2 = omega_err^2 +
 // (pred gdot_err)^2 (+ the S term for eq2 and talbot) and no fitted parameter; the collapse

@@ -1,4 +1,4 @@
-// Rigid bodies from dump atoms (DESIGN.md §8 "Importing without a scene").
+// Rigid bodies from dump atoms (docs/trajectory-schema.md, "Imports").
 //
 // ClumpLayout (from the first frame): which atoms form which clump, and which form walls.
 //   Membership: the mol / id_multisphere column when present; else N consecutive atom ids per

@@ -1,5 +1,5 @@
 // The LIGGGHTS/LAMMPS dump import (`rodflow import liggghts`): dump files -> one rodflow
-// trajectory (DESIGN.md §4), streamed frame by frame (the whole dump is never in memory).
+// trajectory (docs/trajectory-schema.md), streamed frame by frame (the whole dump is never in memory).
 //
 // - Several files at once, each with one or many frames. Files are taken in the order of their
 //   first timestep (so `dump.*.txt` sets come in numeric order whatever the shell's sort), ties

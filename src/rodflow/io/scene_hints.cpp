@@ -47,4 +47,25 @@ SceneHints read_scene_hints(const std::filesystem::path& path) {
   return hints;
 }
 
+void apply_scene_file(const std::filesystem::path& path, schema::SceneParameters& scene) {
+  toml::table t;
+  try {
+    t = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw DataError(path.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+  auto set = [&](const char* section, const char* key, const char* as) {
+    if (scene.numbers.count(as)) return;
+    if (auto v = t[section][key].value<double>()) scene.numbers[as] = *v;
+  };
+  set("run", "settle_time", "shear_start");
+  set("scene", "aspect_ratio", "aspect_ratio");
+  set("scene", "ly", "ly");
+  set("scene", "v_tilde", "v_tilde");
+  if (auto lx = t["scene"]["lx"].value<double>(); lx && *lx > 0 && !scene.numbers.count("lx")) scene.numbers["lx"] = *lx;
+  if (!scene.strings.count("kind"))
+    if (auto k = t["scene"]["kind"].value<std::string>()) scene.strings["kind"] = *k;
+}
+
+
 }  // namespace rodflow::io

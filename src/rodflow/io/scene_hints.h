@@ -1,4 +1,4 @@
-// SceneHints: the few settings the LIGGGHTS importer takes from a scene file (DESIGN.md §8):
+// SceneHints: the few settings the LIGGGHTS importer takes from a scene file (docs/scene-file.md):
 // [scene] aspect_ratio and spheres_per_clump, [run] dt. Everything else in the file is kept
 // only as text for the trajectory's /parameters/scene. This is deliberately not the scene-file
 // module (minimal_dem owns that): it reads these three keys with toml++ and nothing more.
@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+
+#include "rodflow/schema/trajectory.h"
 
 namespace rodflow::io {
 
@@ -19,5 +21,10 @@ struct SceneHints {
 // Throws DataError "FILE:LINE: ..." for an unreadable file, a TOML syntax error or a key of
 // the wrong type.
 SceneHints read_scene_hints(const std::filesystem::path& path);
+
+// The scene keys `rodflow analyze --scene` takes where the trajectory has none: shear_start =
+// [run] settle_time (the drive starts after the deposition), aspect_ratio, ly, v_tilde, lx (when
+// > 0) and kind. The file is validated by scene::load_file before this is called.
+void apply_scene_file(const std::filesystem::path& path, schema::SceneParameters& scene);
 
 }  // namespace rodflow::io

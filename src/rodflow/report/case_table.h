@@ -1,4 +1,4 @@
-// The report's tables (issue 5 item 4; DESIGN.md §8 "Reports"), built from the case analysis
+// The report's tables (issue 5 item 4; docs/report.md), built from the case analysis
 // files (analysis_file.h) and the fit result (fit_result.h):
 //   - the case table, one row per case: scene kind, R, mu_p, mu_w, L_y, M_tilde, V_tilde, psi,
 //     S +- err and theta_bar (global, every body of the orientation_ok slices: paper Fig. 3a),

@@ -1,4 +1,4 @@
-// A directory written as a whole (DESIGN.md §8 "Reports": a report directory is replaced only by
+// A directory written as a whole (docs/report.md: a report directory is replaced only by
 // a complete one): files go into a temporary sibling ".<name>.tmp-<random>"; commit() moves an
 // existing <name> aside, renames the temporary into place and removes the old one. Without
 // commit (an exception, an early return) the destructor removes the temporary, and the parent

@@ -1,4 +1,4 @@
-// `rodflow report` (issue 5 item 4; DESIGN.md §8 "Reports"): from a fit result (`rodflow fit`,
+// `rodflow report` (issue 5 item 4; docs/report.md): from a fit result (`rodflow fit`,
 // fit_result.h) and the case analysis files it was fitted on (analysis_file.h), writes
 //   <output>/report.md     the main page: the fit line exactly as `rodflow fit` printed it, b for
 //                          each S definition (paper Eq. 2), b for each shear-rate derivative

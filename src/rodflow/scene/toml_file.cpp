@@ -157,7 +157,7 @@ std::string to_toml(const Scene& s) {
   std::ostringstream os;
   // This header line is part of every scene text's SHA-256 (campaign reruns reuse trajectories by
   // it): kept byte for byte, reference included, until the hashes may change.
-  os << "# rodflow scene (DESIGN.md section 8); every key written out, units d, m, sqrt(d/g)\n";
+  os << "# rodflow scene (docs/scene-file.md); every key written out, units d, m, sqrt(d/g)\n";
   const char* sections[] = {"scene", "contact", "run", "box"};
   for (const char* sec : sections) {
     if (std::string(sec) == "box" && s.kind != Kind::kCustom) continue;

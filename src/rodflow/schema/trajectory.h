@@ -1,7 +1,7 @@
 // The rodflow trajectory: the one in-memory shape of a run, shared by minimal_dem, the LIGGGHTS
 // importer and the analysis. A TrajectoryHeader holds everything that does not change in time
 // (bodies, templates, walls, scene, provenance); a Frame is one output time as a structure of
-// arrays. The HDF5 (H5MD 1.1 based) file layout is in ../shared/DESIGN.md §4 and h5md_file.h.
+// arrays. The HDF5 (H5MD 1.1 based) file layout is in docs/trajectory-schema.md and h5md_file.h.
 //
 // Units: the paper's reduced units (d, m, sqrt(d/g)). Quaternions are unit, scalar first
 // (w, x, y, z), and rotate body-frame vectors into the space frame. Angular velocity is in the
@@ -50,7 +50,7 @@ struct Provenance {
 };
 
 // The scene as key/value pairs (numbers and strings) plus its full TOML text when there is one.
-// Keys follow the scene file of DESIGN.md §8 (kind, aspect_ratio, lx, ly, m_tilde, v_tilde,
+// Keys follow the scene file (docs/scene-file.md) (kind, aspect_ratio, lx, ly, m_tilde, v_tilde,
 // mu_p, mu_w, psi_deg, kn, dt, ...) plus derived ones (shear_start, drive = "bottom" | "top",
 // sidewalls = 0/1).
 struct SceneParameters {
