@@ -11,7 +11,7 @@ namespace {
 
 constexpr double kStartSeconds = 120;  // until the first writer holds its lock (a loaded machine)
 
-// Starts first, waits for its lock file, runs second, and checks that the second was refused
+// Starts first, waits for its lock file, stops it, runs second, resumes it, and checks that the second was refused
 // naming the first while the first is left to finish (finish_first) or killed.
 void expect_second_refused(const std::vector<std::string>& first, const fs::path& locked,
                            const std::vector<std::string>& second, bool finish_first) {
@@ -20,7 +20,11 @@ void expect_second_refused(const std::vector<std::string>& first, const fs::path
   ASSERT_GT(pid, 0);
   const fs::path lock = locked.string() + ".lock";
   const bool holding = wait_until([&] { return fs::exists(lock) && fs::file_size(lock) > 0; }, kStartSeconds);
+  // The first writer is stopped while the second runs, so that it cannot finish (and release its
+  // lock) first on a fast or a loaded machine: the second always meets a held lock.
+  if (holding) kill(pid, SIGSTOP);
   const Outcome refused = holding ? run_rodflow_argv(second) : Outcome{};
+  kill(pid, SIGCONT);
   if (!finish_first) kill(pid, SIGKILL);
   const Outcome o = wait_rodflow(pid, scratch / "stderr");
   ASSERT_TRUE(holding) << "the first writer never took its lock: " << o.err;

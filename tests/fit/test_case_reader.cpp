@@ -125,6 +125,8 @@ TEST(CaseReader, BadInputsNameTheFileAndTheProblem) {
   EXPECT_NE(error_of(dir / "short.csv").find("short.csv:3: 3 fields, the header has 4"), std::string::npos);
   write_text(dir / "word.csv", "z,gdot,omega_paper,S\n1,fast,-0.2,0.6\n");
   EXPECT_NE(error_of(dir / "word.csv").find("word.csv:2: column 'gdot': 'fast' is not a number"), std::string::npos);
+  write_text(dir / "inf.csv", "z,gdot,omega_paper,S\n1,0.5,inf,0.6\n");  // nan is missing; inf is bad data
+  EXPECT_NE(error_of(dir / "inf.csv").find("inf.csv:2: column 'omega_paper': 'inf' is not finite"), std::string::npos);
   write_text(dir / "neg.csv", "z,gdot,omega_paper,S\n1,-0.5,-0.2,0.6\n");
   EXPECT_NE(error_of(dir / "neg.csv").find("gdot is negative"), std::string::npos);
   write_text(dir / "empty.csv", "# case: x\n");

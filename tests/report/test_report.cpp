@@ -446,5 +446,17 @@ TEST(DirectoryOutput, FailureMidWriteLeavesNothingAndKeepsTheOld) {
   EXPECT_EQ(entries, 1);
 }
 
+TEST(DirectoryOutput, UncreatableDirectoryNamesTheSystemsReason) {
+  test::TempDir dir;
+  std::ofstream(dir / "file") << "a file where a directory is needed\n";
+  try {
+    DirectoryOutput o(dir / "file" / "sub" / "report");
+    FAIL() << "no error";
+  } catch (const DataError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("cannot create the output directory: Not a directory"), std::string::npos) << m;
+  }
+}
+
 }  // namespace
 }  // namespace rodflow::report

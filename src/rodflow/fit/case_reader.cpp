@@ -191,6 +191,8 @@ CaseProfile read_profile_csv(const std::filesystem::path& path) {
         bool ok = false;
         v = parse_number(fields[k], &ok);
         if (!ok) throw DataError(where() + "column '" + columns[k] + "': '" + fields[k] + "' is not a number");
+        if (std::isinf(v))  // nan is a missing value; an infinite one is bad data
+          throw DataError(where() + "column '" + columns[k] + "': '" + fields[k] + "' is not finite");
       }
       values[k].push_back(v);
     }

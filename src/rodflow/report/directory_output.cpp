@@ -28,8 +28,9 @@ DirectoryOutput::DirectoryOutput(fs::path final_path) : final_(std::move(final_p
   temporary_ = sibling(final_, "tmp");
   if (!ec) fs::create_directories(temporary_, ec);
   if (ec) {
+    const std::string reason = ec.message();  // before the clean-up below reuses ec
     if (!created_.empty()) fs::remove_all(created_, ec);
-    throw DataError(final_.string() + ": cannot create the output directory: " + ec.message());
+    throw DataError(final_.string() + ": cannot create the output directory: " + reason);
   }
 }
 
