@@ -1,10 +1,9 @@
 // Scene files: TOML text to a validated Scene and back (scene.h), and --set key=value. The keys
 // and their comments are the table of key_table.h; the checks are validation.cpp's.
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <sstream>
 
+#include "rodflow/common/error.h"
+#include "rodflow/common/input_file.h"
 #include "rodflow/scene/key_table.h"
 #include "rodflow/scene/scene.h"
 
@@ -134,20 +133,7 @@ Scene from_toml(const std::string& text, const std::string& where) {
   return s;
 }
 
-std::string file_text(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!std::filesystem::exists(status))
-    throw DataError(name + ": cannot open the scene file: " + (ec ? ec.message() : std::string("No such file or directory")));
-  if (std::filesystem::is_directory(status)) throw DataError(name + ": is a directory, not a scene file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(name + ": cannot open the scene file: " + std::strerror(errno));
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (in.bad()) throw DataError(name + ": cannot read the scene file");
-  return os.str();
-}
+std::string file_text(const std::filesystem::path& path) { return read_input_file(path); }
 
 Scene read(const std::filesystem::path& path) { return from_toml(file_text(path), path.string()); }
 
@@ -156,7 +142,7 @@ Scene load_file(const std::filesystem::path& path) { return resolve(read(path), 
 std::string to_toml(const Scene& s) {
   std::ostringstream os;
   // This header line is part of every scene text's SHA-256 (campaign reruns reuse trajectories by
-  // it): kept byte for byte, reference included, until the hashes may change.
+  // it): changing it makes every campaign simulate its cases again.
   os << "# rodflow scene (docs/scene-file.md); every key written out, units d, m, sqrt(d/g)\n";
   const char* sections[] = {"scene", "contact", "run", "box"};
   for (const char* sec : sections) {
