@@ -32,7 +32,7 @@ rodflow_module(stats)
 rodflow_module(analysis DEPS rodflow_schema rodflow_stats GSL::gsl Eigen3::Eigen)
 rodflow_module(fit DEPS rodflow_common rodflow_schema rodflow_analysis rodflow_stats GSL::gsl Ceres::ceres Eigen3::Eigen
                tomlplusplus::tomlplusplus)
-rodflow_module(report DEPS rodflow_common rodflow_analysis nlohmann_json::nlohmann_json)
+rodflow_module(report DEPS rodflow_common rodflow_analysis rodflow_fit nlohmann_json::nlohmann_json)
 # bench: the benchmarks behind `rodflow bench` (speed, accuracy, stability, the LIGGGHTS cross-check).
 rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report rodflow_io rodflow_scene rodflow_schema minimal_dem
                OpenMP::OpenMP_CXX)

@@ -12,6 +12,8 @@
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
 #include "rodflow/report/case_table.h"
+#include "rodflow/report/claim_inputs.h"
+#include "rodflow/report/claims.h"
 #include "rodflow/report/directory_output.h"
 #include "rodflow/report/fit_result.h"
 #include "rodflow/report/paper_figures.h"
@@ -154,6 +156,7 @@ ReportSummary write_report(const ReportOptions& options) {
   const Table t_cases = case_table(rows, fit.order_parameter);
   const Table t_b = definition_table(fit);
   const Table t_rel = relations_table(fit);
+  const Table t_claims = claims_table(evaluate_claims(claim_inputs(cases, rows, fit)));
   const bool systematic = !derivative_fits.empty();
   const Table t_deriv = systematic ? derivative_table(main_method, fit, derivative_fits) : Table{};
   Table t_inputs;
@@ -171,12 +174,13 @@ ReportSummary write_report(const ReportOptions& options) {
   write("b_by_definition.csv", to_csv(t_b));
   if (systematic) write("b_by_derivative.csv", to_csv(t_deriv));
   write("relations.csv", to_csv(t_rel));
+  write("claims.csv", to_csv(t_claims));
   write("inputs.csv", to_csv(t_inputs));
   std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
                     utc_timestamp() + "\n";
   tex += to_latex(t_cases, "tab:cases") + "\n" + to_latex(t_b, "tab:b") + "\n";
   if (systematic) tex += to_latex(t_deriv, "tab:b-derivative") + "\n";
-  tex += to_latex(t_rel, "tab:relations");
+  tex += to_latex(t_rel, "tab:relations") + "\n" + to_latex(t_claims, "tab:claims");
   write("tables.tex", tex);
 
   // Figures.
@@ -232,6 +236,7 @@ ReportSummary write_report(const ReportOptions& options) {
   md << md_table(t_b);
   if (systematic) md << md_table(t_deriv);
   md << "### Comparison relations (paper Sec. III: spheres, Jeffery, Talbot et al.)\n\n" << md_table(t_rel);
+  md << "## The paper's claims, one by one\n\n" << md_table(t_claims);
   md << "## Cases\n\n" << md_table(t_cases);
   md << "## Figures\n\n" << figs.str();
   if (!summary.notices.empty()) {
