@@ -1,6 +1,7 @@
 // rodflow analyze TRAJ -o OUT.h5: the per-case analysis (analysis/case_analysis.h) of one
 // trajectory into the analysis file of docs/analysis-file.md (atomic), optional CSV tables, and a one-line
-// summary (or JSON) with the global S, theta_bar, k and the number of usable slices. Notices
+// summary (or JSON) with the global S, theta_bar, k, the number of usable slices and the drift
+// test's summary (analysis/drift_test.h). Notices
 // (defaults taken because the trajectory lacks a scene key) go to stderr.
 #include <cmath>
 #include <cstdio>
@@ -53,6 +54,9 @@ void register_analyze(CLI::App& root) {
   cmd->add_option("--transverse-bin", opt->a.transverse_bin, "bin width of the transverse profiles, d")->capture_default_str();
   cmd->add_option("--min-bodies", opt->a.min_bodies, "bodies per frame a slice needs to be used")->capture_default_str();
   cmd->add_option("--min-blocks", opt->a.min_blocks, "fewest time blocks behind an error bar (caps the block length)")
+      ->capture_default_str();
+  cmd->add_option("--drift-threshold", opt->a.drift_threshold,
+                  "drift test: a slice drifts when |z| of second minus first window half exceeds this, for S or k")
       ->capture_default_str();
   cmd->add_option("--csv", opt->csv, "also write the tables as CSV into this directory");
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
@@ -111,6 +115,13 @@ void register_analyze(CLI::App& root) {
       j["kinematic_slices"] = g.kinematic_slices;
       j["orientation_slices"] = g.orientation_slices;
       j["window_frames"] = g.window_frames;
+      j["drift"] = {{"threshold", o.drift_threshold},
+                    {"tested_slices", g.drift.tested},
+                    {"flagged_slices", g.drift.flagged},
+                    {"max_abs_z", number_or_null(g.drift.max_abs_z)},
+                    {"admitted_tested_slices", g.drift.admitted_tested},
+                    {"admitted_flagged_slices", g.drift.admitted_flagged},
+                    {"admitted_max_abs_z", number_or_null(g.drift.admitted_max_abs_z)}};
       j["shear_start"] = r.setup.shear_start;
       j["window_start"] = r.setup.window_start;
       j["localized"] = r.zones.localized;
@@ -125,6 +136,10 @@ void register_analyze(CLI::App& root) {
                 "(%zu orientation, %zu in all), %zu frames in the window -> %s\n",
                 g.S, g.S_err, opt->order.c_str(), g.theta_bar, g.theta_bar_err, g.k, g.k_err, g.kinematic_slices,
                 g.orientation_slices, r.profiles.z.size(), g.window_frames, opt->output.c_str());
+    std::printf("drift test (|z| > %g between the window halves): %zu of %zu tested slices flagged, max |z| = %.2f; "
+                "admitted slices: %zu of %zu flagged, max |z| = %.2f\n",
+                o.drift_threshold, g.drift.flagged, g.drift.tested, g.drift.max_abs_z, g.drift.admitted_flagged,
+                g.drift.admitted_tested, g.drift.admitted_max_abs_z);
   });
 }
 

@@ -1,9 +1,13 @@
 // The analysis file (docs/analysis-file.md): write_analysis_file -> read_analysis_file gives
 // back every dataset and attribute (a round trip with distinct values in every field), and bad
-// files are DataErrors naming the file (not HDF5, not an analysis file, a missing dataset).
+// files are DataErrors naming the file (not HDF5, not an analysis file, a missing dataset); a file
+// written before the drift test (no drift columns or attributes) reads as untested, and the drift
+// columns are stored as double z and uint8 verdicts.
 #include <hdf5.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "rodflow/analysis/analysis_file.h"
 #include "rodflow/common/error.h"
@@ -35,6 +39,10 @@ CaseResult make_result() {
   p.kinematic_ok = {1, 0, 1, 1, 0};
   p.orientation_ok = {0, 0, 1, 1, 1};
   p.zone = {0, 0, 1, -1, 1};
+  p.S_drift_z = {0.5, -2.5, std::numeric_limits<double>::quiet_NaN(), 1.25, 3.0};
+  p.k_drift_z = {-0.75, 0.25, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(), 0.5};
+  p.drift_tested = {1, 1, 0, 1, 1};
+  p.steady_ok = {1, 0, 0, 1, 0};
   r.zones.zone = p.zone;
   r.zones.dvdz_creep = p.dvdz_creep;
   r.zones.v_rescaled = p.v_rescaled;
@@ -52,6 +60,7 @@ CaseResult make_result() {
   g.orientation_slices = 4;
   g.window_frames = 17;
   g.bodies = 400;
+  g.drift = {4, 2, 3, 1, 3.0, 2.5};
   Transient& t = r.transient;
   for (std::vector<double>* v : {&t.time, &t.gamma_g, &t.gamma_min, &t.S, &t.S_planar, &t.S_director3d, &t.S_qtensor,
                                  &t.height})
@@ -82,6 +91,7 @@ CaseResult make_result() {
   op.transverse_bin = 0.5;
   op.min_bodies = 2.0;
   op.min_blocks = 6;
+  op.drift_threshold = 2.5;
   op.zones.tol_log = 0.2;
   op.zones.linear_ratio = 3.0;
   op.zones.min_points = 4;
@@ -164,6 +174,10 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(p.kinematic_ok, q.kinematic_ok);
   EXPECT_EQ(p.orientation_ok, q.orientation_ok);
   EXPECT_EQ(p.zone, q.zone);
+  expect_same(p.S_drift_z, q.S_drift_z, "S_drift_z");
+  expect_same(p.k_drift_z, q.k_drift_z, "k_drift_z");
+  EXPECT_EQ(p.drift_tested, q.drift_tested);
+  EXPECT_EQ(p.steady_ok, q.steady_ok);
   EXPECT_EQ(r.zones.zone, q.zone);
   expect_same(r.zones.v_rescaled, q.v_rescaled, "zones.v_rescaled");
 
@@ -199,6 +213,12 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(g.orientation_slices, gg.orientation_slices);
   EXPECT_EQ(g.window_frames, gg.window_frames);
   EXPECT_EQ(g.bodies, gg.bodies);
+  EXPECT_EQ(g.drift.tested, gg.drift.tested);
+  EXPECT_EQ(g.drift.flagged, gg.drift.flagged);
+  EXPECT_EQ(g.drift.admitted_tested, gg.drift.admitted_tested);
+  EXPECT_EQ(g.drift.admitted_flagged, gg.drift.admitted_flagged);
+  EXPECT_EQ(g.drift.max_abs_z, gg.drift.max_abs_z);
+  EXPECT_EQ(g.drift.admitted_max_abs_z, gg.drift.admitted_max_abs_z);
 
   const Transient &t = r.transient, &tt = w.transient;
   expect_same(t.time, tt.time, "time");
@@ -246,6 +266,7 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(op.transverse_bin, oq.transverse_bin);
   EXPECT_EQ(op.min_bodies, oq.min_bodies);
   EXPECT_EQ(op.min_blocks, oq.min_blocks);
+  EXPECT_EQ(op.drift_threshold, oq.drift_threshold);
   EXPECT_EQ(op.zones.tol_log, oq.zones.tol_log);
   EXPECT_EQ(op.zones.linear_ratio, oq.zones.linear_ratio);
   EXPECT_EQ(op.zones.min_points, oq.zones.min_points);
@@ -276,6 +297,57 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(f.provenance.created, prov.created);
   EXPECT_EQ(f.trajectory_source, "synthetic test");
   EXPECT_EQ(f.path, dir / "a.h5");
+}
+
+TEST(AnalysisFile, DriftColumnsTypesAndProfilesReader) {
+  test::TempDir dir;
+  write_analysis_file(dir / "a.h5", make_result(), schema::TrajectoryHeader{}, AnalysisProvenance{});
+  {
+    const hid_t f = H5Fopen((dir / "a.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    for (const char* name : {"/profiles/steady_ok", "/profiles/drift_tested"}) {
+      const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+      const hid_t t = H5Dget_type(d);
+      EXPECT_EQ(H5Tget_class(t), H5T_INTEGER) << name;
+      EXPECT_EQ(H5Tget_size(t), 1u) << name;
+      EXPECT_EQ(H5Tget_sign(t), H5T_SGN_NONE) << name;
+      H5Tclose(t);
+      H5Dclose(d);
+    }
+    H5Fclose(f);
+  }
+  const AnalysisProfiles p = read_analysis_profiles(dir / "a.h5");
+  EXPECT_EQ(p.steady_ok, (std::vector<double>{1, 0, 0, 1, 0}));
+  EXPECT_EQ(p.drift_tested, (std::vector<double>{1, 1, 0, 1, 1}));
+  ASSERT_EQ(p.S_drift_z.size(), 5u);
+  EXPECT_EQ(p.S_drift_z[1], -2.5);
+  EXPECT_TRUE(std::isnan(p.k_drift_z[3]));
+}
+
+TEST(AnalysisFile, FileWithoutDriftTestReadsAsUntested) {
+  test::TempDir dir;
+  write_analysis_file(dir / "a.h5", make_result(), schema::TrajectoryHeader{}, AnalysisProvenance{});
+  {
+    const hid_t f = H5Fopen((dir / "a.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    for (const char* name : {"/profiles/S_drift_z", "/profiles/k_drift_z", "/profiles/steady_ok", "/profiles/drift_tested"})
+      ASSERT_GE(H5Ldelete(f, name, H5P_DEFAULT), 0) << name;
+    for (const char* name : {"drift_tested_slices", "drift_flagged_slices", "drift_admitted_tested_slices",
+                             "drift_admitted_flagged_slices", "drift_max_abs_z", "drift_admitted_max_abs_z"})
+      ASSERT_GE(H5Adelete_by_name(f, "/global", name, H5P_DEFAULT), 0) << name;
+    ASSERT_GE(H5Adelete_by_name(f, "/parameters/analysis", "drift_threshold", H5P_DEFAULT), 0);
+    H5Fclose(f);
+  }
+  const AnalysisFile a = read_analysis_file(dir / "a.h5");
+  const Profiles& p = a.result.profiles;
+  ASSERT_EQ(p.S_drift_z.size(), 5u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_TRUE(std::isnan(p.S_drift_z[k]) && std::isnan(p.k_drift_z[k])) << k;
+    EXPECT_EQ(p.steady_ok[k], 0) << k;
+    EXPECT_EQ(p.drift_tested[k], 0) << k;
+  }
+  EXPECT_EQ(a.result.global.drift.tested, 0u);
+  EXPECT_TRUE(std::isnan(a.result.global.drift.max_abs_z));
+  EXPECT_EQ(a.result.options.drift_threshold, AnalysisOptions{}.drift_threshold);
+  EXPECT_TRUE(read_analysis_profiles(dir / "a.h5").steady_ok.empty());
 }
 
 // The message of the DataError read_analysis_file throws, "" when it does not throw.

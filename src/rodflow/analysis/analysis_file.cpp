@@ -1,7 +1,9 @@
 #include "rodflow/analysis/analysis_file.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "rodflow/common/hdf5_file.h"
@@ -22,7 +24,11 @@ std::vector<double> as_double(const std::vector<int>& v) { return {v.begin(), v.
 struct ProfileColumns {
   std::vector<Column> doubles;
   std::vector<std::pair<std::string, const std::vector<int>*>> ints;
+  std::vector<std::pair<std::string, const std::vector<std::uint8_t>*>> flags;  // uint8 0/1
 };
+
+// The drift test's columns (drift_test.h): optional when reading (files written before it).
+std::vector<Column> drift_columns(const Profiles& p) { return {{"S_drift_z", &p.S_drift_z}, {"k_drift_z", &p.k_drift_z}}; }
 
 ProfileColumns profile_columns(const Profiles& p) {
   return {{{"z", &p.z}, {"z_mean", &p.z_mean}, {"n", &p.n}, {"v", &p.v}, {"v_err", &p.v_err}, {"dvdz", &p.dvdz},
@@ -35,7 +41,8 @@ ProfileColumns profile_columns(const Profiles& p) {
            {"dvdz_central", &p.dvdz_central}, {"dvdz_central_err", &p.dvdz_central_err},
            {"dvdz_spline", &p.dvdz_spline}, {"dvdz_spline_err", &p.dvdz_spline_err}, {"dvdz_creep", &p.dvdz_creep},
            {"v_rescaled", &p.v_rescaled}, {"talbot_rate", &p.talbot_rate}},
-          {{"kinematic_ok", &p.kinematic_ok}, {"orientation_ok", &p.orientation_ok}, {"zone", &p.zone}}};
+          {{"kinematic_ok", &p.kinematic_ok}, {"orientation_ok", &p.orientation_ok}, {"zone", &p.zone}},
+          {{"drift_tested", &p.drift_tested}, {"steady_ok", &p.steady_ok}}};
 }
 
 std::vector<Column> orientation_columns(const OrientationResult& o) {
@@ -70,7 +77,12 @@ std::vector<std::pair<std::string, double>> global_values(const GlobalResult& g)
           {"aspect_ratio", g.aspect_ratio}, {"jeffery_orbit_average", g.jeffery_orbit_average},
           {"talbot_rate", g.talbot_rate}, {"kinematic_slices", static_cast<double>(g.kinematic_slices)},
           {"orientation_slices", static_cast<double>(g.orientation_slices)},
-          {"window_frames", static_cast<double>(g.window_frames)}, {"bodies", static_cast<double>(g.bodies)}};
+          {"window_frames", static_cast<double>(g.window_frames)}, {"bodies", static_cast<double>(g.bodies)},
+          {"drift_tested_slices", static_cast<double>(g.drift.tested)},
+          {"drift_flagged_slices", static_cast<double>(g.drift.flagged)},
+          {"drift_admitted_tested_slices", static_cast<double>(g.drift.admitted_tested)},
+          {"drift_admitted_flagged_slices", static_cast<double>(g.drift.admitted_flagged)},
+          {"drift_max_abs_z", g.drift.max_abs_z}, {"drift_admitted_max_abs_z", g.drift.admitted_max_abs_z}};
 }
 
 std::string number(double v) {
@@ -113,6 +125,13 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     const ProfileColumns pc = profile_columns(r.profiles);
     for (const auto& [name, v] : pc.doubles) w.dataset(std::string(names::kProfiles) + "/" + name, *v);
     for (const auto& [name, v] : pc.ints) w.dataset(std::string(names::kProfiles) + "/" + name, *v);
+    // A result without the drift test (built by hand) is written as untested.
+    const std::size_t slices = r.profiles.z.size();
+    for (const auto& [name, v] : drift_columns(r.profiles))
+      w.dataset(std::string(names::kProfiles) + "/" + name,
+                v->empty() ? std::vector<double>(slices, std::numeric_limits<double>::quiet_NaN()) : *v);
+    for (const auto& [name, v] : pc.flags)
+      w.dataset(std::string(names::kProfiles) + "/" + name, v->empty() ? std::vector<std::uint8_t>(slices, 0) : *v);
     w.attribute(names::kProfiles, "slice_thickness", r.options.slice);
     w.attribute(names::kProfiles, "derivative", to_string(r.options.derivative));
     w.attribute(names::kProfiles, names::kOrderParameter, to_string(r.options.order));
@@ -149,6 +168,7 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     w.attribute(a, "transverse_bin", op.transverse_bin);
     w.attribute(a, "min_bodies", op.min_bodies);
     w.attribute(a, "min_blocks", static_cast<double>(op.min_blocks));
+    w.attribute(a, "drift_threshold", op.drift_threshold);
     w.attribute(a, "zone_tol_log", op.zones.tol_log);
     w.attribute(a, "zone_linear_ratio", op.zones.linear_ratio);
     w.attribute(a, "zone_min_points", static_cast<double>(op.zones.min_points));
@@ -192,6 +212,32 @@ std::vector<int> as_int(const std::vector<double>& v) {
 
 std::size_t as_size(double v) { return v > 0 ? static_cast<std::size_t>(std::llround(v)) : 0; }
 
+// The drift test's columns; a file written before the test has none: NaN z, untested, not steady.
+void read_drift_columns(const hdf5::Reader& f, const std::string& file, Profiles* p) {
+  const std::size_t slices = p->z.size();
+  const auto column = [&](const std::string& name, double absent) {
+    std::vector<double> v = f.optional_dataset(std::string(names::kProfiles) + "/" + name).value_or(
+        std::vector<double>(slices, absent));
+    if (v.size() != slices)
+      throw DataError(file + ": /profiles/" + name + " has " + std::to_string(v.size()) + " values, /profiles/z has " +
+                      std::to_string(slices));
+    return v;
+  };
+  for (const auto& [name, v] : drift_columns(*p))
+    *const_cast<std::vector<double>*>(v) = column(name, std::numeric_limits<double>::quiet_NaN());
+  for (const auto& [name, v] : profile_columns(*p).flags) {
+    const std::vector<double> d = column(name, 0.0);
+    auto* out = const_cast<std::vector<std::uint8_t>*>(v);
+    out->resize(slices);
+    for (std::size_t k = 0; k < slices; ++k) (*out)[k] = d[k] != 0.0 ? 1 : 0;
+  }
+}
+
+// A count or value attribute of /global that files written before the drift test lack.
+double optional_attribute(const hdf5::Reader& f, const char* object, const char* name, double absent) {
+  return f.attribute_exists(object, name) ? f.attribute(object, name) : absent;
+}
+
 }  // namespace
 
 AnalysisFile read_analysis_file(const std::filesystem::path& path) {
@@ -215,6 +261,7 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   for (const auto& [name, v] : pc.ints)
     if (v->size() != slices) throw DataError(file + ": /profiles/" + name + " has " + std::to_string(v->size()) +
                                              " values, /profiles/z has " + std::to_string(slices));
+  read_drift_columns(f, file, &r.profiles);
   r.zones.zone = r.profiles.zone;
   r.zones.dvdz_creep = r.profiles.dvdz_creep;
   r.zones.v_rescaled = r.profiles.v_rescaled;
@@ -248,6 +295,13 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   g.orientation_slices = as_size(f.attribute(names::kGlobal, "orientation_slices"));
   g.window_frames = as_size(f.attribute(names::kGlobal, "window_frames"));
   g.bodies = as_size(f.attribute(names::kGlobal, "bodies"));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  g.drift.tested = as_size(optional_attribute(f, names::kGlobal, "drift_tested_slices", 0.0));
+  g.drift.flagged = as_size(optional_attribute(f, names::kGlobal, "drift_flagged_slices", 0.0));
+  g.drift.admitted_tested = as_size(optional_attribute(f, names::kGlobal, "drift_admitted_tested_slices", 0.0));
+  g.drift.admitted_flagged = as_size(optional_attribute(f, names::kGlobal, "drift_admitted_flagged_slices", 0.0));
+  g.drift.max_abs_z = optional_attribute(f, names::kGlobal, "drift_max_abs_z", nan);
+  g.drift.admitted_max_abs_z = optional_attribute(f, names::kGlobal, "drift_admitted_max_abs_z", nan);
 
   // Transient.
   for (const auto& [name, v] : transient_columns(r.transient))
@@ -298,6 +352,7 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   op.transverse_bin = f.attribute(a, "transverse_bin");
   op.min_bodies = f.attribute(a, "min_bodies");
   op.min_blocks = as_size(f.attribute(a, "min_blocks"));
+  op.drift_threshold = optional_attribute(f, a.c_str(), "drift_threshold", AnalysisOptions{}.drift_threshold);
   op.zones.tol_log = f.attribute(a, "zone_tol_log");
   op.zones.linear_ratio = f.attribute(a, "zone_linear_ratio");
   op.zones.min_points = as_size(f.attribute(a, "zone_min_points"));
@@ -372,6 +427,10 @@ AnalysisProfiles read_analysis_profiles(const std::filesystem::path& path) {
   p.theta_bar = column("theta_bar", false);
   p.kinematic_ok = column("kinematic_ok", false);
   p.orientation_ok = column("orientation_ok", false);
+  p.S_drift_z = column("S_drift_z", false);
+  p.k_drift_z = column("k_drift_z", false);
+  p.drift_tested = column("drift_tested", false);
+  p.steady_ok = column("steady_ok", false);
   const auto global = [&](const char* name) -> std::optional<double> {
     const auto t = f.attribute_text(names::kGlobal, name);
     if (!t || !t->single_number) return std::nullopt;
@@ -394,9 +453,14 @@ void write_analysis_csv(const std::filesystem::path& dir, const CaseResult& r) {
   const ProfileColumns pc = profile_columns(r.profiles);
   std::vector<Column> cols = pc.doubles;
   std::vector<std::vector<double>> ints;
-  ints.reserve(pc.ints.size());
+  for (const auto& [name, v] : drift_columns(r.profiles)) cols.emplace_back(name, v);
+  ints.reserve(pc.ints.size() + pc.flags.size());
   for (const auto& [name, v] : pc.ints) {
     ints.push_back(as_double(*v));
+    cols.emplace_back(name, &ints.back());
+  }
+  for (const auto& [name, v] : pc.flags) {
+    ints.push_back({v->begin(), v->end()});
     cols.emplace_back(name, &ints.back());
   }
   write_text_atomically(dir / "profiles.csv", table_csv(cols));

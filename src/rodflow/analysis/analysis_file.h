@@ -5,12 +5,14 @@
 //              omega_err, S, S_err, S_planar(_err), S_director3d(_err), S_qtensor(_err),
 //              theta_bar, theta_bar_err, phi, phi_err, strain, kinematic_ok, orientation_ok, zone,
 //              dvdz_inslice(_err), dvdz_central(_err), dvdz_spline(_err), dvdz_creep, v_rescaled,
-//              talbot_rate}
+//              talbot_rate, S_drift_z, k_drift_z, drift_tested, steady_ok}
 //   /orientation/{theta_edges, theta_centres, pdf, pdf_err, omega_theta, omega_theta_err,
 //                 jeffery, counts}
 //   /global  attributes S, S_err, S_planar(_err), S_director3d(_err), S_qtensor(_err), theta_bar,
 //            theta_bar_err, s2d, k, k_err, k_chi2_dof, aspect_ratio, jeffery_orbit_average,
 //            talbot_rate, kinematic_slices, orientation_slices, window_frames, bodies,
+//            drift_tested_slices, drift_flagged_slices, drift_admitted_tested_slices,
+//            drift_admitted_flagged_slices, drift_max_abs_z, drift_admitted_max_abs_z,
 //            order_parameter, derivative
 //   /transient/{time, gamma_g, gamma_min, S, S_planar, S_director3d, S_qtensor, height}
 //   /zones/{shear_lo, shear_hi, creep_lo, creep_hi, creep_lambda, creep_lambda_err, creep_vc,
@@ -27,7 +29,8 @@
 // from /profiles; setup.notices split at newlines; the options and setup fields stored in
 // /parameters), the scene's attributes and the provenance. A file without /profiles and /global
 // is "not a rodflow analysis file"; a missing dataset or attribute is a DataError naming the file
-// and the object.
+// and the object, except the drift test's columns and attributes and the drift_threshold option
+// (files written before the test: NaN z, drift_tested = steady_ok = 0, zero counts, threshold 2).
 //
 // read_analysis_profiles() reads only what the fits need (rodflow fit, fit/case_reader.h), from a
 // rodflow analysis file or from another code's file holding just those objects: the /profiles
@@ -90,6 +93,7 @@ struct AnalysisProfiles {
   std::vector<double> z, gdot, gdot_err, omega_paper, omega_err, S, S_err;
   std::vector<double> S_planar, S_planar_err, S_director3d, S_director3d_err, S_qtensor, S_qtensor_err;
   std::vector<double> theta_bar, kinematic_ok, orientation_ok;
+  std::vector<double> S_drift_z, k_drift_z, drift_tested, steady_ok;  // empty when absent (drift_test.h)
   std::optional<double> global_S, global_S_err, global_theta_bar, global_aspect_ratio;
   std::map<std::string, std::string> parameters;  // "scene.aspect_ratio" -> "2", numbers with 17 digits
   std::optional<std::string> order_parameter;     // /profiles, else /global attribute

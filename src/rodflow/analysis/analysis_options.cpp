@@ -87,6 +87,7 @@ bool AnalysisOptions::IsValid(std::string* why) const {
   if (!(transverse_bin > 0.0)) return bad("transverse_bin must be positive");
   if (!(min_bodies >= 0.0)) return bad("min_bodies must be >= 0");
   if (min_blocks < 2) return bad("min_blocks must be >= 2 (an error needs 2 blocks)");
+  if (!(drift_threshold > 0.0) || !std::isfinite(drift_threshold)) return bad("drift_threshold must be a positive |z|");
   if (shear_start && !std::isfinite(*shear_start)) return bad("shear_start must be finite");
   if (window_start && !std::isfinite(*window_start)) return bad("window_start must be finite");
   return true;

@@ -4,7 +4,8 @@
 //
 // Paper references: slices of thickness 2d (Sec. II), the bulk filter next to sidewalls, the
 // local-strain thresholds 5 (kinematics) and 10 (orientation) (Sec. II, App. B;
-// strain_criterion.h), the averaging window after a global strain of 10.
+// strain_criterion.h), the averaging window after a global strain of 10; the drift test's
+// threshold |z| <= 2 between the window's halves (drift_test.h).
 #pragma once
 #include <cstddef>
 #include <limits>
@@ -38,6 +39,7 @@ struct AnalysisOptions {
   double transverse_bin = 1.0;         // d
   double min_bodies = 1.0;             // mean bodies per window frame for a slice to be used
   std::size_t min_blocks = 8;
+  double drift_threshold = 2.0;        // |z| above which a slice drifts (drift_test.h)
   ZoneOptions zones;
 
   // False (with the offending field named in *why) for a value the analysis cannot use.

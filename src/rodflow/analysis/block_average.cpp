@@ -123,6 +123,17 @@ std::vector<double> BlockSeries::total() const {
   return t;
 }
 
+BlockSeries BlockSeries::sub_series(std::size_t first, std::size_t count) const {
+  BlockSeries out(width_, max_blocks_);
+  out.frames_per_block_ = frames_per_block_;
+  const std::size_t begin = std::min(first, frames_.size());
+  const std::size_t end = std::min(frames_.size(), begin + count);
+  out.frames_.assign(frames_.begin() + static_cast<std::ptrdiff_t>(begin), frames_.begin() + static_cast<std::ptrdiff_t>(end));
+  out.data_.assign(data_.begin() + static_cast<std::ptrdiff_t>(begin * width_),
+                   data_.begin() + static_cast<std::ptrdiff_t>(end * width_));
+  return out;
+}
+
 std::vector<BlockResult> block_estimate(const BlockSeries& series, const Estimator& f, std::size_t min_blocks) {
   const std::vector<double> total = series.total();
   const std::vector<double> value = f(total);

@@ -61,6 +61,9 @@ class BlockSeries {
   std::span<const double> block(std::size_t b) const { return {data_.data() + b * width_, width_}; }
   // Sums over every frame.
   std::vector<double> total() const;
+  // The series of base blocks [first, first + count) (clamped to the blocks there are), with
+  // this series' base length (used for the halves of the drift test, drift_test.h).
+  BlockSeries sub_series(std::size_t first, std::size_t count) const;
 
  private:
   std::size_t width_ = 0;

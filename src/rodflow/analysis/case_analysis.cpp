@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "rodflow/analysis/case_setup.h"
+#include "rodflow/analysis/drift_test.h"
 #include "rodflow/analysis/global_orientation.h"
 #include "rodflow/analysis/rotation_slope.h"
 #include "rodflow/analysis/slice_profiles.h"
@@ -143,6 +144,7 @@ CaseResult CaseAnalysis::reduce() const {
   }
   if (G.orientation_slices == 0)
     S.notices.push_back("no slice reached the orientation strain threshold: global S, pdf(theta) and omega_theta are empty");
+  test_slice_drift(ss, options_, &P, &G);
   OrientationHistogram::reduce(ss, P, theta_axis_, S.aspect_ratio, &R.orientation);
   fit_rotation_slope(P, &G, &S);
   R.zones = find_zones(P.z, slices_.width(), P.v, P.v_err, ss.usable, S.drive_velocity, S.bottom_drive, options_.zones);

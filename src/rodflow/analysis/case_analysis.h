@@ -12,6 +12,7 @@
 //                          dv_x/dz > 0 (mirror.h)
 //   global_orientation.h   global S and theta_bar; pdf(theta) and omega_theta(theta)
 //   rotation_slope.h       k of omega_paper = -k gdot (paper Fig. 2; alpha = 2k = 1 - S^b, Eq. 2)
+//   drift_test.h           S and k per slice in the window's two halves: z, steady_ok
 //   zones.h                shear and creep zones
 //   transverse_profiles.h  v(y), omega_y(y) per zone
 //   transient.h            S against the global and the minimum local strain

@@ -3,6 +3,8 @@
 // docs/analysis-file.md and docs/conventions.md.
 #pragma once
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -20,10 +22,22 @@ struct Profiles {
   // Talbot et al. (2024) <omega>/gdot from the slice's S2D = (4 S_planar - 1)/3 and theta_bar.
   std::vector<double> talbot_rate;
   std::vector<int> kinematic_ok, orientation_ok, zone;
+  // The drift test (drift_test.h): z of second minus first half of the window for S and k, and
+  // the verdicts (uint8 0/1).
+  std::vector<double> S_drift_z, k_drift_z;
+  std::vector<std::uint8_t> drift_tested, steady_ok;
 };
 
 struct OrientationResult {
   std::vector<double> theta_edges, theta_centres, pdf, pdf_err, omega_theta, omega_theta_err, jeffery, counts;
+};
+
+// The drift test over the slices (drift_test.h): tested and flagged (tested, not steady) slices,
+// the largest finite |z|; the same over the admitted slices (kinematic_ok or orientation_ok).
+struct DriftSummary {
+  std::size_t tested = 0, flagged = 0, admitted_tested = 0, admitted_flagged = 0;
+  double max_abs_z = std::numeric_limits<double>::quiet_NaN();
+  double admitted_max_abs_z = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct GlobalResult {
@@ -32,6 +46,7 @@ struct GlobalResult {
   double k = 0, k_err = 0, k_chi2_dof = 0;
   double aspect_ratio = 1, jeffery_orbit_average = 0, talbot_rate = 0;
   std::size_t kinematic_slices = 0, orientation_slices = 0, window_frames = 0, bodies = 0;
+  DriftSummary drift;
 };
 
 struct Transient {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include "rodflow/analysis/derivatives.h"
 #include "rodflow/analysis/mirror.h"
@@ -16,29 +18,37 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Slice mean heights and velocities of one record (NaN for slices without data).
-void slice_means(const SliceSeries& ss, std::span<const double> sums, std::vector<double>* zm, std::vector<double>* vm) {
-  const std::size_t n = ss.layout.slices();
+void slice_means(const SliceRecordLayout& layout, std::span<const int> usable, std::span<const double> sums,
+                 std::vector<double>* zm, std::vector<double>* vm) {
+  const std::size_t n = layout.slices();
   zm->assign(n, kNaN);
   vm->assign(n, kNaN);
   for (std::size_t k = 0; k < n; ++k) {
-    const auto s = ss.layout.slice(sums, k);
-    if (ss.usable[k] && s[kN] > 0) {
+    const auto s = layout.slice(sums, k);
+    if (usable[k] && s[kN] > 0) {
       (*zm)[k] = s[kZ] / s[kN];
       (*vm)[k] = s[kV] / s[kN];
     }
   }
 }
 
-void central_estimate(const SliceSeries& ss, Profiles* P) {
-  const Estimator central = [&](std::span<const double> sums) {
+Estimator inslice_estimator(const SliceSeries& ss) {
+  return [layout = ss.layout, usable = ss.usable](std::span<const double> sums) {
+    std::vector<double> out(layout.slices(), kNaN);
+    for (std::size_t k = 0; k < out.size(); ++k) {
+      const auto s = layout.slice(sums, k);
+      if (usable[k] && s[kN] > 0) out[k] = least_squares_slope(s[kN], s[kZ], s[kV], s[kZZ], s[kZV]);
+    }
+    return out;
+  };
+}
+
+Estimator central_estimator(const SliceSeries& ss) {
+  return [layout = ss.layout, usable = ss.usable](std::span<const double> sums) {
     std::vector<double> zm, vm;
-    slice_means(ss, sums, &zm, &vm);
+    slice_means(layout, usable, sums, &zm, &vm);
     return central_differences(zm, vm);
   };
-  for (const auto& c : block_estimate(ss.series, central, ss.min_blocks)) {
-    P->dvdz_central.push_back(c.value);
-    P->dvdz_central_err.push_back(c.error);
-  }
 }
 
 // Weights 1/v_err^2 of the usable slices (the median error where one is missing); NaN elsewhere.
@@ -60,20 +70,17 @@ std::vector<double> spline_weights(const SliceSeries& ss, const Profiles& P, std
   return w;
 }
 
-void spline_estimate(const SliceSeries& ss, Profiles* P, CaseSetup* setup) {
-  const std::size_t n = ss.layout.slices();
-  P->dvdz_spline.assign(n, kNaN);
-  P->dvdz_spline_err.assign(n, kNaN);
+// The spline derivative with the weights and lambda of the whole-window fit kept for every record;
+// nullopt with fewer than 3 usable slices.
+std::optional<Estimator> spline_estimator(const SliceSeries& ss, const Profiles& P) {
   std::size_t points = 0;
-  const std::vector<double> w = spline_weights(ss, *P, &points);
-  if (points < 3) {
-    setup->notices.push_back("fewer than 3 usable slices: no spline derivative");
-    return;
-  }
-  const double lambda = SmoothingSpline(P->z_mean, P->v, w).lambda();
-  const Estimator spline = [&](std::span<const double> sums) {
+  std::vector<double> w = spline_weights(ss, P, &points);
+  if (points < 3) return std::nullopt;
+  const double lambda = SmoothingSpline(P.z_mean, P.v, w).lambda();
+  return Estimator([layout = ss.layout, usable = ss.usable, w = std::move(w), lambda](std::span<const double> sums) {
+    const std::size_t n = layout.slices();
     std::vector<double> zm, vm, out(n, kNaN);
-    slice_means(ss, sums, &zm, &vm);
+    slice_means(layout, usable, sums, &zm, &vm);
     // x must increase: slice mean heights do, slices being disjoint.
     std::size_t pts = 0;
     for (std::size_t k = 0; k < n; ++k) pts += std::isfinite(vm[k]) && std::isfinite(w[k]);
@@ -82,8 +89,26 @@ void spline_estimate(const SliceSeries& ss, Profiles* P, CaseSetup* setup) {
     for (std::size_t k = 0; k < n; ++k)
       if (std::isfinite(vm[k]) && std::isfinite(w[k])) out[k] = sp.derivative(zm[k]);
     return out;
-  };
-  const auto Sp = block_estimate(ss.series, spline, ss.min_blocks);
+  });
+}
+
+void central_estimate(const SliceSeries& ss, Profiles* P) {
+  for (const auto& c : block_estimate(ss.series, central_estimator(ss), ss.min_blocks)) {
+    P->dvdz_central.push_back(c.value);
+    P->dvdz_central_err.push_back(c.error);
+  }
+}
+
+void spline_estimate(const SliceSeries& ss, Profiles* P, CaseSetup* setup) {
+  const std::size_t n = ss.layout.slices();
+  P->dvdz_spline.assign(n, kNaN);
+  P->dvdz_spline_err.assign(n, kNaN);
+  const std::optional<Estimator> spline = spline_estimator(ss, *P);
+  if (!spline) {
+    setup->notices.push_back("fewer than 3 usable slices: no spline derivative");
+    return;
+  }
+  const auto Sp = block_estimate(ss.series, *spline, ss.min_blocks);
   for (std::size_t k = 0; k < n; ++k) {
     P->dvdz_spline[k] = Sp[k].value;
     P->dvdz_spline_err[k] = Sp[k].error;
@@ -95,6 +120,16 @@ void spline_estimate(const SliceSeries& ss, Profiles* P, CaseSetup* setup) {
 void VelocityGradient::reduce(const SliceSeries& ss, Profiles* profiles, CaseSetup* setup) {
   central_estimate(ss, profiles);
   spline_estimate(ss, profiles, setup);
+}
+
+Estimator dvdz_estimator(const SliceSeries& ss, const Profiles& profiles, DerivativeMethod method) {
+  switch (method) {
+    case DerivativeMethod::kInSlice: return inslice_estimator(ss);
+    case DerivativeMethod::kCentral: return central_estimator(ss);
+    case DerivativeMethod::kSpline: break;
+  }
+  if (std::optional<Estimator> spline = spline_estimator(ss, profiles)) return std::move(*spline);
+  return [n = ss.layout.slices()](std::span<const double>) { return std::vector<double>(n, kNaN); };
 }
 
 void apply_derivative_and_criteria(const AnalysisOptions& options, const CaseSetup& setup, std::span<const int> usable,

@@ -18,6 +18,11 @@ class VelocityGradient {
   static void reduce(const SliceSeries& s, Profiles* profiles, CaseSetup* setup);
 };
 
+// The chosen method's dv_x/dz per slice of one record of sums (the spline with the weights and
+// smoothing of the whole-window fit, from profiles' z_mean, v and v_err; NaN everywhere with
+// fewer than 3 usable slices). The estimator keeps copies of what it needs.
+Estimator dvdz_estimator(const SliceSeries& s, const Profiles& profiles, DerivativeMethod method);
+
 // dvdz, gdot, omega_paper, strain, kinematic_ok, orientation_ok, theta_bar mirrored, S and
 // talbot_rate from the chosen derivative and order parameter.
 void apply_derivative_and_criteria(const AnalysisOptions& options, const CaseSetup& setup, std::span<const int> usable,

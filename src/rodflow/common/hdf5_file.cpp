@@ -36,6 +36,11 @@ void Writer::dataset(const std::string& path, const std::vector<int>& values) {
   write_dataset<std::int32_t>(name_, file_.get(), path, values);
 }
 
+void Writer::dataset(const std::string& path, const std::vector<std::uint8_t>& values) {
+  group(parent_of(path));
+  write_dataset<std::uint8_t>(name_, file_.get(), path, values);
+}
+
 void Writer::scalar(const std::string& path, double value) {
   group(parent_of(path));
   write_scalar_dataset(name_, file_.get(), path, value);

@@ -24,6 +24,7 @@ class Writer {
   void group(const std::string& path);
   void dataset(const std::string& path, const std::vector<double>& values);
   void dataset(const std::string& path, const std::vector<int>& values);
+  void dataset(const std::string& path, const std::vector<std::uint8_t>& values);
   void scalar(const std::string& path, double value);
   // Scalar attributes of the group object (created when missing); strings null-padded UTF-8.
   void attribute(const std::string& object, const std::string& name, double value);
