@@ -274,6 +274,14 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
   EXPECT_EQ(read_fit_result(fit_).summary, fit_line);
   EXPECT_NE(md.find("```\n" + fit_line + "\n```"), std::string::npos) << md;
   EXPECT_EQ(md.rfind("# Tiny campaign\n", 0), 0u);
+  // The Steadiness section and its CSV (report/steadiness.h): these cases carry no drift test.
+  EXPECT_NE(md.find("## Steadiness\n"), std::string::npos) << md;
+  const auto steady = read_csv(out / "steadiness.csv");
+  ASSERT_EQ(steady.size(), 4u);
+  EXPECT_EQ(steady[0][4], "slices");
+  EXPECT_EQ(steady[1][4], "8");
+  EXPECT_EQ(steady[1][11], "0");  // drift_tested
+  EXPECT_EQ(steady[1][13], "8");  // drift_untested
   // b by definition, chosen first; the systematic table; the relations.
   const auto defs = read_csv(out / "b_by_definition.csv");
   ASSERT_EQ(defs.size(), 4u);

@@ -15,6 +15,7 @@
 #include "rodflow/report/directory_output.h"
 #include "rodflow/report/fit_result.h"
 #include "rodflow/report/paper_figures.h"
+#include "rodflow/report/steadiness.h"
 #include "rodflow/report/table.h"
 #include "rodflow/version.h"
 
@@ -152,6 +153,8 @@ ReportSummary write_report(const ReportOptions& options) {
   std::vector<CaseRow> rows;
   for (const auto& c : cases) rows.push_back(case_row(c, fit.order_parameter, fit.require_orientation_ok));
   const Table t_cases = case_table(rows, fit.order_parameter);
+  std::vector<SteadinessRow> steadiness;
+  for (const auto& c : cases) steadiness.push_back(steadiness_row(c.name, c.analysis));
   const Table t_b = definition_table(fit);
   const Table t_rel = relations_table(fit);
   const bool systematic = !derivative_fits.empty();
@@ -172,6 +175,7 @@ ReportSummary write_report(const ReportOptions& options) {
   if (systematic) write("b_by_derivative.csv", to_csv(t_deriv));
   write("relations.csv", to_csv(t_rel));
   write("inputs.csv", to_csv(t_inputs));
+  write("steadiness.csv", to_csv(steadiness_csv_table(steadiness)));
   std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
                     utc_timestamp() + "\n";
   tex += to_latex(t_cases, "tab:cases") + "\n" + to_latex(t_b, "tab:b") + "\n";
@@ -233,6 +237,7 @@ ReportSummary write_report(const ReportOptions& options) {
   if (systematic) md << md_table(t_deriv);
   md << "### Comparison relations (paper Sec. III: spheres, Jeffery, Talbot et al.)\n\n" << md_table(t_rel);
   md << "## Cases\n\n" << md_table(t_cases);
+  md << steadiness_section(steadiness);
   md << "## Figures\n\n" << figs.str();
   if (!summary.notices.empty()) {
     md << "## Notes\n\n";
