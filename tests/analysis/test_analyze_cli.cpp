@@ -48,6 +48,9 @@ TEST(AnalyzeCli, SyntheticTrajectory) {
   ASSERT_EQ(code, 0) << out;
   EXPECT_NE(out.find("\"S\": 0.625"), std::string::npos) << out;
   EXPECT_NE(out.find("\"kinematic_slices\": 10"), std::string::npos) << out;
+  // 12 noise-free frames: halves shorter than 8 blocks, no errors: nothing is drift-tested.
+  EXPECT_NE(out.find("\"tested_slices\": 0"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"max_abs_z\": null"), std::string::npos) << out;
   Hdf5Reader f(dir / "a.h5");
   const auto gdot = f.dataset("/profiles/gdot");
   ASSERT_EQ(gdot.size(), 10u);
@@ -64,6 +67,8 @@ TEST(AnalyzeCli, SyntheticTrajectory) {
             0)
       << out;
   EXPECT_NE(out.find("(qtensor)"), std::string::npos) << out;
+  EXPECT_NE(out.find("drift test (|z| > 2 between the window halves): 0 of 0 tested slices flagged"), std::string::npos)
+      << out;
 }
 
 TEST(AnalyzeCli, SceneFileSuppliesMissingKeys) {
@@ -108,6 +113,7 @@ TEST(AnalyzeCli, ExitCodes) {
   EXPECT_EQ(test::run_rodflow(base + " --derivative forward"), 2);
   EXPECT_EQ(test::run_rodflow(base + " --window-start soon"), 2);
   EXPECT_EQ(test::run_rodflow(base + " --slice -2"), 2);
+  EXPECT_EQ(test::run_rodflow(base + " --drift-threshold 0"), 2);
   EXPECT_EQ(test::run_rodflow(base + " --window-start 1e6"), 2);  // after the last frame
   EXPECT_FALSE(std::filesystem::exists(dir / "a.h5"));
   std::ofstream(dir / "junk.h5") << "not hdf5";
@@ -144,6 +150,16 @@ TEST(AnalyzeCli, ShippedLiggghtsCsDump) {
     EXPECT_LT(w[k], 0.0);  // rods spin against the shear, as spheres do
   }
   EXPECT_EQ(used, 3);
+  // The drift test runs on the 41-frame window: every used slice is tested, verdicts are 0/1.
+  const auto tested = f.dataset("/profiles/drift_tested"), steady = f.dataset("/profiles/steady_ok");
+  const auto sz = f.dataset("/profiles/S_drift_z");
+  for (std::size_t k = 0; k < z.size(); ++k) {
+    if (!ok[k]) continue;
+    EXPECT_EQ(tested[k], 1.0) << k;
+    EXPECT_TRUE(std::isfinite(sz[k])) << k;
+    EXPECT_TRUE(steady[k] == 0.0 || steady[k] == 1.0) << k;
+  }
+  EXPECT_GE(f.attribute("/global", "drift_tested_slices"), 3.0);
   // Bottom-driven: v falls with height.
   EXPECT_GT(v[0], v[1]);
   EXPECT_GT(v[1], v[2]);
