@@ -21,6 +21,10 @@ void register_bench_accuracy(CLI::App& bench) {
   cmd->add_option("--trajectories", o.trajectories, "CS trajectories for the statistics study (default: runs/quick/*.h5)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--studies", opt->studies, "any of dt, stats, stiffness")->delimiter(',')->capture_default_str();
+  cmd->add_option("--replicas", o.replicas, "statistics study: realisations (seeds 1..N) of each cell run here")
+      ->capture_default_str();
+  cmd->add_option("--cell-lengths", o.cell_lengths, "statistics study: Lx of the cells run here (d), comma-separated")
+      ->delimiter(',');
   cmd->add_flag("--quick", o.quick, "shorter runs (about a third of the time)");
   cmd->add_flag("--keep-work", o.keep_work, "keep the work directory (scenes, trajectories)");
   cmd->add_option("--threads", o.threads, "OpenMP threads of the runs (0 = all cores)");

@@ -46,6 +46,8 @@ bool AccuracyOptions::IsValid(std::string* why) const {
   };
   if (output.empty()) return fail("output must not be empty");
   if (threads < 0) return fail("threads must be >= 0");
+  const StatisticsOptions stats{trajectories, quick, threads, replicas, cell_lengths};
+  if (std::string w; !stats.IsValid(&w)) return fail(w);
   return true;
 }
 
@@ -65,7 +67,7 @@ AccuracyOutcome run_accuracy(const AccuracyOptions& o, const std::string& comman
     const Stopwatch c;
     switch (study) {
       case AccuracyStudy::kTimeStep: time_step_study(o.quick, out.path(), body); break;
-      case AccuracyStudy::kStatistics: statistics_study({o.trajectories, o.quick, o.threads}, work.path(), out.path(), body); break;
+      case AccuracyStudy::kStatistics: statistics_study({o.trajectories, o.quick, o.threads, o.replicas, o.cell_lengths}, work.path(), out.path(), body); break;
       case AccuracyStudy::kStiffness: stiffness_study(o.quick, o.threads, work.path(), out.path(), body); break;
     }
     costs.emplace_back(to_string(study), c.seconds());

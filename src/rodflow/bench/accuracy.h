@@ -22,6 +22,8 @@ struct AccuracyOptions {
   bool quick = false;      // shorter runs (about a third of the time)
   bool keep_work = false;  // keep the work directory (scenes, trajectories)
   int threads = 0;         // OpenMP threads of the runs (0: all cores)
+  int replicas = 1;        // statistics study: realisations (seeds 1..N) of each cell run here
+  std::vector<double> cell_lengths = {21.0};  // statistics study: Lx of the cells run here
   bool IsValid(std::string* why) const;  // the message names the field
 };
 
