@@ -110,7 +110,7 @@ TEST(AccuracyStatistics, SpreadBetweenRealisations) {
   const report::Table t = spread_table(rows);
   EXPECT_NO_THROW(t.validate());
   ASSERT_EQ(t.rows.size(), 1u);
-  EXPECT_EQ(t.rows[0][2], "3");
+  EXPECT_EQ(t.rows[0][2], "3 (3, 2)");
   EXPECT_EQ(t.rows[0][9], report::format_value(std::sqrt(0.0013) / 0.02, 2) + ", " + report::format_value(std::sqrt(2.0), 2));
   // Unknown threads: no core-seconds.
   EXPECT_EQ(spread_table(realisation_spread(group_realisations(cases, kNaN), {1.0})).rows[0][10], "n/a");

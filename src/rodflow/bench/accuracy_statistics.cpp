@@ -164,6 +164,8 @@ std::vector<SpreadRow> realisation_spread(const std::vector<RealisationGroup>& g
       row.group = g.name;
       row.fraction = f;
       row.replicas = S.size();
+      row.S_count = static_cast<std::size_t>(std::count_if(S.begin(), S.end(), [](double v) { return std::isfinite(v); }));
+      row.k_count = static_cast<std::size_t>(std::count_if(k.begin(), k.end(), [](double v) { return std::isfinite(v); }));
       mean_and_spread(S, &row.S_mean, &row.S_spread);
       mean_and_spread(k, &row.k_mean, &row.k_spread);
       row.S_block_err = finite_mean(S_err);
@@ -178,11 +180,13 @@ std::vector<SpreadRow> realisation_spread(const std::vector<RealisationGroup>& g
 report::Table spread_table(const std::vector<SpreadRow>& rows) {
   report::Table t;
   t.caption = "Realisations: spread between independent seeds against the block-averaged error of one realisation";
-  t.header = {"group", "fraction", "realisations", "S mean", "S spread (sd)", "S block error", "k mean",
+  t.header = {"group", "fraction", "realisations (with S, k)", "S mean", "S spread (sd)", "S block error", "k mean",
               "k spread (sd)", "k block error", "spread / block error (S, k)", "core s per realisation"};
   const auto num = [](double v, int digits = 3) { return std::isfinite(v) ? format_value(v, digits) : std::string("n/a"); };
   for (const SpreadRow& r : rows)
-    t.rows.push_back({r.group, num(r.fraction), std::to_string(r.replicas), num(r.S_mean, 4), num(r.S_spread, 2),
+    t.rows.push_back({r.group, num(r.fraction),
+                      std::to_string(r.replicas) + " (" + std::to_string(r.S_count) + ", " + std::to_string(r.k_count) + ")",
+                      num(r.S_mean, 4), num(r.S_spread, 2),
                       num(r.S_block_err, 2), num(r.k_mean, 4), num(r.k_spread, 2), num(r.k_block_err, 2),
                       num(r.S_spread / r.S_block_err, 2) + ", " + num(r.k_spread / r.k_block_err, 2),
                       num(r.core_seconds, 3)});

@@ -57,6 +57,7 @@ struct SpreadRow {
   std::string group;
   double fraction = 0;
   std::size_t replicas = 0;  // realisations with this fraction
+  std::size_t S_count = 0, k_count = 0;  // of which with a finite S, k
   double S_mean = 0, S_spread = 0, S_block_err = 0;  // spread: sd between realisations (NaN below 2)
   double k_mean = 0, k_spread = 0, k_block_err = 0;  // block_err: mean of the realisations' errors
   double core_seconds = 0;                           // mean per realisation (NaN when unknown)
