@@ -17,6 +17,7 @@
 #include "rodflow/report/directory_output.h"
 #include "rodflow/report/fit_result.h"
 #include "rodflow/report/paper_figures.h"
+#include "rodflow/report/steadiness.h"
 #include "rodflow/report/table.h"
 #include "rodflow/version.h"
 
@@ -154,6 +155,8 @@ ReportSummary write_report(const ReportOptions& options) {
   std::vector<CaseRow> rows;
   for (const auto& c : cases) rows.push_back(case_row(c, fit.order_parameter, fit.require_orientation_ok));
   const Table t_cases = case_table(rows, fit.order_parameter);
+  std::vector<SteadinessRow> steadiness;
+  for (const auto& c : cases) steadiness.push_back(steadiness_row(c.name, c.analysis));
   const Table t_b = definition_table(fit);
   const Table t_rel = relations_table(fit);
   const Table t_claims = claims_table(evaluate_claims(claim_inputs(cases, rows, fit)));
@@ -176,6 +179,7 @@ ReportSummary write_report(const ReportOptions& options) {
   write("relations.csv", to_csv(t_rel));
   write("claims.csv", to_csv(t_claims));
   write("inputs.csv", to_csv(t_inputs));
+  write("steadiness.csv", to_csv(steadiness_csv_table(steadiness)));
   std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
                     utc_timestamp() + "\n";
   tex += to_latex(t_cases, "tab:cases") + "\n" + to_latex(t_b, "tab:b") + "\n";
@@ -238,6 +242,7 @@ ReportSummary write_report(const ReportOptions& options) {
   md << "### Comparison relations (paper Sec. III: spheres, Jeffery, Talbot et al.)\n\n" << md_table(t_rel);
   md << "## The paper's claims, one by one\n\n" << md_table(t_claims);
   md << "## Cases\n\n" << md_table(t_cases);
+  md << steadiness_section(steadiness);
   md << "## Figures\n\n" << figs.str();
   if (!summary.notices.empty()) {
     md << "## Notes\n\n";
