@@ -54,6 +54,8 @@ void register_analyze(CLI::App& root) {
   cmd->add_option("--min-bodies", opt->a.min_bodies, "bodies per frame a slice needs to be used")->capture_default_str();
   cmd->add_option("--min-blocks", opt->a.min_blocks, "fewest time blocks behind an error bar (caps the block length)")
       ->capture_default_str();
+  cmd->add_option("--group", opt->a.group, "the case this trajectory is a realisation of (recorded in /parameters)");
+  cmd->add_option("--replica", opt->a.replica, "its replica number, 1-based (recorded in /parameters; needs --group)");
   cmd->add_option("--csv", opt->csv, "also write the tables as CSV into this directory");
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
   cmd->callback([opt] {
@@ -96,6 +98,8 @@ void register_analyze(CLI::App& root) {
       nlohmann::ordered_json j;
       j["trajectory"] = opt->trajectory;
       j["output"] = opt->output;
+      if (!o.group.empty()) j["group"] = o.group;
+      if (o.replica > 0) j["replica"] = o.replica;
       j["order_parameter"] = opt->order;
       j["derivative"] = opt->derivative;
       j["S"] = number_or_null(g.S);

@@ -1,7 +1,7 @@
-// rodflow reproduce [--campaign quick|paper|FILE.toml] [-o reports/DIR] [--work DIR] [--dry-run]:
-// the paper's reproduction as one command (campaign/runner.h; docs/campaign.md). Progress
-// (case i/N, stage, elapsed, ETA) goes to stderr; stdout gets the fit line, the case table and
-// one summary line (or JSON); --dry-run lists what would run and its estimated cost.
+// rodflow reproduce [--campaign quick|paper|FILE.toml] [-o reports/DIR] [--work DIR] [--jobs J]
+// [--dry-run]: the paper's reproduction as one command (campaign/runner.h; docs/campaign.md).
+// Progress (realisation i/N, stage, elapsed, ETA) goes to stderr; stdout gets the fit line, the
+// case table and one summary line (or JSON); --dry-run lists what would run and its estimated cost.
 #include <cstdio>
 #include <iostream>
 
@@ -26,7 +26,10 @@ void register_reproduce(CLI::App& root) {
   cmd->add_option("--campaign", opt->runner.campaign, "quick | paper | FILE.toml (docs/campaign.md)")->capture_default_str();
   cmd->add_option("-o,--output", opt->output, "report directory (default reports/<campaign>/; replaced as a whole)");
   cmd->add_option("--work", opt->work, "work directory for scenes, trajectories, analyses (default runs/<campaign>/)");
-  cmd->add_option("--threads", opt->threads, "OpenMP threads of each simulation (default: the scene's)");
+  cmd->add_option("--threads", opt->threads,
+                  "OpenMP threads of each simulation (default: the scene's; with --jobs J > 1, cores / J)");
+  cmd->add_option("--jobs", opt->runner.jobs, "realisations simulated and analysed at once (fit and report after all)")
+      ->capture_default_str();
   cmd->add_option("--rate", opt->runner.rate, "grain-sphere steps/s assumed for the ETA until a run is measured")
       ->capture_default_str();
   cmd->add_flag("--dry-run", opt->dry_run, "list the cases, what would run and the estimated cost; run nothing");

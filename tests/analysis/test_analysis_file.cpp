@@ -85,6 +85,8 @@ CaseResult make_result() {
   op.zones.tol_log = 0.2;
   op.zones.linear_ratio = 3.0;
   op.zones.min_points = 4;
+  op.group = "cs_R2";  // a campaign's realisation: replica 3 of case cs_R2
+  op.replica = 3;
   CaseSetup& s = r.setup;
   s.shear_start = 7.0;
   s.shear_start_source = ShearStartSource::kOption;
@@ -249,6 +251,21 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(op.zones.tol_log, oq.zones.tol_log);
   EXPECT_EQ(op.zones.linear_ratio, oq.zones.linear_ratio);
   EXPECT_EQ(op.zones.min_points, oq.zones.min_points);
+  EXPECT_EQ(op.group, "cs_R2");
+  EXPECT_EQ(op.replica, 3);
+  // As the fits read them: /parameters attributes, the replica an integer.
+  const AnalysisProfiles ap = read_analysis_profiles(dir / "a.h5");
+  EXPECT_EQ(ap.parameters.at("group"), "cs_R2");
+  EXPECT_EQ(ap.parameters.at("replica"), "3");
+  {
+    const hid_t file = H5Fopen((dir / "a.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    const hid_t attr = H5Aopen_by_name(file, "/parameters", "replica", H5P_DEFAULT, H5P_DEFAULT);
+    const hid_t type = H5Aget_type(attr);
+    EXPECT_EQ(H5Tget_class(type), H5T_INTEGER);
+    H5Tclose(type);
+    H5Aclose(attr);
+    H5Fclose(file);
+  }
 
   const CaseSetup &s = r.setup, &ss = w.setup;
   EXPECT_EQ(s.shear_start, ss.shear_start);
@@ -276,6 +293,22 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(f.provenance.created, prov.created);
   EXPECT_EQ(f.trajectory_source, "synthetic test");
   EXPECT_EQ(f.path, dir / "a.h5");
+}
+
+TEST(AnalysisFile, WithoutGroupAndReplicaNeitherAttributeIsWritten) {
+  test::TempDir dir;
+  CaseResult w = make_result();
+  w.options.group.clear();  // an analysis run by hand, not a campaign's realisation
+  w.options.replica = 0;
+  schema::TrajectoryHeader h;
+  h.provenance.source = "synthetic test";
+  write_analysis_file(dir / "a.h5", w, h, {"traj.h5", "rodflow analyze", "0.1.0", "2026-01-01T00:00:00Z"});
+  const AnalysisFile f = read_analysis_file(dir / "a.h5");
+  EXPECT_EQ(f.result.options.group, "");
+  EXPECT_EQ(f.result.options.replica, 0);
+  const AnalysisProfiles ap = read_analysis_profiles(dir / "a.h5");
+  EXPECT_EQ(ap.parameters.count("group"), 0u);
+  EXPECT_EQ(ap.parameters.count("replica"), 0u);
 }
 
 // The message of the DataError read_analysis_file throws, "" when it does not throw.

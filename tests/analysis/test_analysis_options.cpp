@@ -58,6 +58,21 @@ TEST(AnalysisOptions, IsValidNamesTheField) {
   o = AnalysisOptions{};
   o.shear_start = 7.0;  // set and finite
   EXPECT_TRUE(o.IsValid(&why));
+  o = AnalysisOptions{};
+  o.replica = 2;  // a replica of nothing
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why.rfind("replica ", 0), 0u) << why;
+  o.group = "cs_R2";
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.replica = -1;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why.rfind("replica ", 0), 0u) << why;
+  o = AnalysisOptions{};
+  o.group = "cs_R2";  // a group without a replica number is allowed (replica 0: not a replica)
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.group = "two\nlines";
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why.rfind("group ", 0), 0u) << why;
 }
 
 }  // namespace

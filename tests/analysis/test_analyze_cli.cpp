@@ -66,6 +66,29 @@ TEST(AnalyzeCli, SyntheticTrajectory) {
   EXPECT_NE(out.find("(qtensor)"), std::string::npos) << out;
 }
 
+TEST(AnalyzeCli, GroupAndReplicaAreRecorded) {
+  test::TempDir dir;
+  write_synthetic(dir / "t.h5");
+  std::string out;
+  ASSERT_EQ(test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "a.h5").string() +
+                                  "' --window-start 0 --group cs_R2 --replica 2 --json",
+                              &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("\"group\": \"cs_R2\""), std::string::npos) << out;
+  EXPECT_NE(out.find("\"replica\": 2"), std::string::npos) << out;
+  Hdf5Reader f(dir / "a.h5");
+  EXPECT_EQ(f.string_attribute("/parameters", "group"), "cs_R2");
+  EXPECT_EQ(f.attribute("/parameters", "replica"), 2.0);
+  // A replica needs the case it realises.
+  EXPECT_EQ(test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "b.h5").string() +
+                                  "' --window-start 0 --replica 2",
+                              &out),
+            2)
+      << out;
+  EXPECT_NE(out.find("replica needs group"), std::string::npos) << out;
+}
+
 TEST(AnalyzeCli, SceneFileSuppliesMissingKeys) {
   // A trajectory without scene keys (as from an import) plus --scene: the shear start is the
   // scene's settle_time, the aspect ratio and v_tilde come from it too.

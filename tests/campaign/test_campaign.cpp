@@ -1,17 +1,21 @@
 // Campaign manifests (src/rodflow/campaign/) and `rodflow reproduce` end to end on a tiny
-// campaign: two tiny minimal_dem cases of different R and the shipped LIGGGHTS CS dump.
+// campaign: two tiny minimal_dem cases of different R (one with two replicas) and the shipped
+// LIGGGHTS CS dump, run with --jobs 1 and again with --jobs 2 (the same numbers).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "rodflow/campaign/manifest.h"
 #include "rodflow/campaign/plan.h"
+#include "rodflow/campaign/runner.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
 #include "rodflow/geometry/clump_template.h"
+#include "rodflow/schema/h5md_file.h"
 #include "test_util.h"
 
 namespace rodflow::campaign {
@@ -105,6 +109,17 @@ TEST(CampaignManifest, ErrorsNameTheFileAndTheKey) {
       {"[[case]]\nname = \"a\"\npreset = \"cs\"\n", "campaign: missing"},
       {"campaign = \"t\"\n[[case]]\nname = \"a b\"\npreset = \"cs\"\n", "must be a file name"},
       {"campaign = \"t\"\n[[case]]\nname = \"a\"\npreset = \"heap\"\n", "'heap' is not cs, ss or ssh"},
+      {minimal_manifest("replicas = 0\n"), "case[1].replicas: 0 is outside 1..100"},
+      {minimal_manifest("replicas = 101\n"), "case[1].replicas: 101 is outside 1..100"},
+      {minimal_manifest("replicas = 2.5\n"), "case[1].replicas: expected a whole number"},
+      {minimal_manifest("replicas = \"3\"\n"), "case[1].replicas: expected a whole number"},
+      {"campaign = \"t\"\n[defaults]\nreplicas = -1\n[[case]]\nname = \"a\"\npreset = \"cs\"\n",
+       "defaults.replicas: -1 is outside"},
+      {"campaign = \"t\"\n[[case]]\nname = \"d\"\ndumps = [\"" + std::string(kDump) + "\"]\nreplicas = 2\n",
+       "case 'd'.replicas: a shipped dump is one realisation"},
+      {minimal_manifest("replicas = 2\n[[case]]\nname = \"a.r2\"\npreset = \"cs\"\n"), "the name a.r2 is used twice"},
+      {minimal_manifest("[[case]]\nname = \"a.r1\"\npreset = \"cs\"\n[[case]]\nname = \"a\"\npreset = \"cs\"\n"),
+       "two cases have this name"},
   };
   for (const Bad& b : bad) {
     const std::string e = error_of(dir, b.text);
@@ -112,6 +127,87 @@ TEST(CampaignManifest, ErrorsNameTheFileAndTheKey) {
     EXPECT_NE(e.find(b.expect), std::string::npos) << b.text << "\n-> " << e;
   }
   EXPECT_EQ(error_of(dir, minimal_manifest()), "");  // the base of every bad one reads
+}
+
+TEST(CampaignManifest, ReplicasFromTheCaseElseTheDefaultOnlyForSimulatedCases) {
+  TempDir dir;
+  const fs::path p = dir / "m.toml";
+  write(p, std::string("campaign = \"r\"\n[defaults]\nreplicas = 3\n"
+                       "[[case]]\nname = \"a\"\npreset = \"cs\"\n"
+                       "[[case]]\nname = \"b\"\npreset = \"cs\"\nreplicas = 1\n"
+                       "[[case]]\nname = \"d\"\ndumps = [\"") +
+                kDump + "\"]\n");
+  const Manifest m = read_manifest(p, test::data_dir());
+  ASSERT_EQ(m.cases.size(), 3u);
+  EXPECT_EQ(m.cases[0].replicas, 3);  // the default
+  EXPECT_EQ(m.cases[1].replicas, 1);  // its own
+  EXPECT_EQ(m.cases[2].replicas, 1);  // a dump is one realisation, whatever the default
+  EXPECT_EQ(realisation_name(m.cases[0], 2), "a.r2");
+  EXPECT_EQ(realisation_name(m.cases[1], 1), "b");  // one replica: the case's own name
+}
+
+TEST(CampaignPlan, ReplicasExpandIntoNamedRealisationsWithConsecutiveSeeds) {
+  TempDir dir;
+  const fs::path p = dir / "m.toml";
+  write(p, minimal_manifest("replicas = 3\nscene = { aspect_ratio = 2.0, seed = 5 }\n"
+                            "[[case]]\nname = \"b\"\npreset = \"cs\"\nreplicas = 2\n"));
+  const Manifest m = read_manifest(p, test::data_dir());
+  const std::vector<CasePlan> a = plan_realisations(m, m.cases[0], dir.path());
+  ASSERT_EQ(a.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const std::string name = "a.r" + std::to_string(k + 1);
+    EXPECT_EQ(a[k].name, name);
+    EXPECT_EQ(a[k].group, "a");
+    EXPECT_EQ(a[k].replica, k + 1);
+    EXPECT_EQ(a[k].seed, 5 + k);  // the case's seed + k - 1
+    EXPECT_NE(a[k].scene_toml.find("seed = " + std::to_string(5 + k)), std::string::npos) << a[k].scene_toml;
+    EXPECT_EQ(a[k].scene_file, dir / (name + ".scene.toml"));
+    EXPECT_EQ(a[k].trajectory, dir / (name + ".h5"));
+    EXPECT_EQ(a[k].analysis, dir / (name + ".analysis.h5"));
+    EXPECT_EQ(a[k].cost, a[0].cost);  // the same scene but for the seed
+  }
+  EXPECT_NE(a[0].scene_sha256, a[1].scene_sha256);  // each replica is its own run
+  const std::vector<CasePlan> b = plan_realisations(m, m.cases[1], dir.path());
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b[0].seed, 1);  // the scene's default seed
+  EXPECT_EQ(b[1].seed, 2);
+  EXPECT_THROW(plan_case(m, m.cases[1], dir.path(), 3), DataError);
+
+  // One replica keeps the case's name, files and scene text: work directories made before
+  // replicas existed are reused.
+  write(p, minimal_manifest("scene = { aspect_ratio = 2.0 }\n"));
+  const Manifest old = read_manifest(p, test::data_dir());
+  write(p, minimal_manifest("replicas = 1\nscene = { aspect_ratio = 2.0 }\n"));
+  const Manifest one = read_manifest(p, test::data_dir());
+  const CasePlan before = plan_case(old, old.cases[0], dir.path());
+  const std::vector<CasePlan> now = plan_realisations(one, one.cases[0], dir.path());
+  ASSERT_EQ(now.size(), 1u);
+  EXPECT_EQ(now[0].name, "a");
+  EXPECT_EQ(now[0].replica, 1);
+  EXPECT_EQ(now[0].trajectory, before.trajectory);
+  EXPECT_EQ(now[0].scene_sha256, before.scene_sha256);
+
+  // A seed whose last replica would overflow is refused before anything runs.
+  write(p, minimal_manifest("replicas = 2\nscene = { seed = 9223372036854775807 }\n"));
+  const Manifest big = read_manifest(p, test::data_dir());
+  EXPECT_THROW(plan_case(big, big.cases[0], dir.path(), 1), DataError);
+}
+
+TEST(CampaignRunner, ThreadsPerSimulationShareTheCoresBetweenJobs) {
+  RunnerOptions o;
+  EXPECT_EQ(simulation_threads(o, 8), std::nullopt);  // one job: the scene's threads
+  o.jobs = 2;
+  EXPECT_EQ(simulation_threads(o, 8), 4);
+  EXPECT_EQ(simulation_threads(o, 2), 1);
+  o.jobs = 3;
+  EXPECT_EQ(simulation_threads(o, 2), 1);  // at least one
+  o.threads = 2;
+  EXPECT_EQ(simulation_threads(o, 2), 2);  // --threads says otherwise
+  std::string why;
+  o.jobs = 0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why.rfind("jobs ", 0), 0u) << why;
+  EXPECT_GE(available_cores(), 1);
 }
 
 TEST(CampaignManifest, ShippedCampaignsParse) {
@@ -158,15 +254,17 @@ std::string tiny_manifest(int seed_of_b) {
     << "[defaults.analysis]\nstrain_kinematic = 0\nstrain_orientation = 0\nmin_bodies = 1\n"
     << "[defaults.fit]\nbootstrap = 40\n"
     << "[[case]]\nname = \"R1\"\npreset = \"cs\"\nscene = { aspect_ratio = 1.0 }\n"
-    << "[[case]]\nname = \"R2\"\npreset = \"cs\"\nscene = { aspect_ratio = 2.0, seed = " << seed_of_b << " }\n"
+    << "[[case]]\nname = \"R2\"\npreset = \"cs\"\nreplicas = 2\nscene = { aspect_ratio = 2.0, seed = " << seed_of_b
+    << " }\n"
     << "[[case]]\nname = \"lig\"\ndumps = [\"" << kDump << "\"]\nimport = { dt = 2e-5 }\n"
     << "analysis = { shear_start = 7.0 }\n";
   return m.str();
 }
 
-nlohmann::json run_campaign(const TempDir& dir, std::string* output) {
+nlohmann::json run_campaign(const TempDir& dir, std::string* output, const std::string& work = "work",
+                            const std::string& extra = "") {
   const std::string cmd = "reproduce --campaign '" + (dir / "tiny.toml").string() + "' -o '" +
-                          (dir / "report").string() + "' --work '" + (dir / "work").string() + "' --json";
+                          (dir / ("report_" + work)).string() + "' --work '" + (dir / work).string() + "' --json" + extra;
   const int rc = test::run_rodflow(cmd, output);
   EXPECT_EQ(rc, 0) << *output;
   const auto brace = output->find("{\n");  // stderr (progress) comes first, then the JSON
@@ -180,13 +278,22 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
   std::string out;
   const nlohmann::json first = run_campaign(dir, &out);
   ASSERT_TRUE(first.is_object()) << out;
-  EXPECT_EQ(first["simulated"], 2) << out;
+  EXPECT_EQ(first["simulated"], 3) << out;
   EXPECT_EQ(first["reused"], 0);
   EXPECT_EQ(first["imported"], 1);
-  EXPECT_NE(out.find("[reproduce 1/3] R1: simulate"), std::string::npos) << out;  // progress
+  EXPECT_EQ(first["case_count"], 3);
+  EXPECT_NE(out.find("[reproduce 1/4] R1: simulate"), std::string::npos) << out;  // progress
+  EXPECT_NE(out.find("[reproduce 3/4] R2.r2: simulate (cs, R = 2, seed 2,"), std::string::npos) << out;
   EXPECT_NE(out.find("ETA"), std::string::npos);
+  // Every realisation analysed with its identity.
+  for (const auto& [name, group, replica] : {std::tuple{"R1", "R1", 1}, {"R2.r1", "R2", 1}, {"R2.r2", "R2", 2},
+                                             {"lig", "lig", 1}}) {
+    const nlohmann::json a = nlohmann::json::parse(read(dir / "work" / (std::string(name) + ".analyze.json")));
+    EXPECT_EQ(a["group"], group) << name;
+    EXPECT_EQ(a["replica"], replica) << name;
+  }
 
-  const fs::path report = dir / "report";
+  const fs::path report = dir / "report_work";
   const std::string md = read(report / "report.md");
   const nlohmann::json fit = nlohmann::json::parse(read(dir / "work" / "fit.json"));
   const std::string fit_line = fit["summary"];
@@ -208,12 +315,19 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
   std::getline(rows, line);  // header
   while (std::getline(rows, line))
     if (!line.empty()) names.push_back(line.substr(0, line.find(',')));
-  EXPECT_EQ(names, (std::vector<std::string>{"R1", "R2", "lig"})) << cases;
+  EXPECT_EQ(names, (std::vector<std::string>{"R1", "R2.r1", "R2.r2", "lig"})) << cases;
+  EXPECT_NE(cases.find("R2.r2,R2,2,2,cs,"), std::string::npos) << cases;  // group, replica, seed
+  // Every realisation in the fit.
+  ASSERT_EQ(fit["cases"].size(), 4u);
+  // The spread table: R2 over its two replicas.
+  const std::string spread = read(report / "case_spread.csv");
+  EXPECT_NE(spread.find("R2,S,2,"), std::string::npos) << spread;
+  EXPECT_NE(md.find("## Realisation spread"), std::string::npos);
   for (const char* f : {"b_by_definition.csv", "relations.csv", "inputs.csv", "tables.tex", "campaign.csv"})
     EXPECT_TRUE(fs::is_regular_file(report / f)) << f;
   const std::string campaign_csv = read(report / "campaign.csv");
-  EXPECT_NE(campaign_csv.find("R2,cs,1,simulated,2,"), std::string::npos) << campaign_csv;
-  EXPECT_NE(campaign_csv.find("lig,dump,1,imported,"), std::string::npos) << campaign_csv;
+  EXPECT_NE(campaign_csv.find("R2.r2,R2,2,2,cs,1,simulated,2,"), std::string::npos) << campaign_csv;
+  EXPECT_NE(campaign_csv.find("lig,lig,1,,dump,1,imported,"), std::string::npos) << campaign_csv;
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     EXPECT_GT(first["figures_rendered"].get<int>(), 0);
     bool png = false;
@@ -226,18 +340,43 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
   const nlohmann::json second = run_campaign(dir, &out);
   ASSERT_TRUE(second.is_object()) << out;
   EXPECT_EQ(second["simulated"], 0) << out;
-  EXPECT_EQ(second["reused"], 2);
+  EXPECT_EQ(second["reused"], 3);
   EXPECT_EQ(fs::last_write_time(dir / "work" / "R1.h5"), mtime);
   EXPECT_EQ(second["fit_line"], first["fit_line"]) << "same inputs, same fit";
 
-  // A changed scene key (R2's seed) re-simulates that case only.
+  // --jobs 2 in another work directory: two realisations at once, one thread each, the same
+  // trajectories (the engine is bit-identical for any thread count) and the same report numbers.
+  const nlohmann::json parallel = run_campaign(dir, &out, "work2", " --jobs 2");
+  ASSERT_TRUE(parallel.is_object()) << out;
+  EXPECT_EQ(parallel["simulated"], 3) << out;
+  EXPECT_EQ(parallel["fit_line"], first["fit_line"]);
+  EXPECT_EQ(read(dir / "report_work2" / "cases.csv"), cases);
+  EXPECT_EQ(read(dir / "report_work2" / "case_spread.csv"), spread);
+  auto last_frame = [](const fs::path& p) {
+    const schema::TrajectoryReader r(p);
+    schema::Frame last;
+    r.for_each(r.frames() - 1, r.frames(), [&](const schema::Frame& f) { last = f; });
+    return last;
+  };
+  for (const char* name : {"R1", "R2.r1", "R2.r2"}) {
+    const schema::Frame a = last_frame(dir / "work" / (std::string(name) + ".h5"));
+    const schema::Frame b = last_frame(dir / "work2" / (std::string(name) + ".h5"));
+    EXPECT_EQ(a.step, b.step) << name;
+    EXPECT_EQ(a.position, b.position) << name << ": the last frame, bit for bit";
+    EXPECT_EQ(a.orientation, b.orientation) << name;
+    EXPECT_EQ(a.angular_velocity, b.angular_velocity) << name;
+  }
+  EXPECT_NE(read(dir / "report_work2" / "report.md").find("2 at a time, 1 thread(s) each"), std::string::npos);
+
+  // A changed scene key (R2's seed) re-simulates that case's realisations only.
   write(dir / "tiny.toml", tiny_manifest(2));
   const nlohmann::json third = run_campaign(dir, &out);
   ASSERT_TRUE(third.is_object()) << out;
-  EXPECT_EQ(third["simulated"], 1) << out;
+  EXPECT_EQ(third["simulated"], 2) << out;
   EXPECT_EQ(third["reused"], 1);
   EXPECT_EQ(third["cases"][0]["source"], "reused");
   EXPECT_EQ(third["cases"][1]["source"], "simulated");
+  EXPECT_EQ(third["cases"][2]["seed"], 3);  // seed 2 + replica 2 - 1
 
   // A file that is not a minimal_dem trajectory at a work path is not overwritten.
   write(dir / "work" / "R1.h5", "user data");

@@ -234,41 +234,58 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
       << log;
   EXPECT_NE(log.find("report of 3 cases, 8 figures (8 rendered) -> " + out.string()), std::string::npos) << log;
 
+  const std::string md = read_text(out / "report.md");
   // The case table, value by value.
   const auto rows = read_csv(out / "cases.csv");
+  const FitResult fitted = read_fit_result(fit_);
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0][0], "case");
   for (std::size_t i = 0; i < kCampaign.size(); ++i) {
     const Spec& s = kCampaign[i];
     const analysis::CaseResult r = make_case(s);
     const auto& row = rows[i + 1];
-    ASSERT_EQ(row.size(), 15u);
+    ASSERT_EQ(row.size(), 18u);
     EXPECT_EQ(row[0], s.name);
-    EXPECT_EQ(row[1], "cs");
-    EXPECT_EQ(row[2], format_value(s.R));
-    EXPECT_EQ(row[3], format_value(s.mu_p));
-    EXPECT_EQ(row[4], "0.3");
-    EXPECT_EQ(row[5], "10");
-    EXPECT_EQ(row[6], "1.2");
-    EXPECT_EQ(row[7], "1");
-    EXPECT_EQ(row[8], "–");  // no psi in a CS scene
-    EXPECT_EQ(row[9], format_with_error(r.global.S_planar, r.global.S_planar_err));
-    EXPECT_EQ(row[10], format_value(r.global.theta_bar, 3));
-    double phi = 0;  // slices used: kinematic_ok and orientation_ok = 1..6
-    for (int k = 1; k <= 6; ++k) phi += r.profiles.phi[k];
-    EXPECT_EQ(row[11], format_value(phi / 6, 3));
+    EXPECT_EQ(row[1], s.name);  // no /parameters group: the case is its own group
+    EXPECT_EQ(row[2], "–");     // nor a replica number
+    EXPECT_EQ(row[3], "–");     // no seed in these scenes
+    EXPECT_EQ(row[4], "cs");
+    EXPECT_EQ(row[5], format_value(s.R));
+    EXPECT_EQ(row[6], format_value(s.mu_p));
+    EXPECT_EQ(row[7], "0.3");
+    EXPECT_EQ(row[8], "10");
+    EXPECT_EQ(row[9], "1.2");
+    EXPECT_EQ(row[10], "1");
+    EXPECT_EQ(row[11], "–");  // no psi in a CS scene
+    EXPECT_EQ(row[12], format_with_error(r.global.S_planar, r.global.S_planar_err));
+    EXPECT_EQ(row[13], format_value(r.global.theta_bar, 3));
+    // Slices used: kinematic_ok (0..6) and orientation_ok (1..7), i.e. 1..6; for spheres the fit
+    // needs no orientation_ok (their S is taken as 0), so 0..6. The count is the fit's own.
+    const int first = s.R == 1.0 ? 0 : 1;
+    double phi = 0;
+    for (int k = first; k <= 6; ++k) phi += r.profiles.phi[k];
+    EXPECT_EQ(row[14], format_value(phi / (7 - first), 3));
     double k = 0, k_err = 0;
     expected_slope(r, &k, &k_err);
-    EXPECT_EQ(row[12], format_with_error(k, k_err));
-    EXPECT_EQ(row[13], format_with_error(2 * k, 2 * k_err));
-    EXPECT_EQ(row[14], "6/8");
+    EXPECT_EQ(row[15], format_with_error(k, k_err));
+    EXPECT_EQ(row[16], format_with_error(2 * k, 2 * k_err));
+    EXPECT_EQ(row[17], std::to_string(7 - first) + "/8") << s.name;
+    ASSERT_NE(fitted.find_case(s.name), nullptr);
+    EXPECT_EQ(row[17], std::to_string(fitted.find_case(s.name)->points) + "/8") << s.name << ": as the fit used them";
     if (s.R != 1.0) {
       EXPECT_NEAR(k, (1 - std::pow(s.S0 - 0.07, kB)) / 2, kEq2Roughly);  // Eq. 2 holds roughly
     }
   }
+  // The spread table: one group per case here (no replicas), four quantities each.
+  const auto spread = read_csv(out / "case_spread.csv");
+  ASSERT_EQ(spread.size(), 1u + 4 * kCampaign.size());
+  EXPECT_EQ(spread[0][0], "case");
+  EXPECT_EQ(spread[1][0], "R1");
+  EXPECT_EQ(spread[1][2], "1");    // one replica
+  EXPECT_EQ(spread[1][4], "–");    // no spread from one
+  EXPECT_NE(md.find("## Realisation spread"), std::string::npos);
 
   // The fit line, verbatim as `rodflow fit` printed it and as fit.json stores it.
-  const std::string md = read_text(out / "report.md");
   const std::string fit_line = fit_output_.substr(0, fit_output_.find('\n'));
   ASSERT_EQ(fit_line.rfind("b = ", 0), 0u) << fit_output_;
   EXPECT_EQ(read_fit_result(fit_).summary, fit_line);
@@ -301,7 +318,7 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
   const std::string tex = read_text(out / "tables.tex");
   EXPECT_NE(tex.find("\\label{tab:cases}"), std::string::npos);
   EXPECT_NE(tex.find("\\label{tab:b}"), std::string::npos);
-  EXPECT_NE(tex.find("R4 & cs & 4"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("R4 & R4 & -- & -- & cs & 4"), std::string::npos) << tex;
   EXPECT_TRUE(fs::exists(out / "inputs.csv"));
   // Figures: PNG signature, SVG, script; embedded in the page.
   for (const char* name : {"fig2_velocity", "fig2_omega", "fig3_pdf_theta", "fig3_omega_theta", "fig4_collapse",
@@ -318,7 +335,7 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
     const std::string title = std::string("Jeffery, ") + R;
     EXPECT_NE(jeffery.find(title), std::string::npos) << title;
   }
-  // The collapse figure holds omega/alpha of the used slices: 6 per case, 18 rows in all.
+  // The collapse figure holds omega/alpha of the used slices: 6 per rod case, 7 for the spheres.
   const std::string gp = read_text(out / "figures" / "fig4_collapse.gp");
   EXPECT_NE(gp.find("-0.5*x"), std::string::npos);
   int data_rows = 0;
@@ -329,7 +346,7 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
     else if (line == "EOD") inside = false;
     else if (inside) ++data_rows;
   }
-  EXPECT_EQ(data_rows, 18);
+  EXPECT_EQ(data_rows, 19);
   // No temporary siblings left.
   for (const auto& e : fs::directory_iterator(out.parent_path())) EXPECT_EQ(e.path().filename(), "tiny");
 }

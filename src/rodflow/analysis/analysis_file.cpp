@@ -135,6 +135,8 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     for (const auto& [k, v] : header.scene.strings) w.attribute(names::kScene, k, v);
     if (!header.scene.toml.empty()) w.attribute(names::kScene, "toml", header.scene.toml);
     const AnalysisOptions& op = r.options;
+    if (!op.group.empty()) w.attribute(names::kParameters, names::kGroup, op.group);
+    if (op.replica > 0) w.integer_attribute(names::kParameters, names::kReplica, op.replica);
     const std::string a = names::kAnalysis;
     w.attribute(a, "slice", op.slice);
     w.attribute(a, "bulk", op.bulk);
@@ -301,6 +303,9 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   op.zones.tol_log = f.attribute(a, "zone_tol_log");
   op.zones.linear_ratio = f.attribute(a, "zone_linear_ratio");
   op.zones.min_points = as_size(f.attribute(a, "zone_min_points"));
+  if (f.attribute_exists(names::kParameters, names::kGroup)) op.group = f.string_attribute(names::kParameters, names::kGroup);
+  if (f.attribute_exists(names::kParameters, names::kReplica))
+    op.replica = static_cast<int>(std::lround(f.attribute(names::kParameters, names::kReplica)));
 
   CaseSetup& s = r.setup;
   const std::string st = names::kSetup;

@@ -17,7 +17,9 @@
 //           creep_zc, creep_rms_log, slip_velocity, drive_velocity, localized}  (scalar datasets)
 //   /transverse/<shear|creep>/{y, n, v, omega_y, v_rescaled, omega_rescaled}
 //   /parameters/scene (the trajectory's scene), /parameters/analysis (options),
-//   /parameters/setup (what was inferred), /parameters/provenance.
+//   /parameters/setup (what was inferred), /parameters/provenance; /parameters attributes
+//   group (string) and replica (integer, 1-based) when the analysis was given them (a campaign's
+//   realisations: options.group, options.replica).
 // Angles in degrees, lengths in d, times in sqrt(d/g). Written atomically (common/atomic_output.h).
 // CSV: profiles.csv, orientation.csv, transient.csv, zones.csv, global.csv,
 // transverse_<zone>.csv, each with a header line.
@@ -61,6 +63,8 @@ inline constexpr const char* kSetup = "/parameters/setup";
 inline constexpr const char* kProvenance = "/parameters/provenance";
 inline constexpr const char* kOrderParameter = "order_parameter";  // attribute of /profiles and /global
 inline constexpr const char* kSceneToml = "toml";                  // attribute of /parameters/scene
+inline constexpr const char* kGroup = "group";                     // attribute of /parameters
+inline constexpr const char* kReplica = "replica";                 // attribute of /parameters
 }  // namespace analysis_names
 
 struct AnalysisProvenance {

@@ -89,6 +89,9 @@ bool AnalysisOptions::IsValid(std::string* why) const {
   if (min_blocks < 2) return bad("min_blocks must be >= 2 (an error needs 2 blocks)");
   if (shear_start && !std::isfinite(*shear_start)) return bad("shear_start must be finite");
   if (window_start && !std::isfinite(*window_start)) return bad("window_start must be finite");
+  if (replica < 0) return bad("replica must be >= 1 (or 0: not a replica)");
+  if (replica > 0 && group.empty()) return bad("replica needs group (the case it is a replica of)");
+  if (group.find('\n') != std::string::npos) return bad("group must be one line");
   return true;
 }
 

@@ -39,6 +39,11 @@ struct AnalysisOptions {
   double min_bodies = 1.0;             // mean bodies per window frame for a slice to be used
   std::size_t min_blocks = 8;
   ZoneOptions zones;
+  // Which realisation this is (a campaign's replicas; docs/analysis-file.md, /parameters): the
+  // case it realises ("": not given, readers take the case name) and its replica number
+  // (1-based; 0: not a replica). Recorded only; the analysis does not depend on them.
+  std::string group;
+  int replica = 0;
 
   // False (with the offending field named in *why) for a value the analysis cannot use.
   bool IsValid(std::string* why) const;

@@ -14,13 +14,14 @@ std::string fmt(const char* f, double v) {
   return buf;
 }
 
-// The cells of one case shared by the Markdown table and the CSV ("" where they do not apply).
+// The cells of one realisation shared by the Markdown table and the CSV ("" where they do not apply).
 struct CaseCells {
-  std::string kind, R, bodies, steps, cost, rate;
+  std::string seed, kind, R, bodies, steps, cost, rate;
 };
 CaseCells cells(const CasePlan& p, const CaseRun& r) {
   const Case& c = *p.spec;
-  return {c.simulated ? c.preset : "dump",
+  return {c.simulated ? std::to_string(p.seed) : "",
+          c.simulated ? c.preset : "dump",
           c.simulated ? fmt("%g", p.aspect_ratio) : "",
           c.simulated ? std::to_string(p.bodies) : "",
           c.simulated ? std::to_string(p.steps) : "",
@@ -69,21 +70,26 @@ std::string campaign_section(const CampaignRecord& rec, const std::string& manif
   md << "- command line: `" << rec.command_line << "`\n";
   md << "- wall time: " << fmt("%.1f", rec.wall_seconds) << " s in all (fit " << fmt("%.1f", rec.fit_seconds)
      << " s, report " << fmt("%.1f", rec.report_seconds) << " s)\n";
+  md << "- realisations: " << plans.size() << " of " << m.cases.size() << " cases, " << rec.jobs << " at a time, "
+     << (rec.threads ? std::to_string(*rec.threads) + " thread(s) each" : std::string("the scene's threads"))
+     << "\n";
   double sum_cost = 0;
   for (const auto& p : plans) sum_cost += p.cost;
   md << "- cost: " << fmt("%.4g", sum_cost) << " grain-sphere steps in the campaign, " << fmt("%.4g", simulated_cost(rec))
      << " simulated at this run\n\n";
-  md << "| case | kind | in fit | trajectory | R | N_p | steps | grain-sphere steps | simulate/import s | analyze s | "
-        "grain-sphere steps/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| realisation | case | replica | seed | kind | in fit | trajectory | R | N_p | steps | grain-sphere steps | "
+        "simulate/import s | analyze s | grain-sphere steps/s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < plans.size(); ++i) {
-    const Case& c = *plans[i].spec;
+    const CasePlan& p = plans[i];
+    const Case& c = *p.spec;
     const CaseRun& r = runs[i];
     const CaseCells x = cells(plans[i], r);
     const std::string produce =
         r.source != Source::kReused
             ? fmt("%.1f", r.produce_seconds)
             : (r.earlier_seconds > 0 ? "0 (reused; simulated in " + fmt("%.1f", r.earlier_seconds) + ")" : "0 (reused)");
-    md << "| " << c.name << " | " << x.kind << " | " << (c.in_fit ? "yes" : "no") << " | " << to_string(r.source)
+    md << "| " << p.name << " | " << p.group << " | " << p.replica << " | " << x.seed << " | " << x.kind << " | "
+       << (c.in_fit ? "yes" : "no") << " | " << to_string(r.source)
        << " | " << x.R << " | " << x.bodies << " | " << x.steps << " | " << x.cost << " | " << produce << " | "
        << fmt("%.1f", r.analyze_seconds) << " | " << x.rate << " |\n";
   }
@@ -93,13 +99,15 @@ std::string campaign_section(const CampaignRecord& rec, const std::string& manif
 
 CsvTable campaign_table(const CampaignRecord& rec) {
   CsvTable t;
-  t.header = {"case",  "kind",  "in_fit", "source", "aspect_ratio", "bodies", "grain_spheres", "steps", "grain_sphere_steps",
-              "produce_seconds", "analyze_seconds", "grain_sphere_steps_per_second", "earlier_simulate_seconds"};
+  t.header = {"case",  "group", "replica", "seed", "kind",  "in_fit", "source", "aspect_ratio", "bodies", "grain_spheres",
+              "steps", "grain_sphere_steps", "produce_seconds", "analyze_seconds", "grain_sphere_steps_per_second",
+              "earlier_simulate_seconds"};
   for (std::size_t i = 0; i < rec.plans->size(); ++i) {
     const CasePlan& p = (*rec.plans)[i];
     const CaseRun& r = (*rec.runs)[i];
     const CaseCells x = cells(p, r);
-    t.rows.push_back({p.spec->name, x.kind, p.spec->in_fit ? "1" : "0", to_string(r.source), x.R, x.bodies,
+    t.rows.push_back({p.name, p.group, std::to_string(p.replica), x.seed, x.kind, p.spec->in_fit ? "1" : "0",
+                      to_string(r.source), x.R, x.bodies,
                       p.spec->simulated ? std::to_string(p.bodies * p.spheres_per_body) : "", x.steps, x.cost,
                       fmt("%.3f", r.source == Source::kReused ? 0.0 : r.produce_seconds), fmt("%.3f", r.analyze_seconds),
                       x.rate, r.earlier_seconds > 0 ? fmt("%.3f", r.earlier_seconds) : ""});

@@ -1,9 +1,11 @@
 // What `rodflow reproduce` adds to the report of a campaign (docs/campaign.md): the "Campaign"
 // section at the end of report.md (manifest path and SHA-256, work directory, command line, wall
-// times; per case its trajectory source, R, N_p, steps, cost in grain-sphere steps, wall seconds
-// and measured rate; the manifest text) and campaign.csv, the same table (campaign_csv.h).
+// times, jobs and threads; per realisation its case, replica, seed, trajectory source, R, N_p,
+// steps, cost in grain-sphere steps, wall seconds and measured rate; the manifest text) and
+// campaign.csv, the same table (campaign_csv.h).
 #pragma once
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +36,9 @@ struct CampaignRecord {
   std::filesystem::path work;
   std::string command_line;
   double wall_seconds = 0, fit_seconds = 0, report_seconds = 0;
-  const std::vector<CasePlan>* plans = nullptr;
+  int jobs = 1;                        // realisations run at once
+  std::optional<int> threads;          // of each simulation (unset: the scene's)
+  const std::vector<CasePlan>* plans = nullptr;  // one per realisation
   const std::vector<CaseRun>* runs = nullptr;
 };
 
@@ -48,7 +52,7 @@ double simulated_cost(const CampaignRecord& record);
 // manifest text (manifest_text: the file's bytes).
 std::string campaign_section(const CampaignRecord& record, const std::string& manifest_text);
 
-// campaign.csv: one row per case.
+// campaign.csv: one row per realisation.
 CsvTable campaign_table(const CampaignRecord& record);
 
 }  // namespace rodflow::campaign

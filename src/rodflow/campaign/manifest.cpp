@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 #include <cstdlib>
 #include <set>
 #include <toml++/toml.h>
@@ -88,6 +89,16 @@ class Reader {
     return out;
   }
 
+  // replicas = N: an integer in [1, kMaxReplicas].
+  int replicas(const toml::node& v, const std::string& where) const {
+    const auto* i = v.as_integer();
+    if (!i) fail(where, "expected a whole number of realisations");
+    if (i->get() < 1 || i->get() > kMaxReplicas)
+      fail(where, std::to_string(i->get()) + " is outside 1.." + std::to_string(kMaxReplicas) +
+                      " (each replica is a full simulation)");
+    return static_cast<int>(i->get());
+  }
+
   // Scene keys: each is tried on a scene of the preset, so that an unknown key or a bad value
   // is reported here, with the manifest's name, rather than when the case runs.
   Options scene_options(const toml::node& n, const std::string& where, const std::string& preset) const {
@@ -152,6 +163,7 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
   const Reader r(path);
   Options default_scene, default_analysis;
   const toml::node* default_scene_node = nullptr;
+  int default_replicas = 1;
   for (const auto& [k, v] : t) {
     const std::string key(k.str());
     if (key == "campaign") {
@@ -166,7 +178,8 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
         if (d == "scene") default_scene_node = &dv;  // checked per preset below
         else if (d == "analysis") default_analysis = r.options(dv, "defaults.analysis", kAnalysisKeys, "rodflow analyze");
         else if (d == "fit") m.fit = r.options(dv, "defaults.fit", kFitKeys, "rodflow fit");
-        else r.fail("defaults." + d, "unknown key (scene, analysis, fit)");
+        else if (d == "replicas") default_replicas = r.replicas(dv, "defaults.replicas");
+        else r.fail("defaults." + d, "unknown key (scene, analysis, fit, replicas)");
       }
     } else if (key == "case") {
       // read below, after the defaults
@@ -183,7 +196,7 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
   if (!cases) r.fail("case", "no [[case]] entries");
   const toml::array* a = cases->as_array();
   if (!a || !a->is_array_of_tables()) r.fail("case", "expected [[case]] tables");
-  std::set<std::string> names;
+  std::set<std::string> case_names, names;  // names: of the realisations (work file stems)
   for (std::size_t i = 0; i < a->size(); ++i) {
     const toml::table& ct = *a->get(i)->as_table();
     std::string where = "case[" + std::to_string(i + 1) + "]";
@@ -191,6 +204,7 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
     c.analysis = default_analysis;
     const toml::node *scene_node = nullptr, *import_node = nullptr, *analysis_node = nullptr;
     bool has_preset = false, has_dumps = false;
+    std::optional<int> replicas;
     for (const auto& [k, v] : ct) {
       const std::string key(k.str());
       const std::string at = where + "." + key;
@@ -220,6 +234,8 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
       } else if (key == "fit") {
         if (!v.is_boolean()) r.fail(at, "expected true or false");
         c.in_fit = v.as_boolean()->get();
+      } else if (key == "replicas") {
+        replicas = r.replicas(v, at);
       } else if (key == "scene") {
         scene_node = &v;
       } else if (key == "import") {
@@ -227,15 +243,23 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
       } else if (key == "analysis") {
         analysis_node = &v;
       } else {
-        r.fail(at, "unknown key (name, preset, scene, dumps, import, analysis, fit)");
+        r.fail(at, "unknown key (name, preset, scene, dumps, import, analysis, fit, replicas)");
       }
     }
     if (c.name.empty()) r.fail(where, "missing name");
     where = "case '" + c.name + "'";
     if (!valid_name(c.name)) r.fail(where, "the name must be a file name ([A-Za-z0-9_.-])");
-    if (!names.insert(c.name).second) r.fail(where, "two cases have this name");
+    if (!case_names.insert(c.name).second) r.fail(where, "two cases have this name");
     if (has_preset == has_dumps) r.fail(where, "give either preset (a minimal_dem scene) or dumps (a shipped dump)");
     c.simulated = has_preset;
+    if (!c.simulated && replicas && *replicas > 1)
+      r.fail(where + ".replicas", "a shipped dump is one realisation: replicas must be 1 (replicas are simulated)");
+    c.replicas = c.simulated ? replicas.value_or(default_replicas) : 1;
+    // Realisation names (realisation_name) share one namespace with the case names.
+    for (int k = 1; k <= c.replicas; ++k)
+      if (!names.insert(realisation_name(c, k)).second)
+        r.fail(where, "the name " + realisation_name(c, k) +
+                          " is used twice (case names and the realisation names <case>.r<k> share the work directory)");
     if (c.simulated) {
       if (import_node) r.fail(where + ".import", "only for dump cases");
       if (default_scene_node) c.scene = r.scene_options(*default_scene_node, "defaults.scene", c.preset);
@@ -250,6 +274,10 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
   if (std::none_of(m.cases.begin(), m.cases.end(), [](const Case& c) { return c.in_fit; }))
     r.fail("case", "every case has fit = false: nothing to fit");
   return m;
+}
+
+std::string realisation_name(const Case& c, int replica) {
+  return c.replicas == 1 ? c.name : c.name + ".r" + std::to_string(replica);
 }
 
 std::vector<std::string> to_arguments(const Options& options) {

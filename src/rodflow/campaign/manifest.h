@@ -6,7 +6,9 @@
 //   [[case]] name = "..."  preset = "cs"|"ss"|"ssh"  [case.scene] key = value ...   (minimal_dem)
 //   [[case]] name = "..."  dumps = ["liggghts/.../dump.txt.gz"]  [case.import] ...  (shipped dump)
 //            fit = false (optional: the case is a row of the report but not in the fit of b)
+//            replicas = N (optional, simulated cases: N independent realisations, seeds seed .. seed + N - 1)
 //            [case.analysis] ...
+//   [defaults] replicas = N    the replicas of every simulated case that does not set its own
 // Scene keys are those of `rodflow scene --set` (docs/scene-file.md); analysis, import and fit keys are
 // the long options of `rodflow analyze`, `rodflow import liggghts` and `rodflow fit` without the
 // leading dashes (`-` or `_`). Unknown keys and wrong types are DataErrors naming the file and key.
@@ -31,7 +33,13 @@ struct Case {
   std::vector<std::filesystem::path> dumps;  // shipped dumps, resolved to existing files
   Options import;                           // `rodflow import liggghts` options
   Options analysis;                         // defaults.analysis then case.analysis
+  int replicas = 1;                         // realisations (simulated cases; a dump is one)
 };
+
+// The most replicas a case may ask for: each one is a full simulation, so 100 replicas cost 100
+// times the case (the paper campaign at 100 replicas would be months on one machine), and the
+// spread of a mean is known to a few per cent well before that.
+inline constexpr int kMaxReplicas = 100;
 
 struct Manifest {
   std::filesystem::path path;
@@ -53,6 +61,10 @@ Manifest read_manifest(const std::filesystem::path& path, const std::filesystem:
 // "quick" -> <data_dir>/campaigns/quick.toml; anything ending in .toml (or containing a '/') is a
 // path. Throws UsageError when the file does not exist.
 std::filesystem::path find_manifest(const std::string& campaign, const std::filesystem::path& data_dir);
+
+// The name of a case's realisation k (1-based): the case's name when it has one replica, else
+// "<case>.r<k>" (the stem of its work files and its name in the fit and the report).
+std::string realisation_name(const Case& c, int replica);
 
 // Options as command-line arguments: {"strain_kinematic","2"} -> {"--strain-kinematic","2"};
 // a "true" flag option gives the flag alone, "false" nothing.

@@ -2,6 +2,7 @@
 #include "rodflow/campaign/plan.h"
 
 #include <cmath>
+#include <limits>
 
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
@@ -12,12 +13,18 @@
 namespace rodflow::campaign {
 namespace fs = std::filesystem;
 
-CasePlan plan_case(const Manifest& m, const Case& c, const fs::path& work_dir) {
+CasePlan plan_case(const Manifest& m, const Case& c, const fs::path& work_dir, int replica) {
+  if (replica < 1 || replica > c.replicas)
+    throw DataError(m.path.string() + ": case '" + c.name + "': no replica " + std::to_string(replica) + " (it has " +
+                    std::to_string(c.replicas) + ")");
   CasePlan p;
   p.spec = &c;
-  p.scene_file = work_dir / (c.name + ".scene.toml");
-  p.trajectory = work_dir / (c.name + ".h5");
-  p.analysis = work_dir / (c.name + ".analysis.h5");
+  p.name = realisation_name(c, replica);
+  p.group = c.name;
+  p.replica = replica;
+  p.scene_file = work_dir / (p.name + ".scene.toml");
+  p.trajectory = work_dir / (p.name + ".h5");
+  p.analysis = work_dir / (p.name + ".analysis.h5");
   if (!c.simulated) {
     for (const auto& d : c.dumps) p.dump_bytes += fs::file_size(d);
     return p;
@@ -25,10 +32,15 @@ CasePlan plan_case(const Manifest& m, const Case& c, const fs::path& work_dir) {
   scene::Scene s = scene::preset(scene::kind_from_string(c.preset));
   try {
     for (const auto& [k, v] : c.scene) scene::set(s, k, v);
+    if (s.seed > std::numeric_limits<std::int64_t>::max() - (c.replicas - 1))
+      throw DataError("seed " + std::to_string(s.seed) + " + " + std::to_string(c.replicas - 1) +
+                      " (replicas - 1) overflows a 64-bit seed");
+    s.seed += replica - 1;  // replica 1 is the case's own seed
     s = scene::resolve(s);
   } catch (const Error& e) {
     throw DataError(m.path.string() + ": case '" + c.name + "': " + e.what());
   }
+  p.seed = s.seed;
   p.scene_toml = scene::to_toml(s);
   p.scene_sha256 = sha256_hex(p.scene_toml);
   p.aspect_ratio = s.aspect_ratio;
@@ -46,6 +58,12 @@ CasePlan plan_case(const Manifest& m, const Case& c, const fs::path& work_dir) {
   p.simulated_time = p.steps * s.dt;
   p.cost = static_cast<double>(p.steps) * static_cast<double>(p.bodies * p.spheres_per_body);
   return p;
+}
+
+std::vector<CasePlan> plan_realisations(const Manifest& m, const Case& c, const fs::path& work_dir) {
+  std::vector<CasePlan> out;
+  for (int k = 1; k <= c.replicas; ++k) out.push_back(plan_case(m, c, work_dir, k));
+  return out;
 }
 
 ReuseCheck check_trajectory(const CasePlan& plan) {

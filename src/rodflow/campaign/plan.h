@@ -1,4 +1,6 @@
-// Campaign plan (issue 5 item 5): for each case of a manifest, the resolved scene (the same
+// Campaign plan (issue 5 item 5): for each realisation of each case of a manifest (a case with
+// replicas = N has N, named <case>.r1 .. <case>.rN, scene seed = the case's seed + k - 1; with
+// N = 1 the realisation is named as the case and keeps its seed), the resolved scene (the same
 // library calls as `rodflow scene --preset P --set k=v ...`: scene::preset, scene::set,
 // scene::resolve, scene::to_toml), its cost in grain-sphere steps (minimal_dem's work measure:
 // steps x spheres), the frames its trajectory must hold, the work file names, and whether an
@@ -9,13 +11,19 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "rodflow/campaign/manifest.h"
 
 namespace rodflow::campaign {
 
+// One realisation of a case: what it runs and where its files go.
 struct CasePlan {
   const Case* spec = nullptr;
+  std::string name;                  // realisation_name(): the work files' stem
+  std::string group;                 // the case's name (`rodflow analyze --group`)
+  int replica = 1;                   // 1..spec->replicas (`rodflow analyze --replica`)
+  std::int64_t seed = 0;             // simulated: the scene's insertion seed
   std::string scene_toml;            // simulated: the scene file's text
   std::string scene_sha256;          // of scene_toml
   double aspect_ratio = 0;           // simulated: R
@@ -29,8 +37,11 @@ struct CasePlan {
   std::filesystem::path scene_file, trajectory, analysis;  // work files
 };
 
-// Throws DataError naming the manifest and case when the scene does not resolve.
-CasePlan plan_case(const Manifest& m, const Case& c, const std::filesystem::path& work_dir);
+// Realisation `replica` (1..c.replicas) of a case. Throws DataError naming the manifest and case
+// when the scene does not resolve or its seed + replica - 1 overflows.
+CasePlan plan_case(const Manifest& m, const Case& c, const std::filesystem::path& work_dir, int replica = 1);
+// Every realisation of a case, replica 1 first.
+std::vector<CasePlan> plan_realisations(const Manifest& m, const Case& c, const std::filesystem::path& work_dir);
 
 enum class Reuse { kMissing, kReusable, kStale, kForeign };
 struct ReuseCheck {

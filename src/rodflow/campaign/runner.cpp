@@ -2,10 +2,15 @@
 // through child processes of this binary (runner.h).
 #include "rodflow/campaign/runner.h"
 
+#include <sched.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
+#include <thread>
 
+#include "rodflow/campaign/job_pool.h"
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/child_process.h"
 #include "rodflow/common/clock.h"
@@ -42,8 +47,7 @@ void append(Args& to, const Args& more) { to.insert(to.end(), more.begin(), more
 // The trajectory of one simulated case: simulated now, or reused.
 void produce_simulated(const CasePlan& p, bool simulate, const Args& thread_args, const fs::path& work,
                        const std::string& what, CaseRun& run) {
-  const Case& c = *p.spec;
-  const fs::path log = work / (c.name + ".simulate.json");
+  const fs::path log = work / (p.name + ".simulate.json");
   if (!simulate) {
     run.source = Source::kReused;
     try {  // what the run that made it cost, when its `rodflow simulate --json` output is there
@@ -71,9 +75,17 @@ void import_dumps(const CasePlan& p, const fs::path& work, const std::string& wh
   for (const auto& d : c.dumps) args.push_back(d.string());
   append(args, {"-o", p.trajectory.string(), "--json"});
   append(args, to_arguments(c.import));
-  run_self(args, work / (c.name + ".import.json"), what);
+  run_self(args, work / (p.name + ".import.json"), what);
   run.produce_seconds = sw.seconds();
   run.source = Source::kImported;
+}
+
+// `rodflow analyze` of a realisation into `out`: its identity, then the case's options.
+Args analyze_args(const CasePlan& p, const fs::path& out, const Args& options) {
+  Args a{"analyze", p.trajectory.string(), "-o", out.string(), "--json", "--group", p.group, "--replica",
+         std::to_string(p.replica)};
+  append(a, options);
+  return a;
 }
 
 // The analysis options of a case with --derivative replaced by method.
@@ -91,31 +103,33 @@ Args with_derivative(const Options& analysis, const std::string& method) {
   return a;
 }
 
-// b's systematic uncertainty from the shear-rate derivative (paper: not stated): the fit cases
-// analysed again with each other --derivative method and fitted alike. Returns METHOD=fit.json.
-Args derivative_fits(const CampaignPlan& plan, const std::vector<CaseRun>& runs, const Args& fit_extra,
+// b's systematic uncertainty from the shear-rate derivative (paper: not stated): the fit
+// realisations analysed again with each other --derivative method (up to `jobs` at once) and
+// fitted alike. Returns METHOD=fit.json.
+Args derivative_fits(const CampaignPlan& plan, const std::vector<CaseRun>& runs, const Args& fit_extra, int jobs,
                      const std::function<void(const std::string&)>& say) {
+  const auto& all = plan.realisations;
   std::string main_method = "inslice";
-  for (std::size_t i = 0; i < plan.cases.size(); ++i)
-    if (plan.cases[i].spec->in_fit && runs[i].analysis.contains("derivative") && runs[i].analysis["derivative"].is_string()) {
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].spec->in_fit && runs[i].analysis.contains("derivative") && runs[i].analysis["derivative"].is_string()) {
       main_method = runs[i].analysis["derivative"].get<std::string>();
       break;
     }
-  const bool any_in_fit = std::any_of(plan.cases.begin(), plan.cases.end(), [](const auto& p) { return p.spec->in_fit; });
+  std::vector<const CasePlan*> in_fit;
+  for (const auto& p : all)
+    if (p.spec->in_fit) in_fit.push_back(&p);
   Args fits;
   for (const char* method : {"inslice", "central", "spline"}) {
-    if (method == main_method || !any_in_fit) continue;
+    if (method == main_method || in_fit.empty()) continue;
     say(std::string("[reproduce] b with --derivative ") + method);
+    const auto out_of = [&](const CasePlan& p) { return plan.work / (p.name + "." + method + ".analysis.h5"); };
+    run_jobs(in_fit.size(), jobs, [&](std::size_t i) {
+      const CasePlan& p = *in_fit[i];
+      run_self(analyze_args(p, out_of(p), with_derivative(p.spec->analysis, method)),
+               plan.work / (p.name + "." + method + ".analyze.json"), p.name + ": analyze --derivative " + method);
+    });
     Args args{"fit"};
-    for (const auto& p : plan.cases) {
-      if (!p.spec->in_fit) continue;
-      const fs::path out = plan.work / (p.spec->name + "." + method + ".analysis.h5");
-      Args a{"analyze", p.trajectory.string(), "-o", out.string(), "--json"};
-      append(a, with_derivative(p.spec->analysis, method));
-      run_self(a, plan.work / (p.spec->name + "." + method + ".analyze.json"),
-               p.spec->name + ": analyze --derivative " + method);
-      args.push_back(out.string());
-    }
+    for (const CasePlan* p : in_fit) args.push_back(out_of(*p).string());
     const fs::path out = plan.work / (std::string("fit.") + method + ".json");
     append(args, {"-o", out.string()});
     append(args, fit_extra);
@@ -136,7 +150,21 @@ bool RunnerOptions::IsValid(std::string* why) const {
   if (campaign.empty()) return fail("campaign: a name or a manifest file is needed");
   if (!(rate > 0) || !std::isfinite(rate)) return fail("rate must be positive (--rate)");
   if (threads && *threads < 0) return fail("threads must be >= 0");
+  if (jobs < 1 || jobs > kMaxJobs) return fail("jobs must be in 1.." + std::to_string(kMaxJobs) + " (--jobs)");
   return true;
+}
+
+int available_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+std::optional<int> simulation_threads(const RunnerOptions& o, int cores) {
+  if (o.threads) return o.threads;
+  if (o.jobs > 1) return std::max(1, cores / o.jobs);
+  return std::nullopt;
 }
 
 void plan_campaign(const RunnerOptions& o, CampaignPlan& plan) {
@@ -147,17 +175,18 @@ void plan_campaign(const RunnerOptions& o, CampaignPlan& plan) {
   plan.manifest = read_manifest(plan.manifest_path, data_dir);
   plan.work = o.work ? *o.work : fs::path("runs") / plan.manifest.name;
   plan.output = o.output ? *o.output : fs::path("reports") / plan.manifest.name;
-  plan.cases.clear();
+  plan.realisations.clear();
   plan.total_cost = 0;
-  for (const auto& c : plan.manifest.cases) {
-    plan.cases.push_back(plan_case(plan.manifest, c, plan.work));
-    plan.total_cost += plan.cases.back().cost;
-  }
+  for (const auto& c : plan.manifest.cases)
+    for (CasePlan& p : plan_realisations(plan.manifest, c, plan.work)) {
+      plan.total_cost += p.cost;
+      plan.realisations.push_back(std::move(p));
+    }
 }
 
 DryRun dry_run(const CampaignPlan& plan, const RunnerOptions& o) {
   DryRun d;
-  for (const auto& p : plan.cases) {
+  for (const auto& p : plan.realisations) {
     std::string state = "import";
     if (p.spec->simulated) {
       const auto r = check_trajectory(p);
@@ -178,8 +207,11 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
   const Stopwatch clock;
   const Manifest& m = plan.manifest;
   const fs::path& work = plan.work;
-  const std::size_t n = plan.cases.size();
+  const auto& all = plan.realisations;
+  const std::size_t n = all.size();
+  std::mutex lock;  // progress lines and the ETA's counters, shared by the jobs
   auto say = [&](const std::string& line) {
+    const std::lock_guard<std::mutex> hold(lock);
     if (o.progress) o.progress(line);
   };
   fs::create_directories(work);
@@ -187,7 +219,7 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
   double remaining = 0;
   std::vector<bool> to_simulate(n, false);
   for (std::size_t i = 0; i < n; ++i) {
-    const auto& p = plan.cases[i];
+    const auto& p = all[i];
     if (!p.spec->simulated) continue;
     const auto r = check_trajectory(p);
     if (r.state == Reuse::kForeign)
@@ -197,35 +229,48 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
     if (to_simulate[i]) remaining += p.cost;
     if (r.state == Reuse::kStale) say("rodflow reproduce: " + p.trajectory.string() + " will be re-simulated: " + r.reason);
   }
-  double rate = o.rate, measured_cost = 0, measured_seconds = 0;
-  auto progress = [&](std::size_t i, const std::string& stage) {
-    say("[reproduce " + std::to_string(i + 1) + "/" + std::to_string(n) + "] " + plan.cases[i].spec->name + ": " + stage +
-        "  elapsed " + hms(clock.seconds()) + "  ETA " + hms(remaining / rate));
+  // Before a run is measured, o.rate is the machine's; after, the measured rate of one job times
+  // the jobs running together.
+  double measured_cost = 0, measured_seconds = 0;
+  auto eta = [&] {
+    const double rate = measured_seconds > 0 ? measured_cost / measured_seconds * o.jobs : o.rate;
+    return hms(remaining / rate);
   };
-  const Args thread_args = o.threads ? Args{"--threads", std::to_string(*o.threads)} : Args{};
+  auto progress = [&](std::size_t i, const std::string& stage) {
+    std::string line;
+    {
+      const std::lock_guard<std::mutex> hold(lock);
+      line = "[reproduce " + std::to_string(i + 1) + "/" + std::to_string(n) + "] " + all[i].name + ": " + stage +
+             "  elapsed " + hms(clock.seconds()) + "  ETA " + eta();
+    }
+    say(line);
+  };
+  const std::optional<int> threads = simulation_threads(o, available_cores());
+  const Args thread_args = threads ? Args{"--threads", std::to_string(*threads)} : Args{};
 
   CampaignSummary s;
   s.runs.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const CasePlan& p = plan.cases[i];
+  run_jobs(n, o.jobs, [&](std::size_t i) {
+    const CasePlan& p = all[i];
     const Case& c = *p.spec;
     CaseRun& run = s.runs[i];
-    const std::string what = m.path.string() + ": case '" + c.name + "'";
+    const std::string what = m.path.string() + ": case '" + p.name + "'";
     if (c.simulated) {
       if (!fs::exists(p.scene_file) || read_input_file(p.scene_file) != p.scene_toml)
         write_text_atomically(p.scene_file, p.scene_toml);
-      char stage[160];
+      char stage[200];
       if (to_simulate[i])
-        std::snprintf(stage, sizeof stage, "simulate (%s, R = %g, %lld bodies, %lld steps, %.3g grain-sphere steps)",
-                      c.preset.c_str(), p.aspect_ratio, static_cast<long long>(p.bodies),
+        std::snprintf(stage, sizeof stage,
+                      "simulate (%s, R = %g, seed %lld, %lld bodies, %lld steps, %.3g grain-sphere steps)",
+                      c.preset.c_str(), p.aspect_ratio, static_cast<long long>(p.seed), static_cast<long long>(p.bodies),
                       static_cast<long long>(p.steps), p.cost);
       progress(i, to_simulate[i] ? std::string(stage) : "reuse " + p.trajectory.string() + " (complete, same scene sha256)");
       produce_simulated(p, to_simulate[i], thread_args, work, what, run);
       if (to_simulate[i]) {
+        const std::lock_guard<std::mutex> hold(lock);
         measured_cost += p.cost;
-        measured_seconds += run.produce_seconds;
+        measured_seconds += run.produce_seconds;  // includes set-up and output
         remaining -= p.cost;
-        rate = measured_cost / std::max(1e-9, measured_seconds);  // includes set-up and output
       }
     } else {
       progress(i, "import " + std::to_string(c.dumps.size()) + " dump file(s)");
@@ -233,27 +278,25 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
     }
     progress(i, "analyze");
     const Stopwatch sw;
-    Args args{"analyze", p.trajectory.string(), "-o", p.analysis.string(), "--json"};
-    append(args, to_arguments(c.analysis));
-    const fs::path log = work / (c.name + ".analyze.json");
-    run_self(args, log, what);
+    const fs::path log = work / (p.name + ".analyze.json");
+    run_self(analyze_args(p, p.analysis, to_arguments(c.analysis)), log, what);
     run.analyze_seconds = sw.seconds();
     run.analysis = read_json_file(log, "rodflow analyze --json");
-  }
+  });
 
-  // Fit over the cases with fit = true, report over all.
+  // Fit over the realisations with fit = true, report over all.
   say("[reproduce] fit and report  elapsed " + hms(clock.seconds()));
   const Stopwatch fit_clock;
   const fs::path fit_json = work / "fit.json";
   Args fit_args{"fit"};
-  for (const auto& p : plan.cases)
+  for (const auto& p : all)
     if (p.spec->in_fit) fit_args.push_back(p.analysis.string());
   append(fit_args, {"-o", fit_json.string()});
   const Args fit_extra = to_arguments(m.fit);
   append(fit_args, fit_extra);
   run_self(fit_args, work / "fit.out", m.path.string() + ": fit");
   s.fit = read_json_file(fit_json, "rodflow fit");
-  const Args derivatives = derivative_fits(plan, s.runs, fit_extra, [&](const std::string& line) {
+  const Args derivatives = derivative_fits(plan, s.runs, fit_extra, o.jobs, [&](const std::string& line) {
     say(line + "  elapsed " + hms(clock.seconds()));
   });
   const double fit_seconds = fit_clock.seconds();
@@ -261,7 +304,7 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
   const Stopwatch report_clock;
   const fs::path staged = work / "report";
   Args report_args{"report", "--fit", fit_json.string()};
-  for (const auto& p : plan.cases) report_args.push_back(p.analysis.string());
+  for (const auto& p : all) report_args.push_back(p.analysis.string());
   for (const auto& d : derivatives) append(report_args, {"--fit-derivative", d});
   append(report_args, {"-o", staged.string(), "--title", m.title, "--json"});
   run_self(report_args, work / "report.json", m.path.string() + ": report");
@@ -270,8 +313,9 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
 
   // The campaign's own page section and table, then the directory into place as a whole.
   s.wall_seconds = clock.seconds();
-  const CampaignRecord record{&m, plan.manifest_path, work, o.command_line, s.wall_seconds, fit_seconds,
-                              report_seconds, &plan.cases, &s.runs};
+  const CampaignRecord record{&m,           plan.manifest_path, work,    o.command_line,       s.wall_seconds,
+                              fit_seconds,  report_seconds,     o.jobs,  threads,              &plan.realisations,
+                              &s.runs};
   s.simulated_cost = simulated_cost(record);
   report::DirectoryOutput out(plan.output);
   fs::copy(staged, out.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);

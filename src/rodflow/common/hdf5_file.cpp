@@ -47,6 +47,12 @@ void Writer::attribute(const std::string& object, const std::string& name, doubl
   write_scalar_attribute(name_, obj.get(), name, value);
 }
 
+void Writer::integer_attribute(const std::string& object, const std::string& name, std::int64_t value) {
+  group(object);
+  Handle obj = check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), H5Oclose, name_, "cannot open " + object);
+  write_scalar_attribute(name_, obj.get(), name, value);
+}
+
 void Writer::attribute(const std::string& object, const std::string& name, const std::string& value) {
   group(object);
   Handle obj = check(H5Oopen(file_.get(), object.c_str(), H5P_DEFAULT), H5Oclose, name_, "cannot open " + object);

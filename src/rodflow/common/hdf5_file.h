@@ -31,6 +31,8 @@ class Writer {
   void attribute(const std::string& object, const std::string& name, const char* value) {
     attribute(object, name, std::string(value));
   }
+  // A scalar 64-bit integer attribute (a count or an index that must read back as an integer).
+  void integer_attribute(const std::string& object, const std::string& name, std::int64_t value);
   // Closes the file (flushing it); the destructor closes without reporting.
   void close();
 

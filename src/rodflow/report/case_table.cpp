@@ -1,3 +1,4 @@
+// The report's case table, b by definition and by derivative method, the relations (case_table.h).
 #include "rodflow/report/case_table.h"
 
 #include <algorithm>
@@ -63,7 +64,7 @@ std::vector<bool> used_slices(const analysis::CaseResult& r, const std::string& 
   std::vector<bool> used(p.z.size(), false);
   for (std::size_t k = 0; k < used.size(); ++k) {
     const bool order_ok = spheres || (std::isfinite(S[k]) && S[k] >= 0.0 && S[k] <= 1.0);
-    used[k] = p.kinematic_ok[k] != 0 && (!require_orientation_ok || p.orientation_ok[k] != 0) &&
+    used[k] = p.kinematic_ok[k] != 0 && (!require_orientation_ok || spheres || p.orientation_ok[k] != 0) &&
               std::isfinite(p.omega_paper[k]) && std::isfinite(p.gdot[k]) && p.gdot[k] > 0.0 && order_ok;
   }
   return used;
@@ -74,6 +75,9 @@ CaseRow case_row(const ReportCase& c, const std::string& definition, bool requir
   const analysis::CaseResult& r = f.result;
   CaseRow row;
   row.name = c.name;
+  row.group = r.options.group.empty() ? c.name : r.options.group;
+  row.replica = r.options.replica;
+  row.seed = scene_number(f, "seed");
   const auto kind = f.scene.strings.find("kind");
   row.kind = kind != f.scene.strings.end() && !kind->second.empty() ? kind->second : r.setup.kind;
   row.R = r.global.aspect_ratio;
@@ -88,18 +92,25 @@ CaseRow case_row(const ReportCase& c, const std::string& definition, bool requir
   row.theta_bar = r.global.theta_bar;
   row.theta_bar_err = r.global.theta_bar_err;
   const std::vector<bool> used = used_slices(r, definition, require_orientation_ok);
-  double phi_sum = 0;
+  double phi_sum = 0, phi_var = 0;
   int phi_n = 0;
   for (std::size_t k = 0; k < used.size(); ++k) {
     if (!used[k]) continue;
     ++row.slices_used;
     if (std::isfinite(r.profiles.phi[k])) {
       phi_sum += r.profiles.phi[k];
+      const double e = k < r.profiles.phi_err.size() ? r.profiles.phi_err[k] : kNaN;
+      phi_var += e * e;
       ++phi_n;
     }
   }
+  // The fit's own count when the case is in it (it knows which slices it took).
+  if (c.fit) row.slices_used = c.fit->points;
   row.slices_total = static_cast<int>(used.size());
   row.phi = phi_n ? phi_sum / phi_n : kNaN;
+  row.phi_err = phi_n ? std::sqrt(phi_var) / phi_n : kNaN;
+  row.k_analysis = r.global.k;
+  row.k_analysis_err = r.global.k_err;
   if (c.fit) {
     row.k = c.fit->k;
     row.k_err = std::isfinite(c.fit->k_err_scaled) ? c.fit->k_err_scaled : c.fit->k_err;
@@ -119,12 +130,13 @@ Table case_table(const std::vector<CaseRow>& rows, const std::string& definition
   t.caption = "Cases: S (" + definition +
               ") and theta_bar over the orientation_ok slices, phi averaged over the slices used, k of "
               "omega_paper = -k gdot (paper Eq. 2, alpha = 2k)";
-  t.header = {"case", "scene", "R", "mu_p", "mu_w", "L_y", "M_tilde", "V_tilde", "psi [deg]", "S ± err",
-              "theta_bar [deg]", "phi", "k ± err", "alpha = 2k", "slices used"};
+  t.header = {"case", "group", "replica", "seed", "scene", "R", "mu_p", "mu_w", "L_y", "M_tilde", "V_tilde",
+              "psi [deg]", "S ± err", "theta_bar [deg]", "phi", "k ± err", "alpha = 2k", "slices used"};
   for (const CaseRow& r : rows) {
     std::string k = cell_err(r.k, r.k_err);
     if (r.k_source != "fit" && k != "–") k += " (analysis)";
-    t.rows.push_back({r.name, r.kind.empty() ? "–" : r.kind, cell(r.R), cell(r.mu_p), cell(r.mu_w), cell(r.ly),
+    t.rows.push_back({r.name, r.group, r.replica > 0 ? std::to_string(r.replica) : "–",
+                      std::isfinite(r.seed) ? format_value(r.seed, 17) : "–", r.kind.empty() ? "–" : r.kind, cell(r.R), cell(r.mu_p), cell(r.mu_w), cell(r.ly),
                       cell(r.m_tilde), cell(r.v_tilde), cell(r.psi_deg), cell_err(r.S, r.S_err), cell(r.theta_bar, 3),
                       cell(r.phi, 3), k, cell_err(r.alpha, r.alpha_err),
                       std::to_string(r.slices_used) + "/" + std::to_string(r.slices_total)});

@@ -11,6 +11,7 @@
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
+#include "rodflow/report/case_spread.h"
 #include "rodflow/report/case_table.h"
 #include "rodflow/report/directory_output.h"
 #include "rodflow/report/fit_result.h"
@@ -152,6 +153,7 @@ ReportSummary write_report(const ReportOptions& options) {
   std::vector<CaseRow> rows;
   for (const auto& c : cases) rows.push_back(case_row(c, fit.order_parameter, fit.require_orientation_ok));
   const Table t_cases = case_table(rows, fit.order_parameter);
+  const Table t_spread = spread_table(case_spread(rows), fit.order_parameter);
   const Table t_b = definition_table(fit);
   const Table t_rel = relations_table(fit);
   const bool systematic = !derivative_fits.empty();
@@ -168,13 +170,15 @@ ReportSummary write_report(const ReportOptions& options) {
     summary.files.push_back(name);
   };
   write("cases.csv", to_csv(t_cases));
+  write("case_spread.csv", to_csv(t_spread));
   write("b_by_definition.csv", to_csv(t_b));
   if (systematic) write("b_by_derivative.csv", to_csv(t_deriv));
   write("relations.csv", to_csv(t_rel));
   write("inputs.csv", to_csv(t_inputs));
   std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
                     utc_timestamp() + "\n";
-  tex += to_latex(t_cases, "tab:cases") + "\n" + to_latex(t_b, "tab:b") + "\n";
+  tex += to_latex(t_cases, "tab:cases") + "\n" + to_latex(t_spread, "tab:case-spread") + "\n" +
+         to_latex(t_b, "tab:b") + "\n";
   if (systematic) tex += to_latex(t_deriv, "tab:b-derivative") + "\n";
   tex += to_latex(t_rel, "tab:relations");
   write("tables.tex", tex);
@@ -233,6 +237,7 @@ ReportSummary write_report(const ReportOptions& options) {
   if (systematic) md << md_table(t_deriv);
   md << "### Comparison relations (paper Sec. III: spheres, Jeffery, Talbot et al.)\n\n" << md_table(t_rel);
   md << "## Cases\n\n" << md_table(t_cases);
+  md << "## Realisation spread\n\n" << md_table(t_spread);
   md << "## Figures\n\n" << figs.str();
   if (!summary.notices.empty()) {
     md << "## Notes\n\n";

@@ -3,12 +3,14 @@
 //   <output>/report.md     the main page: the fit line exactly as `rodflow fit` printed it, b for
 //                          each S definition (paper Eq. 2), b for each shear-rate derivative
 //                          method when fits for them are given (systematic beside statistical),
-//                          the Jeffery/Talbot comparison numbers, the case table, the figures
+//                          the Jeffery/Talbot comparison numbers, the case table, the
+//                          realisation spread table, the figures
 //                          (paper Figs. 2-5, paper_figures.h), notes, and provenance (rodflow
 //                          version, every input file with its sha256, options, command line, date)
 //   <output>/tables.tex    the tables as LaTeX (booktabs)
-//   <output>/*.csv         every table as CSV: cases, b_by_definition, b_by_derivative (when
-//                          given), relations, inputs
+//   <output>/*.csv         every table as CSV: cases (one row per realisation), case_spread (the
+//                          spread between a case's realisations, case_spread.h), b_by_definition,
+//                          b_by_derivative (when given), relations, inputs
 //   <output>/figures/      <name>.gp, and .png and .svg when gnuplot is installed
 // Every number is computed from the input files at this run. The directory is written as a whole:
 // into a temporary sibling, renamed over <output> only when everything succeeded (an existing
