@@ -41,6 +41,11 @@ struct AnalysisOptions {
   std::size_t min_blocks = 8;
   double drift_threshold = 2.0;        // |z| above which a slice drifts (drift_test.h)
   ZoneOptions zones;
+  // Which realisation this is (a campaign's replicas; docs/analysis-file.md, /parameters): the
+  // case it realises ("": not given, readers take the case name) and its replica number
+  // (1-based; 0: not a replica). Recorded only; the analysis does not depend on them.
+  std::string group;
+  int replica = 0;
 
   // False (with the offending field named in *why) for a value the analysis cannot use.
   bool IsValid(std::string* why) const;

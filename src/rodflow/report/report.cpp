@@ -11,6 +11,7 @@
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
+#include "rodflow/report/case_spread.h"
 #include "rodflow/report/case_table.h"
 #include "rodflow/report/claim_inputs.h"
 #include "rodflow/report/claims.h"
@@ -157,6 +158,7 @@ ReportSummary write_report(const ReportOptions& options) {
   const Table t_cases = case_table(rows, fit.order_parameter);
   std::vector<SteadinessRow> steadiness;
   for (const auto& c : cases) steadiness.push_back(steadiness_row(c.name, c.analysis));
+  const Table t_spread = spread_table(case_spread(rows), fit.order_parameter);
   const Table t_b = definition_table(fit);
   const Table t_rel = relations_table(fit);
   const Table t_claims = claims_table(evaluate_claims(claim_inputs(cases, rows, fit)));
@@ -174,6 +176,7 @@ ReportSummary write_report(const ReportOptions& options) {
     summary.files.push_back(name);
   };
   write("cases.csv", to_csv(t_cases));
+  write("case_spread.csv", to_csv(t_spread));
   write("b_by_definition.csv", to_csv(t_b));
   if (systematic) write("b_by_derivative.csv", to_csv(t_deriv));
   write("relations.csv", to_csv(t_rel));
@@ -182,7 +185,8 @@ ReportSummary write_report(const ReportOptions& options) {
   write("steadiness.csv", to_csv(steadiness_csv_table(steadiness)));
   std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
                     utc_timestamp() + "\n";
-  tex += to_latex(t_cases, "tab:cases") + "\n" + to_latex(t_b, "tab:b") + "\n";
+  tex += to_latex(t_cases, "tab:cases") + "\n" + to_latex(t_spread, "tab:case-spread") + "\n" +
+         to_latex(t_b, "tab:b") + "\n";
   if (systematic) tex += to_latex(t_deriv, "tab:b-derivative") + "\n";
   tex += to_latex(t_rel, "tab:relations") + "\n" + to_latex(t_claims, "tab:claims");
   write("tables.tex", tex);
@@ -242,6 +246,7 @@ ReportSummary write_report(const ReportOptions& options) {
   md << "### Comparison relations (paper Sec. III: spheres, Jeffery, Talbot et al.)\n\n" << md_table(t_rel);
   md << "## The paper's claims, one by one\n\n" << md_table(t_claims);
   md << "## Cases\n\n" << md_table(t_cases);
+  md << "## Realisation spread\n\n" << md_table(t_spread);
   md << steadiness_section(steadiness);
   md << "## Figures\n\n" << figs.str();
   if (!summary.notices.empty()) {
