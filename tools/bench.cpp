@@ -13,6 +13,7 @@ void register_bench(CLI::App& root) {
   register_bench_accuracy(*bench);
   register_bench_stability(*bench);
   register_bench_crosscheck(*bench);
+  register_bench_coverage(*bench);
 }
 
 }  // namespace rodflow::tools

@@ -26,6 +26,7 @@ void register_bench_analyze(CLI::App& bench);  // tools/bench_analyze.cpp
 void register_bench_accuracy(CLI::App& bench);   // tools/bench_accuracy.cpp
 void register_bench_stability(CLI::App& bench);  // tools/bench_stability.cpp
 void register_bench_crosscheck(CLI::App& bench);  // tools/bench_crosscheck.cpp
+void register_bench_coverage(CLI::App& bench);    // tools/bench_coverage.cpp
 
 // The command line as typed, for provenance.
 const std::string& command_line();

@@ -3,8 +3,9 @@
 // (CASE.analysis.h5) and/or CSV profile tables (docs/fit-csv.md), optionally listed in a manifest
 // (fit/fit_inputs.h). Writes the fit result JSON (docs/fit-result.md, fit/fit_result_file.h)
 // atomically and prints the fit line
-//   b = 2.61 ± 0.05 (95% CI 2.50–2.72), chi2/dof 1.3, 12 cases, 143 points
-// followed by b for the other S definitions and the comparison relations. Bad input: one line
+//   b = 2.61 ± 0.05 (95% CI 2.50–2.72, jackknife-t over 12 realisations), chi2/dof 1.3, ...
+// followed by b for the other S definitions, the spheres' k against 1/2, the functional forms'
+// AIC and the comparison relations. Bad input: one line
 // naming the file, exit 1; bad options: exit 2.
 #include <cstdio>
 #include <iostream>
@@ -29,9 +30,11 @@ struct Options {
   double loss_scale = 1.0;
   std::string residual = "absolute";
   double fixed_b = 0.0;  // 0: fit
+  std::string ci_method = "jackknife-t";
   int bootstrap = 1000;
   std::uint64_t seed = 1;
   bool all_orientations = false;
+  bool keep_drifting = false;
   bool json = false;
   bool verbose = false;
 };
@@ -43,11 +46,15 @@ void run_fit(const Options& opt) {
   if (!fit::from_string(opt.loss, &co.loss)) throw UsageError("--loss: '" + opt.loss + "' is not none, huber or cauchy");
   if (!fit::from_string(opt.residual, &co.residual))
     throw UsageError("--residual: '" + opt.residual + "' is not absolute, relative or log");
+  if (!fit::from_string(opt.ci_method, &co.interval) ||
+      (co.interval != fit::CiMethod::kJackknifeT && co.interval != fit::CiMethod::kBootstrapT))
+    throw UsageError("--ci-method: '" + opt.ci_method + "' is not jackknife-t or bootstrap-t");
   co.loss_scale = opt.loss_scale;
   if (opt.fixed_b != 0.0) co.fixed_b = opt.fixed_b;
   co.bootstrap_samples = opt.bootstrap;
   co.seed = opt.seed;
   co.require_orientation_ok = !opt.all_orientations;
+  co.keep_drifting = opt.keep_drifting;
   std::string why;
   if (!co.IsValid(&why)) throw UsageError(why);
 
@@ -75,6 +82,13 @@ void run_fit(const Options& opt) {
   std::cout << best.BriefReport() << "\n";
   for (std::size_t i = 1; i < by_def.size(); ++i)
     std::cout << "  " << fit::to_string(by_def[i].order_parameter) << ": " << by_def[i].BriefReport() << "\n";
+  std::cout << "  " << best.spheres.BriefReport() << "\n";
+  if (best.forms.preferred) {
+    std::cout << "  functional forms (AIC weight):";
+    for (const auto& f : best.forms.forms)
+      std::cout << " " << fit::form_formula(f.form) << " " << (f.ok ? std::to_string(f.aic_weight).substr(0, 5) : "n/a");
+    std::cout << "; preferred " << fit::form_formula(*best.forms.preferred) << "\n";
+  }
   std::cout << "  relations chi2/dof:";
   for (const auto& r : relations) {
     char buf[64];
@@ -108,9 +122,13 @@ void register_fit(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--residual", opt->residual, "absolute | relative | log (Fig. 4 inset)")->capture_default_str();
   cmd->add_option("--fixed-b", opt->fixed_b, "evaluate at this b instead of fitting");
-  cmd->add_option("--bootstrap", opt->bootstrap, "bootstrap samples over cases (0: interval from the covariance)")
+  cmd->add_option("--ci-method", opt->ci_method,
+                  "error and 95% interval of b over realisations: jackknife-t | bootstrap-t")
+      ->capture_default_str();
+  cmd->add_option("--bootstrap", opt->bootstrap, "bootstrap-t samples (0: interval from the covariance)")
       ->capture_default_str();
   cmd->add_option("--seed", opt->seed, "bootstrap seed")->capture_default_str();
+  cmd->add_flag("--keep-drifting", opt->keep_drifting, "use slices that fail the drift test (steady_ok = 0)");
   cmd->add_flag("--all-orientations", opt->all_orientations,
                 "use slices that are kinematic_ok but not orientation_ok in the collapse fit");
   cmd->add_option("-o,--output", opt->output, "fit result JSON (docs/fit-result.md)")->required();

@@ -1,6 +1,9 @@
 // The global collapse fit of the paper's Eq. 2 (collapse_fit.h) on synthetic cases with a known
-// exponent b: recovery inside the interval, interval coverage over seeds, and the options
-// (fixed b, robust losses, relative and log residuals, the three S definitions).
+// exponent b: recovery inside the interval, interval coverage over seeds, the interval over
+// realisations (jackknife-t, bootstrap-t, the covariance fallback for one realisation), spheres
+// left out of b, the drift test's slices, and the options (fixed b, robust losses, relative and
+// log residuals, the three S definitions). The coverage on campaign-shaped data with replicas is
+// tests/fit/test_collapse_coverage.cpp.
 #include "rodflow/fit/collapse_fit.h"
 
 #include <cmath>
@@ -33,19 +36,24 @@ TEST(CollapseFit, RecoversKnownBInsideItsInterval) {
   EXPECT_TRUE(s.weighted);
   EXPECT_EQ(s.n_cases, 8);
   EXPECT_EQ(s.n_points, 8 * 12);
-  EXPECT_EQ(s.ci_method, CiMethod::kBootstrapCases);
+  EXPECT_EQ(s.ci_method, CiMethod::kJackknifeT);
+  EXPECT_EQ(s.n_realisations, 8);
+  EXPECT_EQ(s.n_groups, 8);  // no group recorded: each case is its own
+  EXPECT_EQ(s.ci_dof, 7);
   // One data set: the truth within 3 standard errors. (Whether the 95% interval holds the truth
   // is a 1-in-20 coin per data set; its rate is what IntervalCoverageOverSeeds tests.)
   EXPECT_LT(std::abs(s.b - spec.b), 3 * s.b_err);
   EXPECT_GT(s.b_err, 0);
-  // The interval brackets the estimate, and its width agrees with the covariance's
-  // 2 x 1.96 b_err within a factor 3 (8 resampled cases estimate a spread to ~30%).
-  EXPECT_LT(s.ci95[0], s.b);
-  EXPECT_GT(s.ci95[1], s.b);
-  const double width = s.ci95[1] - s.ci95[0], nominal = 2 * stats::kNormalQuantile95TwoSided * s.b_err;
-  EXPECT_GT(width, nominal / 3);
-  EXPECT_LT(width, nominal * 3);
-  EXPECT_EQ(s.bootstrap_used, 200);
+  // One method: the interval is b ± t se, and the printed ± its half-width / 1.96.
+  constexpr double kRoundOff = 1e-12;  // a few operations on O(1) doubles
+  EXPECT_NEAR(s.ci95[1] - s.b, s.t_quantile * s.b_se, kRoundOff);
+  EXPECT_NEAR(s.b - s.ci95[0], s.t_quantile * s.b_se, kRoundOff);
+  EXPECT_NEAR(s.b_err * stats::kNormalQuantile95TwoSided, s.ci95[1] - s.b, kRoundOff);
+  // The jackknife se agrees with the covariance error within a factor 3 (8 realisations
+  // estimate a spread to ~25%; the data have no scatter beyond the stated errors).
+  EXPECT_GT(s.b_se, s.b_err_covariance / 3);
+  EXPECT_LT(s.b_se, s.b_err_covariance * 3);
+  for (const auto& c : s.cases) EXPECT_TRUE(std::isfinite(c.b_without)) << c.name;
   // Errors equal the noise: chi2/dof of 95 dof is 1 +- 0.15 (1 sd); allow 3 sd.
   EXPECT_NEAR(s.chi2_dof, 1.0, kChi2Dof);
   EXPECT_GT(s.reweighting_iterations, 1);  // sigma depends on b through the S error
@@ -60,12 +68,11 @@ TEST(CollapseFit, RecoversKnownBInsideItsInterval) {
 }
 
 TEST(CollapseFit, IntervalCoverageOverSeeds) {
-  // 50 synthetic data sets: the 95% intervals should contain the true b about 47.5 times.
-  // The percentile bootstrap over 8 cases undercovers a little (few resampling units: measured
-  // over 100 other seeds, 88-89% for 6 and 8 cases, 93% for 16; b +- 1.96 b_err covers 95-96%).
-  // Accept 42-50 (84%; the binomial sd at 0.9 is 2.1 of 50) — a broken interval, e.g. one from
-  // errors off by a factor 2 (covers ~68% or ~99.99%) or a bootstrap that refits the full data
-  // each time (zero width), fails; the rms pull bounds catch an error scale off by more than a third.
+  // 50 synthetic data sets without scatter between cases: the 95% intervals (jackknife-t over the
+  // 8 cases) should contain the true b about 47.5 times, and so should b ± 1.96 x the covariance
+  // error (the stated errors are the whole noise here). Accept 42-50 (84%; the binomial sd at 0.95
+  // is 1.5 of 50): an interval from errors off by a factor 2 (covers ~68%) or of zero width fails;
+  // the rms pull bounds (covariance error) catch an error scale off by more than a third.
   SyntheticSpec spec;
   int covered_bootstrap = 0, covered_covariance = 0;
   double pull2 = 0;
@@ -77,10 +84,10 @@ TEST(CollapseFit, IntervalCoverageOverSeeds) {
     const CollapseFitSummary s = CollapseFit(o).compute(cases);
     ASSERT_TRUE(s.ok) << s.message;
     covered_bootstrap += s.ci95[0] <= spec.b && spec.b <= s.ci95[1];
-    covered_covariance += std::abs(s.b - spec.b) <= 1.959963984540054 * s.b_err;
-    pull2 += (s.b - spec.b) * (s.b - spec.b) / (s.b_err * s.b_err);
+    covered_covariance += std::abs(s.b - spec.b) <= 1.959963984540054 * s.b_err_covariance;
+    pull2 += (s.b - spec.b) * (s.b - spec.b) / (s.b_err_covariance * s.b_err_covariance);
   }
-  std::printf("coverage over %d seeds: bootstrap %d, covariance %d; rms pull %.3f\n", seeds, covered_bootstrap,
+  std::printf("coverage over %d seeds: jackknife-t %d, covariance %d; rms pull %.3f\n", seeds, covered_bootstrap,
               covered_covariance, std::sqrt(pull2 / seeds));
   EXPECT_GE(covered_bootstrap, 42);
   EXPECT_GE(covered_covariance, 42);
@@ -106,7 +113,7 @@ TEST(CollapseFit, FixedBEvaluatesWithoutFitting) {
   // The fitted b minimises chi2, so its chi2 is below the fixed-b evaluation at the truth.
   const CollapseFitSummary fitted = CollapseFit(quick_options(0)).compute(cases);
   EXPECT_LE(fitted.chi2, at_truth.chi2 + 1e-9);
-  EXPECT_EQ(fitted.ci_method, CiMethod::kCovariance);
+  EXPECT_EQ(fitted.ci_method, CiMethod::kJackknifeT);
 }
 
 TEST(CollapseFit, RobustLossResistsOutliers) {
@@ -187,13 +194,74 @@ TEST(CollapseFit, SpheresTakeZeroOrderAndFlagsFilterSlices) {
   cases[1].S_by[0][0] = 5.0;  // garbage in a slice that is not orientation-ok
   const CollapseFitSummary s = CollapseFit(quick_options(0)).compute(cases);
   ASSERT_TRUE(s.ok);
-  EXPECT_EQ(s.n_points, 9 * 12 - 1);
+  // Spheres carry no information on b: not in the points, dof or resampling units.
+  EXPECT_EQ(s.n_points, 8 * 12 - 1);
+  EXPECT_EQ(s.n_sphere_points, 12);
+  EXPECT_EQ(s.dof, 8 * 12 - 2);
+  EXPECT_EQ(s.n_realisations, 8);
   EXPECT_EQ(s.n_excluded, 1);
   EXPECT_LT(s.cases.back().residual_rms, 1e-9);  // S = 0 spheres sit exactly on -gdot/2
+  EXPECT_TRUE(std::isnan(s.cases.back().b_without));
   EXPECT_LT(std::abs(s.b - spec.b), 3 * s.b_err);
+  // Their k against 1/2: exactly 1/2 here (omega = -gdot/2 without noise), one realisation.
+  ASSERT_EQ(s.spheres.realisations.size(), 1u);
+  EXPECT_EQ(s.spheres.method, "slope");
+  EXPECT_NEAR(s.spheres.k, 0.5, 1e-12);  // exact data: round-off of a 12-point fit
+  // Adding or removing spheres does not move b.
+  cases.pop_back();
+  EXPECT_NEAR(CollapseFit(quick_options(0)).compute(cases).b, s.b, 1e-9);  // reweighting tolerance
 }
 
-TEST(CollapseFit, SingleCaseBootstrapsSlicesAndUnweightedScalesErrors) {
+TEST(CollapseFit, DriftingSlicesAreLeftOutUnlessKept) {
+  SyntheticSpec spec;
+  auto cases = make_synthetic_cases(spec, 14);
+  cases[2].steady_ok.assign(cases[2].size(), 1);
+  cases[2].steady_ok[0] = cases[2].steady_ok[3] = 0;
+  cases[2].omega_paper[0] = 0;  // a drifting slice with nonsense in it
+  const CollapseFitSummary s = CollapseFit(quick_options(0)).compute(cases);
+  ASSERT_TRUE(s.ok);
+  EXPECT_EQ(s.n_points, 8 * 12 - 2);
+  EXPECT_EQ(s.n_excluded, 2);
+  EXPECT_EQ(s.n_drifting, 2);
+  EXPECT_NE(s.FullReport().find("--keep-drifting"), std::string::npos);
+  CollapseFitOptions keep = quick_options(0);
+  keep.keep_drifting = true;
+  const CollapseFitSummary k = CollapseFit(keep).compute(cases);
+  EXPECT_EQ(k.n_points, 8 * 12);
+  EXPECT_EQ(k.n_drifting, 0);
+  EXPECT_GT(k.chi2_dof, s.chi2_dof);  // the nonsense slice is in
+}
+
+TEST(CollapseFit, RealisationsOfAGroupAreUnitsAndBootstrapTAgrees) {
+  SyntheticSpec spec;
+  spec.n_cases = 6;
+  auto cases = make_synthetic_cases(spec, 31);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    cases[i].group = "g" + std::to_string(i / 2);
+    cases[i].replica = static_cast<int>(i % 2) + 1;
+  }
+  CollapseFitOptions jack = quick_options(0);
+  const CollapseFitSummary j = CollapseFit(jack).compute(cases);
+  ASSERT_TRUE(j.ok);
+  EXPECT_EQ(j.n_realisations, 6);
+  EXPECT_EQ(j.n_groups, 3);
+  EXPECT_NE(j.BriefReport().find("jackknife-t over 6 realisations"), std::string::npos) << j.BriefReport();
+  EXPECT_NE(j.BriefReport().find("in 6 realisations of 3 cases"), std::string::npos) << j.BriefReport();
+  CollapseFitOptions boot = quick_options(400);
+  boot.interval = CiMethod::kBootstrapT;
+  const CollapseFitSummary b = CollapseFit(boot).compute(cases);
+  ASSERT_TRUE(b.ok);
+  EXPECT_EQ(b.ci_method, CiMethod::kBootstrapT);
+  EXPECT_EQ(b.b, j.b);
+  // Two estimates of one spread from 6 units: within a factor 2.
+  EXPECT_GT(b.b_se, j.b_se / 2);
+  EXPECT_LT(b.b_se, j.b_se * 2);
+  EXPECT_NEAR(b.ci95[1] - b.b, b.t_quantile * b.b_se, 1e-12);  // round-off
+}
+
+TEST(CollapseFit, SingleRealisationFallsBackToTheCovarianceAndSaysSo) {
+  // One realisation cannot estimate the scatter between runs: the interval is the covariance's
+  // (was: a bootstrap over its slices, which took them as independent without saying so).
   SyntheticSpec spec;
   spec.n_cases = 1;
   spec.S_lo = 0.8;
@@ -203,10 +271,11 @@ TEST(CollapseFit, SingleCaseBootstrapsSlicesAndUnweightedScalesErrors) {
   const CollapseFitSummary s = CollapseFit(quick_options(100)).compute(cases);
   ASSERT_TRUE(s.ok) << s.message;
   EXPECT_FALSE(s.weighted);
-  EXPECT_EQ(s.ci_method, CiMethod::kBootstrapSlices);
-  // Unweighted: b_err from the scatter, comparable to the bootstrap sd (within a factor 2).
-  EXPECT_GT(s.b_err, 0.5 * s.bootstrap_sd);
-  EXPECT_LT(s.b_err, 2.0 * s.bootstrap_sd);
+  EXPECT_EQ(s.ci_method, CiMethod::kCovariance);
+  EXPECT_EQ(s.b_err, s.b_err_covariance_scaled);
+  bool said = false;
+  for (const auto& n : s.notes) said = said || n.find("one realisation") != std::string::npos;
+  EXPECT_TRUE(said);
   EXPECT_LT(std::abs(s.b - spec.b), 4 * s.b_err);
 }
 
@@ -244,15 +313,22 @@ TEST(CollapseFit, FullReportListsCasesAndNotes) {
   const std::string r = s.FullReport();
   EXPECT_NE(r.find(s.BriefReport()), std::string::npos);
   for (const auto& c : s.cases) EXPECT_NE(r.find(c.name), std::string::npos);
-  EXPECT_NE(r.find("bootstrap: "), std::string::npos);
+  EXPECT_NE(r.find("jackknife-t"), std::string::npos);
+  EXPECT_NE(r.find("diagnostic: Ceres covariance"), std::string::npos);
+  EXPECT_NE(r.find("functional forms"), std::string::npos);
 }
 
 TEST(FitTypes, StringsRoundTrip) {
   // OrderParameter is analysis's enum (tests/analysis/test_orientation.cpp).
-  for (CiMethod m : {CiMethod::kBootstrapCases, CiMethod::kBootstrapSlices, CiMethod::kCovariance, CiMethod::kFixed}) {
+  for (CiMethod m : {CiMethod::kJackknifeT, CiMethod::kBootstrapT, CiMethod::kCovariance, CiMethod::kFixed}) {
     CiMethod q = CiMethod::kFixed;
     ASSERT_TRUE(from_string(to_string(m), &q));
     EXPECT_EQ(m, q);
+  }
+  for (CollapseForm f : kAllCollapseForms) {
+    CollapseForm q = CollapseForm::kLinear;
+    ASSERT_TRUE(from_string(to_string(f), &q));
+    EXPECT_EQ(f, q);
   }
   LossKind l = LossKind::kNone;
   EXPECT_TRUE(from_string("cauchy", &l));
@@ -271,10 +347,14 @@ TEST(CollapseFit, BriefReportFormat) {
   s.b = 2.6123;
   s.b_err = 0.0512;
   s.ci95 = {2.5012, 2.7188};
+  s.ci_method = CiMethod::kJackknifeT;
   s.chi2_dof = 1.3;
-  s.n_cases = 12;
+  s.n_realisations = 12;
+  s.n_groups = 4;
   s.n_points = 143;
-  EXPECT_EQ(s.BriefReport(), "b = 2.61 ± 0.05 (95% CI 2.50–2.72), chi2/dof 1.3, 12 cases, 143 points");
+  EXPECT_EQ(s.BriefReport(),
+            "b = 2.61 ± 0.05 (95% CI 2.50–2.72, jackknife-t over 12 realisations), chi2/dof 1.3, 143 points in 12 "
+            "realisations of 4 cases");
   EXPECT_EQ(format_value_error(2.6123, 0.023), "2.612 ± 0.023");
 }
 

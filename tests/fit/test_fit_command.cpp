@@ -53,15 +53,18 @@ TEST(FitCommand, RecoversKnownBAndWritesTheFitResult) {
   const auto files = write_cases(dir, test::make_synthetic_cases(spec, 77));
   std::string out;
   const auto json_path = dir / "fit.json";
-  const int rc = run_rodflow("fit" + join(files) + " --bootstrap 200 --seed 3 -o '" + json_path.string() + "'", &out);
+  const int rc = run_rodflow("fit" + join(files) + " -o '" + json_path.string() + "'", &out);
   ASSERT_EQ(rc, 0) << out;
-  // The fit line, exactly in the documented shape.
-  const std::regex line(R"(b = [0-9.]+ ± [0-9.]+ \(95% CI [0-9.]+–[0-9.]+\), chi2/dof [0-9.e+]+, 8 cases, 96 points)");
+  // The fit line, exactly in the documented shape: one method for the ± and the interval.
+  const std::regex line(
+      R"(b = [0-9.]+ ± [0-9.]+ \(95% CI [0-9.]+–[0-9.]+, jackknife-t over 8 realisations\), chi2/dof [0-9.e+]+, )"
+      R"(96 points in 8 realisations of 8 cases)");
   EXPECT_TRUE(std::regex_search(out, line)) << out;
   std::ifstream in(json_path);
   const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
-  for (const char* key : {"b", "b_err", "b_ci95", "chi2_dof", "n_cases", "n_points", "b_by_definition", "cases",
-                          "options", "provenance", "relations"})
+  for (const char* key : {"b", "b_err", "b_se", "b_ci95", "ci_method", "ci_dof", "b_err_covariance", "chi2_dof",
+                          "n_cases", "n_realisations", "n_points", "b_by_definition", "cases", "spheres",
+                          "functional_forms", "options", "provenance", "relations"})
     EXPECT_TRUE(j.contains(key)) << key;
   const double b = j["b"], err = j["b_err"];
   EXPECT_LT(std::abs(b - spec.b), 3 * err);
@@ -70,13 +73,20 @@ TEST(FitCommand, RecoversKnownBAndWritesTheFitResult) {
   EXPECT_EQ(j["b_ci95"].size(), 2u);
   EXPECT_LT(j["b_ci95"][0].get<double>(), b);
   EXPECT_GT(j["b_ci95"][1].get<double>(), b);
+  EXPECT_EQ(j["ci_method"], "jackknife-t");
+  EXPECT_EQ(j["ci_dof"], 7);
+  EXPECT_EQ(j["functional_forms"]["preferred"], "power");  // the data obey 1 - S^b
+  EXPECT_FALSE(j["spheres"]["available"].get<bool>());
   // All three definitions, the chosen one (planar) first.
   ASSERT_EQ(j["b_by_definition"].size(), 3u);
   EXPECT_EQ(j["b_by_definition"].begin().key(), "planar");
   EXPECT_EQ(j["b_by_definition"]["planar"]["b"].get<double>(), b);
   ASSERT_EQ(j["cases"].size(), 8u);
   for (const auto& c : j["cases"]) {
-    for (const char* key : {"name", "k", "k_err", "S", "residual_rms"}) EXPECT_TRUE(c.contains(key)) << key;
+    for (const char* key : {"name", "group", "replica", "k", "k_err", "S", "residual_rms", "b_without"})
+      EXPECT_TRUE(c.contains(key)) << key;
+    EXPECT_EQ(c["group"], c["name"]);  // no group recorded: the case name
+    EXPECT_EQ(c["replica"], 0);
     // k = (1 - S^b)/2 for the case's S (0.35..0.9) lies in (0.05, 0.5).
     EXPECT_GT(c["k"].get<double>(), 0.05);
     EXPECT_LT(c["k"].get<double>(), 0.5);
@@ -130,6 +140,9 @@ TEST(FitCommand, BadOptionsExitTwo) {
   EXPECT_EQ(run_rodflow("fit -o '" + (dir / "f.json").string() + "'", &out), 2);
   EXPECT_NE(out.find("no cases"), std::string::npos) << out;
   EXPECT_EQ(run_rodflow("fit" + join(files) + " --bootstrap 5 -o '" + (dir / "f.json").string() + "'", &out), 2);
+  EXPECT_EQ(run_rodflow("fit" + join(files) + " --ci-method covariance -o '" + (dir / "f.json").string() + "'", &out),
+            2);
+  EXPECT_NE(out.find("--ci-method"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(dir / "f.json"));
 }
 

@@ -52,6 +52,10 @@ void CaseProfile::validate() const {
   check_length(*this, theta_bar, "theta_bar", false);
   check_flags(*this, kinematic_ok, "kinematic_ok");
   check_flags(*this, orientation_ok, "orientation_ok");
+  check_flags(*this, steady_ok, "steady_ok");
+  check_length(*this, S_drift_z, "S_drift_z", false);
+  check_length(*this, k_drift_z, "k_drift_z", false);
+  if (replica < 0) throw DataError(source + ": replica " + std::to_string(replica) + " is negative");
   for (std::size_t i = 0; i < gdot.size(); ++i)
     if (gdot[i] < 0)
       throw DataError(source + ": gdot is negative (" + std::to_string(gdot[i]) + ") in slice " + std::to_string(i) +

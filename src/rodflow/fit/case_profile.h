@@ -11,6 +11,10 @@
 //   S_by[p], S_by_err[p]   S for each definition p (planar, director3d, qtensor)  optional
 //   theta_bar     axial mean orientation [deg], paper sense              optional (Talbot relation)
 //   kinematic_ok, orientation_ok   0/1 strain criteria of §5             optional (all 1)
+//   S_drift_z, k_drift_z  z-score of second minus first half of the window  optional
+//   steady_ok     0/1: 0 when |z| > 2 for S or k (the drift test)         optional (all 1)
+// One CaseProfile is one realisation (one run): `group` names the case it realises (several
+// replicas share it) and `replica` is its 1-based number (0: not a replica).
 // A slice with a NaN in a column a fit needs is skipped by that fit (empty slices are NaN).
 //
 // The model these feed is the paper's Eq. 2, omega_paper = -(alpha/2) gdot, alpha = 1 - S^b
@@ -36,10 +40,14 @@ struct CaseProfile {
   std::string source;  // the file it was read from (used in every error message)
   double aspect_ratio = kUnknown;  // R = a/d; NaN when the file does not say
   std::string s_definition;        // which definition the column S is ("" when not stated)
+  std::string group;               // the case this run realises ("" is read as the name)
+  int replica = 0;                 // 1-based replica number; 0 when not a replica
 
   std::vector<double> z, gdot, gdot_err, omega_paper, omega_err, S, S_err, theta_bar;
   std::array<std::vector<double>, 3> S_by, S_by_err;  // indexed by OrderParameter
   std::vector<std::uint8_t> kinematic_ok, orientation_ok;
+  std::vector<double> S_drift_z, k_drift_z;  // drift z-scores (NaN: not tested)
+  std::vector<std::uint8_t> steady_ok;       // the drift test passed
 
   // Case-level values from /global (NaN when absent), copied into the fit output.
   double global_S = kUnknown, global_S_err = kUnknown, global_theta_bar = kUnknown;
@@ -53,6 +61,9 @@ struct CaseProfile {
 
   bool kinematic(std::size_t i) const { return kinematic_ok.empty() || kinematic_ok[i] != 0; }
   bool oriented(std::size_t i) const { return orientation_ok.empty() || orientation_ok[i] != 0; }
+  bool steady(std::size_t i) const { return steady_ok.empty() || steady_ok[i] != 0; }
+  // The group, or the name when no group is recorded.
+  const std::string& group_name() const { return group.empty() ? name : group; }
 
   // True when S for definition p is available: its own column, or the column S declared as p.
   bool has_definition(OrderParameter p) const;

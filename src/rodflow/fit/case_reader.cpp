@@ -10,8 +10,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "rodflow/common/error.h"
 #include "rodflow/analysis/analysis_file.h"
+#include "rodflow/common/error.h"
+#include "rodflow/common/hdf5_file.h"
 
 namespace rodflow::fit {
 namespace {
@@ -81,6 +82,31 @@ std::vector<std::uint8_t> as_flags(const std::vector<double>& v) {
   return out;
 }
 
+// The drift-test columns (optional): /profiles/<name>, else /slices/<name>.
+void read_drift_columns(const std::filesystem::path& path, CaseProfile* c) {
+  const hdf5::Reader f(path);
+  auto column = [&](const char* name) -> std::vector<double> {
+    for (const char* group : {"/profiles/", "/slices/"})
+      if (auto v = f.optional_dataset(std::string(group) + name)) return std::move(*v);
+    return {};
+  };
+  c->S_drift_z = column("S_drift_z");
+  c->k_drift_z = column("k_drift_z");
+  c->steady_ok = as_flags(column("steady_ok"));
+}
+
+// group (text) and replica (a non-negative integer) from the /parameters attributes.
+void read_realisation(const std::string& where, CaseProfile* c) {
+  if (auto it = c->parameters.find("group"); it != c->parameters.end()) c->group = it->second;
+  if (auto it = c->parameters.find("replica"); it != c->parameters.end()) {
+    bool ok = false;
+    const double k = parse_number(it->second, &ok);
+    if (!ok || !(k >= 0) || k != std::floor(k) || k > 1e6)
+      throw DataError(where + ": replica '" + it->second + "' is not a non-negative integer");
+    c->replica = static_cast<int>(k);
+  }
+}
+
 }  // namespace
 
 CaseProfile read_analysis_h5(const std::filesystem::path& path) {
@@ -108,6 +134,8 @@ CaseProfile read_analysis_h5(const std::filesystem::path& path) {
   c.global_theta_bar = p.global_theta_bar.value_or(kNaN);
   c.aspect_ratio = p.global_aspect_ratio.value_or(kNaN);
   c.parameters = std::move(p.parameters);
+  read_drift_columns(path, &c);
+  read_realisation(c.source + ": /parameters", &c);
   if (std::isnan(c.aspect_ratio)) {
     if (const std::string* v = find_parameter(c.parameters, "aspect_ratio")) {
       bool ok = false;
@@ -161,6 +189,8 @@ CaseProfile read_profile_csv(const std::filesystem::path& path) {
         if (!ok) throw DataError(where() + "aspect_ratio '" + value + "' is not a number");
       } else if (key == "order_parameter") {
         c.s_definition = value;
+      } else if (key == "group" || key == "replica") {
+        c.parameters[key] = value;
       } else if (!key.empty() && key.find(' ') == std::string::npos) {
         c.parameters[key] = value;
       }
@@ -222,7 +252,10 @@ CaseProfile read_profile_csv(const std::filesystem::path& path) {
     c.S_by_err[static_cast<int>(p)] = column(std::string("S_") + to_string(p) + "_err");
   }
   c.theta_bar = column("theta_bar");
-  for (auto [name, target] : {std::pair{"kinematic_ok", &c.kinematic_ok}, std::pair{"orientation_ok", &c.orientation_ok}}) {
+  c.S_drift_z = column("S_drift_z");
+  c.k_drift_z = column("k_drift_z");
+  for (auto [name, target] : {std::pair{"kinematic_ok", &c.kinematic_ok}, std::pair{"orientation_ok", &c.orientation_ok},
+                              std::pair{"steady_ok", &c.steady_ok}}) {
     const std::vector<double> v = column(name);
     target->resize(v.size());
     for (std::size_t i = 0; i < v.size(); ++i) {
@@ -232,6 +265,7 @@ CaseProfile read_profile_csv(const std::filesystem::path& path) {
     }
   }
   if (c.name.empty()) c.name = file_stem_name(path);
+  read_realisation(file, &c);
   c.validate();
   return c;
 }

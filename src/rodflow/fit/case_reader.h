@@ -3,12 +3,14 @@
 // (a) rodflow analysis files (HDF5, written by `rodflow analyze`, docs/analysis-file.md), read by
 //     the analysis-file codec (analysis::read_analysis_profiles):
 //     /profiles/{z, gdot, gdot_err, omega_paper, omega_err, S, S_err, S_planar, S_director3d,
-//     S_qtensor (+ _err), theta_bar, kinematic_ok, orientation_ok}  one value per slice;
+//     S_qtensor (+ _err), theta_bar, kinematic_ok, orientation_ok}  one value per slice, and the
+//     optional drift-test columns S_drift_z, k_drift_z, steady_ok (in /profiles, else /slices);
 //     /global attributes S, S_err, theta_bar, aspect_ratio; /parameters attributes (and those of
 //     its subgroups, as "group.key") kept as text. The case name is the /parameters attribute
 //     name (or case, scene.name), else the file name without ".analysis.h5"; aspect_ratio comes
 //     from /global, else /parameters[.group]; the definition of S from an order_parameter
-//     attribute on /profiles or /global, else in /parameters (at any depth).
+//     attribute on /profiles or /global, else in /parameters (at any depth). The realisation:
+//     /parameters attributes group (text; absent: the case name) and replica (integer >= 0).
 //
 // (b) CSV profile tables, for tabulated published data or other codes (docs/fit-csv.md):
 //       # case: R2_mu0.3           optional; default: the file name without extension
@@ -21,7 +23,8 @@
 //     Required columns: z, gdot (|dv_x/dz|), omega_paper (the paper's sign: -gdot/2 for spheres),
 //     S (or one of S_planar, S_director3d, S_qtensor). Optional: gdot_err, omega_err, S_err,
 //     S_planar, S_director3d, S_qtensor and their _err, theta_bar [deg], kinematic_ok,
-//     orientation_ok (0/1, true/false). Other columns are ignored. Empty fields and "nan" are
+//     orientation_ok, steady_ok (0/1, true/false), S_drift_z, k_drift_z. "# group:" and
+//     "# replica:" name the realisation. Other columns are ignored. Empty fields and "nan" are
 //     missing values. Units are the paper's reduced units (d, sqrt(d/g)).
 //
 // Every failure throws DataError with one line that names the file (and line) and what is wrong.

@@ -15,20 +15,67 @@ using nlohmann::ordered_json;
 
 ordered_json ci_json(const std::array<double, 2>& ci) { return ordered_json::array({ci[0], ci[1]}); }
 
+// The estimate and its uncertainty, shared by the top level and b_by_definition.
+void put_estimate(const CollapseFitSummary& s, ordered_json* j) {
+  ordered_json& o = *j;
+  o["b"] = s.b;
+  o["b_err"] = s.b_err;
+  o["b_se"] = s.b_se;
+  o["b_ci95"] = ci_json(s.ci95);
+  o["ci_method"] = s.ci_method ? fit::to_string(*s.ci_method) : "";
+  o["ci_dof"] = s.ci_dof;
+  o["t_quantile"] = s.t_quantile;
+  o["b_err_covariance"] = s.b_err_covariance;
+  o["b_err_covariance_scaled"] = s.b_err_covariance_scaled;
+  o["chi2_dof"] = s.chi2_dof;
+  o["n_cases"] = s.n_cases;
+  o["n_realisations"] = s.n_realisations;
+  o["n_groups"] = s.n_groups;
+  o["n_points"] = s.n_points;
+}
+
+ordered_json spheres_json(const SphereRotation& r) {
+  ordered_json j;
+  j["available"] = r.available();
+  j["k"] = r.k;
+  j["k_err"] = r.k_err;
+  j["k_ci95"] = ci_json(r.ci95);
+  j["expected"] = 0.5;
+  j["pull"] = r.pull;
+  j["method"] = r.method;
+  j["n_realisations"] = r.n_used;
+  ordered_json list = ordered_json::array();
+  for (const SphereRealisation& e : r.realisations)
+    list.push_back({{"name", e.name}, {"group", e.group}, {"replica", e.replica}, {"ok", e.ok}, {"k", e.k},
+                    {"k_err", e.k_err}, {"points", e.points}});
+  j["realisations"] = list;
+  j["summary"] = r.BriefReport();
+  return j;
+}
+
+ordered_json forms_json(const FormComparison& c) {
+  ordered_json j;
+  j["preferred"] = c.preferred ? ordered_json(fit::to_string(*c.preferred)) : ordered_json(nullptr);
+  j["criterion"] = "aic";
+  ordered_json list = ordered_json::array();
+  for (const FormFit& f : c.forms)
+    list.push_back({{"form", fit::to_string(f.form)}, {"alpha", form_formula(f.form)},
+                    {"parameter", form_parameter(f.form)}, {"ok", f.ok}, {"value", f.q}, {"error", f.q_err},
+                    {"chi2", f.chi2}, {"dof", f.dof}, {"chi2_dof", f.chi2_dof}, {"aic", f.aic},
+                    {"aic_weight", f.aic_weight}, {"message", f.message}});
+  j["forms"] = list;
+  return j;
+}
+
 ordered_json summary_json(const CollapseFitSummary& s) {
   ordered_json j;
   j["ok"] = s.ok;
-  j["b"] = s.b;
-  j["b_err"] = s.b_err;
-  j["b_err_scaled"] = s.b_err_scaled;
-  j["b_ci95"] = ci_json(s.ci95);
-  j["ci_method"] = s.ci_method ? fit::to_string(*s.ci_method) : "";
+  put_estimate(s, &j);
   j["chi2"] = s.chi2;
   j["dof"] = s.dof;
-  j["chi2_dof"] = s.chi2_dof;
-  j["n_cases"] = s.n_cases;
-  j["n_points"] = s.n_points;
+  j["n_sphere_points"] = s.n_sphere_points;
   j["n_excluded"] = s.n_excluded;
+  j["n_drifting"] = s.n_drifting;
   j["weighted"] = s.weighted;
   j["bootstrap_samples"] = s.bootstrap_requested;
   j["bootstrap_used"] = s.bootstrap_used;
@@ -46,6 +93,8 @@ ordered_json case_json(const CaseProfile& c, const CaseFitSummary& k, const Impl
   constexpr double kUnknown = CaseProfile::kUnknown;
   ordered_json e;
   e["name"] = c.name;
+  e["group"] = c.group_name();
+  e["replica"] = c.replica;
   e["file"] = c.source;
   e["aspect_ratio"] = c.aspect_ratio;
   e["k"] = k.ok ? k.k : kUnknown;
@@ -66,6 +115,7 @@ ordered_json case_json(const CaseProfile& c, const CaseFitSummary& k, const Impl
   e["residual_mean"] = r.residual_mean;
   e["omega_rms"] = r.omega_rms;
   e["points"] = r.n_points;
+  e["b_without"] = r.b_without;
   if (!k.ok) e["note"] = k.message;
   e["parameters"] = c.parameters;
   return e;
@@ -131,20 +181,17 @@ ordered_json fit_result_json(const FitRun& run, const FitRequest& request, const
   const CollapseFitSummary& best = run.by_definition.front();
   const CollapseFitOptions& co = run.options;
   ordered_json j;
-  j["b"] = best.b;
-  j["b_err"] = best.b_err;
-  j["b_err_scaled"] = best.b_err_scaled;
-  j["b_ci95"] = ci_json(best.ci95);
-  j["ci_method"] = best.ci_method ? fit::to_string(*best.ci_method) : "";
-  j["chi2_dof"] = best.chi2_dof;
-  j["n_cases"] = best.n_cases;
-  j["n_points"] = best.n_points;
+  put_estimate(best, &j);
+  j["n_excluded"] = best.n_excluded;
+  j["n_drifting"] = best.n_drifting;
   j["order_parameter"] = to_string(best.order_parameter);
   j["fixed_b"] = best.fixed;
   j["summary"] = best.BriefReport();
   ordered_json defs = ordered_json::object();
   for (const auto& s : run.by_definition) defs[to_string(s.order_parameter)] = summary_json(s);
   j["b_by_definition"] = defs;
+  j["spheres"] = spheres_json(best.spheres);
+  j["functional_forms"] = forms_json(best.forms);
 
   const std::vector<CollapsePoint> points = collapse_points(run.cases, co, nullptr, nullptr);
   ordered_json jc = ordered_json::array();
@@ -168,7 +215,9 @@ ordered_json fit_result_json(const FitRun& run, const FitRequest& request, const
                   {"fixed_b", best.fixed ? ordered_json(request.fixed_b) : ordered_json(nullptr)},
                   {"bootstrap", request.bootstrap},
                   {"seed", request.seed},
+                  {"ci_method", fit::to_string(co.interval)},
                   {"require_orientation_ok", co.require_orientation_ok},
+                  {"keep_drifting", co.keep_drifting},
                   {"spheres_have_zero_order", co.spheres_have_zero_order},
                   {"initial_b", co.initial_b},
                   {"b_bounds", {co.min_b, co.max_b}}};

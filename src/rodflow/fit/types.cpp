@@ -23,10 +23,19 @@ const char* to_string(ResidualKind r) {
 
 const char* to_string(CiMethod m) {
   switch (m) {
-    case CiMethod::kBootstrapCases: return "bootstrap-cases";
-    case CiMethod::kBootstrapSlices: return "bootstrap-slices";
+    case CiMethod::kJackknifeT: return "jackknife-t";
+    case CiMethod::kBootstrapT: return "bootstrap-t";
     case CiMethod::kCovariance: return "covariance";
     case CiMethod::kFixed: return "fixed";
+  }
+  return "unknown";
+}
+
+const char* to_string(CollapseForm f) {
+  switch (f) {
+    case CollapseForm::kPower: return "power";
+    case CollapseForm::kComplement: return "complement";
+    case CollapseForm::kLinear: return "linear";
   }
   return "unknown";
 }
@@ -55,9 +64,10 @@ bool from_string(std::string_view word, ResidualKind* out) {
 }
 
 bool from_string(std::string_view word, CiMethod* out) {
-  constexpr CiMethod all[] = {CiMethod::kBootstrapCases, CiMethod::kBootstrapSlices, CiMethod::kCovariance,
-                              CiMethod::kFixed};
+  constexpr CiMethod all[] = {CiMethod::kJackknifeT, CiMethod::kBootstrapT, CiMethod::kCovariance, CiMethod::kFixed};
   return parse(word, all, out);
 }
+
+bool from_string(std::string_view word, CollapseForm* out) { return parse(word, kAllCollapseForms, out); }
 
 }  // namespace rodflow::fit

@@ -1,6 +1,10 @@
+// Reading the fit result JSON back (fit_result.h) and the report's statements made from it alone:
+// the fit line with its systematic part and the paper's values, the functional-form table.
 #include "rodflow/report/fit_result.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -86,9 +90,11 @@ FitResult read_fit_result(const std::filesystem::path& path) {
   f.b_err = r.number(j, "b_err");
   f.ci95 = r.interval(j, "b_ci95");
   f.ci_method = j.contains("ci_method") ? r.text(j, "ci_method") : "";
+  f.b_err_covariance = r.optional_number(j, "b_err_covariance");
   f.chi2_dof = r.number(j, "chi2_dof");
   f.n_cases = r.integer(j, "n_cases");
   f.n_points = r.integer(j, "n_points");
+  f.n_realisations = j.contains("n_realisations") ? r.integer(j, "n_realisations") : 0;
   f.order_parameter = r.text(j, "order_parameter");
   f.fixed_b = r.flag(j, "fixed_b", false);
   f.summary = r.text(j, "summary");
@@ -118,6 +124,8 @@ FitResult read_fit_result(const std::filesystem::path& path) {
     CaseFit e;
     e.name = r.text(c, "name", where);
     e.file = c.contains("file") ? r.text(c, "file", where) : "";
+    e.group = c.contains("group") ? r.text(c, "group", where) : "";
+    e.replica = c.contains("replica") ? r.integer(c, "replica", where) : 0;
     e.aspect_ratio = r.optional_number(c, "aspect_ratio");
     e.k = r.number(c, "k", where);
     e.k_err = r.number(c, "k_err", where);
@@ -150,6 +158,36 @@ FitResult read_fit_result(const std::filesystem::path& path) {
     }
   }
 
+  if (j.contains("spheres") && j["spheres"].is_object()) {
+    const ordered_json& sp = j["spheres"];
+    f.spheres.available = r.flag(sp, "available", false);
+    f.spheres.k = r.optional_number(sp, "k");
+    f.spheres.k_err = r.optional_number(sp, "k_err");
+    if (sp.contains("k_ci95")) f.spheres.ci95 = r.interval(sp, "k_ci95", "spheres.");
+    f.spheres.n_realisations = sp.contains("n_realisations") ? r.integer(sp, "n_realisations", "spheres.") : 0;
+    f.spheres.summary = sp.contains("summary") ? r.text(sp, "summary", "spheres.") : "";
+  }
+  if (j.contains("functional_forms") && j["functional_forms"].is_object()) {
+    const ordered_json& ff = j["functional_forms"];
+    f.preferred_form = ff.contains("preferred") ? r.text(ff, "preferred", "functional_forms.") : "";
+    if (ff.contains("forms") && ff["forms"].is_array())
+      for (const auto& e : ff["forms"]) {
+        const std::string where = "functional_forms.forms[].";
+        FormRow row;
+        row.form = r.text(e, "form", where);
+        row.alpha = r.text(e, "alpha", where);
+        row.parameter = r.text(e, "parameter", where);
+        row.ok = r.flag(e, "ok", false);
+        row.value = r.number(e, "value", where);
+        row.error = r.number(e, "error", where);
+        row.chi2 = r.number(e, "chi2", where);
+        row.dof = r.integer(e, "dof", where);
+        row.aic = r.number(e, "aic", where);
+        row.aic_weight = r.number(e, "aic_weight", where);
+        f.forms.push_back(std::move(row));
+      }
+  }
+
   const ordered_json& options = r.at(j, "options", "");
   f.options_json = options.dump();
   f.require_orientation_ok = r.flag(options, "require_orientation_ok", true);
@@ -162,6 +200,65 @@ FitResult read_fit_result(const std::filesystem::path& path) {
     for (const auto& in : prov["inputs"])
       f.inputs.push_back({r.text(in, "path", "provenance.inputs[]."), r.text(in, "sha256", "provenance.inputs[].")});
   return f;
+}
+
+std::string fit_line_with_systematics(const FitResult& main, const std::string& main_method,
+                                      const std::vector<std::pair<std::string, FitResult>>& by_derivative) {
+  if (main.fixed_b || !std::isfinite(main.b)) return main.summary;
+  const double stat = main.b_err;
+  double lo = main.b, hi = main.b;
+  int methods = 1;
+  for (const auto& [m, f] : by_derivative) {
+    if (!std::isfinite(f.b) || m == main_method) continue;
+    lo = std::min(lo, f.b);
+    hi = std::max(hi, f.b);
+    ++methods;
+  }
+  const bool have_syst = methods > 1;
+  const double syst = have_syst ? (hi - lo) / 2 : 0.0;
+  const double combined = std::sqrt(stat * stat + syst * syst);
+  const std::string method = main.ci_method.empty() ? "?" : main.ci_method;
+  std::string line = "b = " + format_with_error(main.b, stat) + " (stat., " + method + ")";
+  char buf[256];
+  if (have_syst) {
+    line += " ± " + format_value(syst, 2) + " (syst., half the spread over " + std::to_string(methods) +
+            " shear-rate derivatives) = " + format_with_error(main.b, combined) + " combined";
+  } else {
+    line += "; syst. (shear-rate derivative) not evaluated: no fits for other derivative methods";
+  }
+  std::snprintf(buf, sizeof buf, " (95%% %.3g–%.3g)", main.b - 1.959963984540054 * combined,
+                main.b + 1.959963984540054 * combined);
+  line += buf;
+  std::snprintf(buf, sizeof buf,
+                "; paper: %.1f (CS, SS, SSH with gravity: %+.1f errors away), %.1f (SS without gravity: %+.1f)",
+                kPaperB, (kPaperB - main.b) / combined, kPaperBNoGravity, (kPaperBNoGravity - main.b) / combined);
+  return line + buf;
+}
+
+Table functional_forms_table(const FitResult& fit) {
+  Table t;
+  t.caption = "Functional form of the hampering factor alpha(S), each fitted on the same slices with the same "
+              "residuals and weights (one parameter each): AIC = chi2 + 2, Akaike weight exp(-dAIC/2) normalised";
+  t.header = {"alpha", "parameter", "chi2", "dof", "AIC", "Akaike weight", "preferred"};
+  for (const FormRow& f : fit.forms) {
+    if (!f.ok) {
+      t.rows.push_back({f.alpha, "did not converge", "–", std::to_string(f.dof), "–", "0", ""});
+      continue;
+    }
+    t.rows.push_back({f.alpha, f.parameter + " = " + format_with_error(f.value, f.error), format_value(f.chi2),
+                      std::to_string(f.dof), format_value(f.aic), format_value(f.aic_weight, 3),
+                      f.form == fit.preferred_form ? "yes" : ""});
+  }
+  return t;
+}
+
+std::string functional_forms_sentence(const FitResult& fit) {
+  const auto best = std::find_if(fit.forms.begin(), fit.forms.end(), [&](const FormRow& f) { return f.form == fit.preferred_form; });
+  if (best == fit.forms.end()) return "";
+  std::string out = "The data prefer alpha = " + best->alpha + " (Akaike weight " + format_value(best->aic_weight, 3) + ")";
+  for (const FormRow& f : fit.forms)
+    if (&f != &*best && f.ok) out += "; alpha = " + f.alpha + ": dAIC " + format_value(f.aic - best->aic, 3);
+  return out + ".";
 }
 
 }  // namespace rodflow::report

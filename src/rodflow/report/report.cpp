@@ -171,6 +171,8 @@ ReportSummary write_report(const ReportOptions& options) {
   write("b_by_definition.csv", to_csv(t_b));
   if (systematic) write("b_by_derivative.csv", to_csv(t_deriv));
   write("relations.csv", to_csv(t_rel));
+  const Table t_forms = functional_forms_table(fit);
+  if (!t_forms.rows.empty()) write("functional_forms.csv", to_csv(t_forms));
   write("inputs.csv", to_csv(t_inputs));
   std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
                     utc_timestamp() + "\n";
@@ -229,7 +231,11 @@ ReportSummary write_report(const ReportOptions& options) {
         "flows of elongated particles\").\n\n";
   md << "## Collapse fit (paper Eq. 2: omega = -(alpha/2) gdot, alpha = 1 - S^b)\n\n";
   md << "The fit line, as `rodflow fit` printed it:\n\n```\n" << fit.summary << "\n```\n\n";
+  md << "Statistical and systematic parts, combined, beside the paper's values:\n\n```\n"
+     << fit_line_with_systematics(fit, main_method, derivative_fits) << "\n```\n\n";
+  if (fit.spheres.available) md << "Spheres (R = 1, no information on b): " << fit.spheres.summary << ".\n\n";
   md << md_table(t_b);
+  if (!t_forms.rows.empty()) md << md_table(t_forms) << functional_forms_sentence(fit) << "\n\n";
   if (systematic) md << md_table(t_deriv);
   md << "### Comparison relations (paper Sec. III: spheres, Jeffery, Talbot et al.)\n\n" << md_table(t_rel);
   md << "## Cases\n\n" << md_table(t_cases);
