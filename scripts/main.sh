@@ -13,4 +13,4 @@ rodflow="${RODFLOW_BUILD_DIR:-$root/build}/tools/rodflow"
 cd "$root"
 extra=()
 if [[ "${RODFLOW_RESIMULATE:-0}" == 1 ]]; then extra+=(--resimulate); fi
-"$rodflow" reproduce --campaign quick -o reports/quick --work runs/quick "${extra[@]}"
+"$rodflow" reproduce --campaign quick --jobs "$(nproc)" -o reports/quick --work runs/quick "${extra[@]}"

@@ -72,6 +72,17 @@ TEST(Claims, RSeriesTrendsReproduced) {
   EXPECT_EQ(claim(r, 11).verdict, Verdict::kReproduced) << claim(r, 11).measured;
 }
 
+TEST(Claims, RSeriesAtTheDriveMostCasesShare) {
+  ClaimInputs in;
+  in.realisations = paper_like_series();
+  for (auto& c : in.realisations) c.v_tilde = 2;  // a reduced campaign driven twice as fast
+  auto slow = base_case("R2_V1", 2.0, 0.1, 0.5, 0, 0.45);  // would break every trend if it counted
+  in.realisations.push_back(slow);
+  const auto r = evaluate_claims(in);
+  EXPECT_EQ(claim(r, 4).verdict, Verdict::kReproduced) << claim(r, 4).measured;
+  EXPECT_EQ(claim(r, 11).verdict, Verdict::kReproduced) << claim(r, 11).measured;
+}
+
 TEST(Claims, RSeriesContradictionsNotReproduced) {
   ClaimInputs in;
   in.realisations = paper_like_series();

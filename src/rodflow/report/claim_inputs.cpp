@@ -40,13 +40,13 @@ ClaimInputs claim_inputs(const std::vector<ReportCase>& cases, const std::vector
     const CaseRow& row = rows[i];
     ClaimRealisation r;
     r.name = row.name;
-    r.group = row.name;
+    r.group = row.group.empty() ? row.name : row.group;
     r.kind = row.kind;
     const auto g = c.analysis.scene.numbers.find("gravity");
     r.gravity = g == c.analysis.scene.numbers.end() || g->second != 0.0;
     r.R = row.R, r.mu_p = row.mu_p, r.mu_w = row.mu_w, r.ly = row.ly, r.m_tilde = row.m_tilde, r.v_tilde = row.v_tilde;
     r.S = row.S, r.S_err = row.S_err;
-    r.phi = row.phi;
+    r.phi = row.phi, r.phi_err = row.phi_err;
     r.theta_bar = row.theta_bar, r.theta_bar_err = row.theta_bar_err;
     r.k = row.k, r.k_err = row.k_err;
     in.realisations.push_back(r);

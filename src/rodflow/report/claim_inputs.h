@@ -1,6 +1,6 @@
 // The claims' inputs (claims.h) from the report's cases (docs/report.md "Claims"): one
-// ClaimRealisation per analysis file (group: the /parameters attribute `group`, else the case
-// name), the main fit's b and its comparison relations, and the collapse fit of b (the same
+// ClaimRealisation per analysis file (group: the case table's group, the /parameters attribute
+// `group`, else the case name), the main fit's b and its comparison relations, and the collapse fit of b (the same
 // options as the main fit: S definition, orientation criterion; fit/collapse_fit.h) redone on
 // the fitted cases of each flow: cs, ss (with gravity), ssh and ss_no_gravity.
 #pragma once

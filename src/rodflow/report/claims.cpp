@@ -16,7 +16,7 @@ constexpr double kPhiMaximumLo = 1.2, kPhiMaximumHi = 1.8;  // "a maximum around
 constexpr double kNarrowLy = 5.0;           // the paper's "very narrow cell"
 
 // The paper's base case (Table 1): the parameters the R series holds fixed.
-constexpr double kBaseMuP = 0.3, kBaseMuW = 0.3, kBaseLy = 10.0, kBaseMTilde = 1.2, kBaseVTilde = 1.0;
+constexpr double kBaseMuP = 0.3, kBaseMuW = 0.3, kBaseLy = 10.0, kBaseMTilde = 1.2;
 constexpr double kMuPSeriesR = 2.0;
 
 bool same(double a, double b) { return std::isfinite(a) && std::isfinite(b) && std::abs(a - b) <= kSameParameter; }
@@ -53,12 +53,29 @@ std::string fmt(const ExponentFit& f) {
 
 enum class Free { kNone, kR, kMuP, kMuW, kLy, kMTilde };
 
-// A CS case at the base parameters except the one left free.
-bool base_except(const ClaimGroup& g, Free free) {
+// The drive velocity of the series: the V~ most CS cases share (the paper's base is 1; a reduced
+// campaign may drive faster to reach the strain thresholds sooner). Ties: the smaller V~.
+double series_drive(const std::vector<ClaimGroup>& groups) {
+  std::vector<std::pair<double, int>> counts;
+  for (const auto& g : groups) {
+    if (g.kind != "cs" || !std::isfinite(g.v_tilde)) continue;
+    auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& c) { return same(c.first, g.v_tilde); });
+    if (it == counts.end()) counts.emplace_back(g.v_tilde, 1);
+    else ++it->second;
+  }
+  double best = 1.0;
+  int most = 0;
+  for (const auto& [v, n] : counts)
+    if (n > most || (n == most && v < best)) best = v, most = n;
+  return best;
+}
+
+// A CS case at the base parameters (at the series' drive velocity) except the one left free.
+bool base_except(const ClaimGroup& g, Free free, double drive) {
   if (g.kind != "cs" || !g.gravity) return false;
   return (free == Free::kMuP || same(g.mu_p, kBaseMuP)) && (free == Free::kMuW || same(g.mu_w, kBaseMuW)) &&
          (free == Free::kLy || same(g.ly, kBaseLy)) && (free == Free::kMTilde || same(g.m_tilde, kBaseMTilde)) &&
-         same(g.v_tilde, kBaseVTilde);
+         same(g.v_tilde, drive);
 }
 
 // Groups passing `keep`, sorted by `key` (ties: first seen).
@@ -170,14 +187,14 @@ ClaimResult claim3(const std::vector<ClaimGroup>& groups) {
   return {3, claim, measured, rule, Verdict::kReproduced};
 }
 
-auto r_series(const std::vector<ClaimGroup>& groups, bool with_spheres) {
-  return series(groups, [&](const ClaimGroup& g) { return base_except(g, Free::kR) && (with_spheres || g.R > 1.0 + kSameParameter); },
+auto r_series(const std::vector<ClaimGroup>& groups, bool with_spheres, double drive) {
+  return series(groups, [&](const ClaimGroup& g) { return base_except(g, Free::kR, drive) && (with_spheres || g.R > 1.0 + kSameParameter); },
                 R_of);
 }
 
-ClaimResult claim4(const std::vector<ClaimGroup>& groups) {
+ClaimResult claim4(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "S rises with R and saturates";
-  const auto s = with(r_series(groups, false), S_of);
+  const auto s = with(r_series(groups, false, drive), S_of);
   const std::string measured = listing(s, "R", R_of, S_of);
   if (s.size() < 3) return untested(4, claim, "needs three base-case R > 1, has " + std::to_string(s.size()) +
                                                   (measured.empty() ? "" : ": " + measured));
@@ -192,9 +209,9 @@ ClaimResult claim4(const std::vector<ClaimGroup>& groups) {
           verdict(rises && saturates)};
 }
 
-ClaimResult claim5(const std::vector<ClaimGroup>& groups) {
+ClaimResult claim5(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "phi is non-monotonic in R with a maximum near R = 1.5";
-  const auto s = with(r_series(groups, true), phi_of);
+  const auto s = with(r_series(groups, true, drive), phi_of);
   const std::string measured = listing(s, "R", R_of, phi_of);
   if (s.size() < 3 || s.front()->R >= kPhiMaximumLo || s.back()->R <= kPhiMaximumHi)
     return untested(5, claim, "needs base-case R below " + fmt(kPhiMaximumLo) + " and above " + fmt(kPhiMaximumHi) +
@@ -210,9 +227,9 @@ ClaimResult claim5(const std::vector<ClaimGroup>& groups) {
           verdict(near && peak)};
 }
 
-ClaimResult claim6(const std::vector<ClaimGroup>& groups) {
+ClaimResult claim6(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "Lower mu_p gives higher S, higher phi and slower rotation";
-  const auto s = series(groups, [](const ClaimGroup& g) { return base_except(g, Free::kMuP) && same(g.R, kMuPSeriesR); },
+  const auto s = series(groups, [&](const ClaimGroup& g) { return base_except(g, Free::kMuP, drive) && same(g.R, kMuPSeriesR); },
                         [](const ClaimGroup& g) { return g.mu_p; });
   auto mu = [](const ClaimGroup& g) { return g.mu_p; };
   if (s.size() < 2) return untested(6, claim, "needs CS R = 2 at two or more mu_p, has " + std::to_string(s.size()));
@@ -226,13 +243,13 @@ ClaimResult claim6(const std::vector<ClaimGroup>& groups) {
 }
 
 // The base CS case at the same R as g.
-const ClaimGroup* base_of(const std::vector<ClaimGroup>& groups, const ClaimGroup& g) {
+const ClaimGroup* base_of(const std::vector<ClaimGroup>& groups, const ClaimGroup& g, double drive) {
   for (const auto& b : groups)
-    if (base_except(b, Free::kNone) && same(b.R, g.R)) return &b;
+    if (base_except(b, Free::kNone, drive) && same(b.R, g.R)) return &b;
   return nullptr;
 }
 
-ClaimResult claim7(const std::vector<ClaimGroup>& groups) {
+ClaimResult claim7(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "mu_w, L_y and M~ change the profiles but not pdf(theta)";
   std::string measured;
   int compared = 0;
@@ -240,8 +257,8 @@ ClaimResult claim7(const std::vector<ClaimGroup>& groups) {
   const std::pair<Free, const char*> frees[] = {{Free::kMuW, "mu_w"}, {Free::kLy, "L_y"}, {Free::kMTilde, "M~"}};
   for (const auto& [free, name] : frees)
     for (const auto& g : groups) {
-      if (!base_except(g, free) || base_except(g, Free::kNone) || (free == Free::kLy && same(g.ly, kNarrowLy))) continue;
-      const ClaimGroup* b = base_of(groups, g);
+      if (!base_except(g, free, drive) || base_except(g, Free::kNone, drive) || (free == Free::kLy && same(g.ly, kNarrowLy))) continue;
+      const ClaimGroup* b = base_of(groups, g, drive);
       if (!b || !known(g.S) || !known(b->S)) continue;
       ++compared;
       const bool differs = differ(g.S, b->S) || (known(g.theta_bar) && known(b->theta_bar) && differ(g.theta_bar, b->theta_bar));
@@ -257,11 +274,11 @@ ClaimResult claim7(const std::vector<ClaimGroup>& groups) {
           verdict(pass)};
 }
 
-ClaimResult claim8(const std::vector<ClaimGroup>& groups) {
+ClaimResult claim8(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "L_y = 5 d shows finite-size effects";
   for (const auto& g : groups) {
-    if (!base_except(g, Free::kLy) || !same(g.ly, kNarrowLy)) continue;
-    const ClaimGroup* b = base_of(groups, g);
+    if (!base_except(g, Free::kLy, drive) || !same(g.ly, kNarrowLy)) continue;
+    const ClaimGroup* b = base_of(groups, g, drive);
     if (!b) continue;
     const bool S_d = known(g.S) && known(b->S) && differ(g.S, b->S);
     const bool t_d = known(g.theta_bar) && known(b->theta_bar) && differ(g.theta_bar, b->theta_bar);
@@ -274,9 +291,9 @@ ClaimResult claim8(const std::vector<ClaimGroup>& groups) {
   return untested(8, claim, "no CS case at L_y = 5 d with a base case of the same R");
 }
 
-ClaimResult claim9(const std::vector<ClaimGroup>& groups) {
+ClaimResult claim9(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "The mean orientation tilts away from the flow direction, less as R grows";
-  const auto s = with(r_series(groups, false), theta_of);
+  const auto s = with(r_series(groups, false, drive), theta_of);
   const std::string measured = listing(s, "R", R_of, theta_of);
   if (s.size() < 2) return untested(9, claim, "needs two base-case R > 1" + (measured.empty() ? "" : ": " + measured));
   const double sign = std::copysign(1.0, s.front()->theta_bar.value);
@@ -319,11 +336,11 @@ ClaimResult claim10(const ClaimInputs& in) {
           jef && tal ? verdict(pass) : (pass ? Verdict::kNotTested : Verdict::kNotReproduced)};
 }
 
-ClaimResult claim11(const std::vector<ClaimGroup>& groups) {
+ClaimResult claim11(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "Inhibition of rotation grows with R (k = -omega/gdot falls)";
   // Elongated grains only: every R > 1 rotates slower than spheres, so the spheres alone would
   // make any series "fall".
-  const auto s = with(r_series(groups, false), k_of);
+  const auto s = with(r_series(groups, false, drive), k_of);
   const std::string measured = listing(s, "R", R_of, k_of);
   if (s.size() < 3) return untested(11, claim, "needs three base-case R > 1, has " + std::to_string(s.size()) +
                                                    (measured.empty() ? "" : ": " + measured));
@@ -394,8 +411,9 @@ std::vector<ClaimGroup> claim_groups(std::span<const ClaimRealisation> realisati
 
 std::vector<ClaimResult> evaluate_claims(const ClaimInputs& in) {
   const std::vector<ClaimGroup> groups = claim_groups(in.realisations);
-  return {claim1(in),      claim2(in),      claim3(groups), claim4(groups), claim5(groups), claim6(groups),
-          claim7(groups),  claim8(groups),  claim9(groups), claim10(in),    claim11(groups)};
+  const double drive = series_drive(groups);
+  return {claim1(in),      claim2(in),      claim3(groups), claim4(groups, drive), claim5(groups, drive), claim6(groups, drive),
+          claim7(groups, drive),  claim8(groups, drive),  claim9(groups, drive), claim10(in),    claim11(groups, drive)};
 }
 
 Table claims_table(const std::vector<ClaimResult>& results) {

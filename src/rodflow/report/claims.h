@@ -22,7 +22,8 @@
 // |a - b| > kSignificance * sqrt(err_a^2 + err_b^2).
 //
 // Series: the R series is the CS cases at the paper's base parameters (mu_p = mu_w = 0.3,
-// L_y = 10 d, M~ = 1.2, V~ = 1, gravity); the mu_p series is CS at R = 2 with the other base
+// L_y = 10 d, M~ = 1.2, gravity) and the drive velocity V~ most CS cases share (the paper's 1; a
+// reduced campaign may drive faster to reach the strain thresholds sooner); the mu_p series is CS at R = 2 with the other base
 // parameters; claims 7 and 8 compare a CS case that differs from the base in one parameter with
 // the base case of the same R.
 #pragma once
