@@ -1,4 +1,4 @@
-// The CSV tables of a campaign (docs/campaign.md): `campaign.csv` (one row per case: its
+// The CSV tables of a campaign (docs/campaign.md): `campaign.csv` (one row per realisation: its
 // source, cost and wall times) and the report's `cases.csv`, read back to print the case
 // table. One codec for both: comma-separated cells, a header row, a cell quoted with '"' when it
 // holds a comma, a quote or a newline (a quote inside doubled), every row ending in '\n'. The
