@@ -16,7 +16,8 @@
 //                  a slice that cannot be tested does not pass as steady; drift_tested tells a
 //                  drifting slice (tested, steady_ok = 0) from an untested one.
 // Under stationarity each z is close to a standard normal (a Student t with about twice
-// min_blocks - 2 degrees of freedom), so |z| > 2 flags about 5% of steady slices per quantity.
+// min_blocks - 2 degrees of freedom), so |z| > 2 flags about 5% of steady slices per quantity and
+// about 10% for either of the two.
 #pragma once
 #include <cstddef>
 #include <cstdint>

@@ -116,7 +116,7 @@ std::string steadiness_section(const std::vector<SteadinessRow>& rows) {
         "z = (second - first)/sqrt(err1^2 + err2^2) with block-averaged errors; a slice is flagged when |z| exceeds "
         "the threshold for either, and an untested slice (a half too short, no noise estimate, or gdot not resolved "
         "from zero for both) is not counted as steady. A steady window flags about 5% of slices per quantity by "
-        "chance. Columns per case: all slices with data, then the admitted ones (kinematic_ok or orientation_ok).\n\n";
+        "chance (about 10% for either of the two). Columns per case: all slices with data, then the admitted ones (kinematic_ok or orientation_ok).\n\n";
   md << "Over the admitted slices of " << rows.size() << " case" << (rows.size() == 1 ? "" : "s") << ": " << flagged
      << " of " << tested << " tested slices flagged; " << untested << " slices with data untested";
   if (lowered > 0) md << "; " << lowered << " case" << (lowered == 1 ? "" : "s") << " analysed with thresholds below the paper's";
