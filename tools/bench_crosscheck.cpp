@@ -1,5 +1,6 @@
-// rodflow bench crosscheck: minimal_dem against LIGGGHTS 3.8 on the downscaled CS scene, the same
-// analysis for both and a 2 sigma verdict per quantity (rodflow/bench/crosscheck.h). Writes
+// rodflow bench crosscheck: minimal_dem against LIGGGHTS 3.8 on the downscaled CS scene, N
+// realisations per engine, the same analysis for all and a 2 sigma verdict per quantity on the
+// realisation means (rodflow/bench/crosscheck.h). Writes
 // reports/crosscheck/ (report.md, crosscheck.csv, profiles CSV, figures) as a whole.
 #include <iostream>
 #include <memory>
@@ -19,8 +20,14 @@ void register_bench_crosscheck(CLI::App& bench) {
   auto opt = std::make_shared<Options>();
   bench::CrosscheckOptions& o = opt->run;
   CLI::App* cmd = bench.add_subcommand(
-      "crosscheck", "minimal_dem against LIGGGHTS on the downscaled CS scene (same analysis, verdict per quantity)");
-  cmd->add_option("--settle", o.settle, "settling time (no drive)")->capture_default_str();
+      "crosscheck",
+      "minimal_dem against LIGGGHTS on the downscaled CS scene (realisations per engine, same analysis, verdict per quantity)");
+  cmd->add_option("--replicas", o.replicas, "independent realisations per engine (seeds --seed, --seed + 1, ...)")
+      ->capture_default_str();
+  cmd->add_option("--settle", o.settle, "settling time for both engines (no drive)")->capture_default_str();
+  cmd->add_option("--rest-ke", o.rest_kinetic_energy,
+                  "a bed is at rest at the start of shear below this kinetic energy per grain (m g d)")
+      ->capture_default_str();
   cmd->add_option("--run-time", o.run_time, "driven time")->capture_default_str();
   cmd->add_option("--output-interval", o.output_interval, "time between frames")->capture_default_str();
   cmd->add_option("--window-after", o.window_after, "driven time before the averaging window opens")->capture_default_str();
@@ -32,11 +39,11 @@ void register_bench_crosscheck(CLI::App& bench) {
   cmd->add_option("--damping-velocity", opt->damping_velocity,
                   "minimal_dem dashpot velocity: half_step (LIGGGHTS) | predicted")
       ->capture_default_str();
-  cmd->add_option("--seed", o.seed, "scene seed (both engines)")->capture_default_str();
+  cmd->add_option("--seed", o.seed, "scene seed of realisation 1 (both engines)")->capture_default_str();
   cmd->add_option("--ranks", o.ranks, "LIGGGHTS MPI ranks (1: plain liggghts; > 1: mpirun)")->capture_default_str();
-  cmd->add_option("--threads", o.threads, "minimal_dem OpenMP threads (0: 1 side by side, all cores when --sequential)")
+  cmd->add_option("--threads", o.threads, "minimal_dem OpenMP threads (0: 1 two at a time, all cores when --sequential)")
       ->capture_default_str();
-  cmd->add_flag("--sequential", o.sequential, "run the engines one after the other (default: side by side)");
+  cmd->add_flag("--sequential", o.sequential, "one run at a time (default: two at a time, one core each)");
   cmd->add_option("--work", o.work, "work directory (kept; default: a temporary one, removed unless --keep)");
   cmd->add_flag("--keep", o.keep, "keep the temporary work directory");
   cmd->add_option("--notes", o.notes, "Markdown file appended to report.md as its Notes section")->check(CLI::ExistingFile);

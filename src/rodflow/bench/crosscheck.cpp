@@ -2,18 +2,18 @@
 #include "rodflow/bench/crosscheck.h"
 
 #include <algorithm>
-#include <limits>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <regex>
+#include <limits>
+#include <map>
 #include <sstream>
-#include <exception>
-#include <thread>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
 #include "rodflow/analysis/block_average.h"
+#include "rodflow/bench/crosscheck_runs.h"
 #include "rodflow/bench/engine_run.h"
 #include "rodflow/bench/work_directory.h"
 #include "rodflow/common/atomic_output.h"
@@ -33,34 +33,14 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kWhat = "bench crosscheck";
+constexpr int kParallelRuns = 2;  // engine runs at a time unless sequential (one core each)
 
-// Lines of the LIGGGHTS screen output worth quoting: the banner and the deck's own prints.
-std::vector<std::string> liggghts_notes(const fs::path& screen) {
+// Lines of the LIGGGHTS screen output worth quoting: the banner and the deck's own prints, each
+// after `prefix`.
+void add_liggghts_notes(const fs::path& screen, const std::string& prefix, std::vector<std::string>& notes) {
   std::ifstream in(screen);
-  std::vector<std::string> notes;
   for (std::string l; std::getline(in, l);)
-    if (l.rfind("LIGGGHTS (Version", 0) == 0 || l.rfind("rodflow:", 0) == 0) notes.push_back(l);
-  return notes;
-}
-
-// minimal_dem's wall seconds from its summary line ("...; 12.3 s (...)"): the last match, NaN when absent.
-double simulate_logged_seconds(const fs::path& log) {
-  static const std::regex re(R"(; ([0-9.eE+-]+) s \()");
-  std::ifstream in(log);
-  double seconds = NAN;
-  std::smatch m;
-  for (std::string l; std::getline(in, l);)
-    if (std::regex_search(l, m, re)) seconds = std::stod(m[1]);
-  return seconds;
-}
-
-// The sum of LIGGGHTS's "Loop time" over its run segments, NaN when there is none.
-double liggghts_logged_seconds(const fs::path& log) {
-  const std::vector<LoopTime> loops = loop_times(log);
-  if (loops.empty()) return NAN;
-  double seconds = 0;
-  for (const LoopTime& l : loops) seconds += l.seconds;
-  return seconds;
+    if (l.rfind("LIGGGHTS (Version", 0) == 0 || l.rfind("rodflow:", 0) == 0) notes.push_back(prefix + l);
 }
 
 double last_time(const fs::path& trajectory) {
@@ -74,10 +54,29 @@ struct Analyzed {
   double top_height = NAN, top_height_err = NAN;
   std::size_t frames = 0;
   double seconds = 0.0;
+  double rest_time = NAN, rest_kinetic_energy = NAN;  // the frame nearest to the start of shear
 };
 
-// The analysis of the frames with t <= t_end (both engines are averaged over the same window),
-// with the mean height of the top wall above the bottom one over the window.
+// The frame nearest to time t and the grains' kinetic energy (the kinetic_energy and
+// rotational_energy observables) per body there; NaN when the file has no such observables.
+std::pair<double, double> kinetic_energy_near(const schema::TrajectoryReader& reader, double t) {
+  const auto& times = reader.times();
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < times.size(); ++i)
+    if (std::abs(times[i] - t) < std::abs(times[best] - t)) best = i;
+  const auto& names = reader.header().observables;
+  const auto at = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+  };
+  const std::size_t ke = at("kinetic_energy"), re = at("rotational_energy");
+  if (ke == names.size() || re == names.size() || reader.header().bodies() == 0) return {times[best], NAN};
+  const schema::Frame f = reader.read(best);
+  return {times[best], (f.observables[ke] + f.observables[re]) / static_cast<double>(reader.header().bodies())};
+}
+
+// The analysis of the frames with t <= t_end (every run is averaged over the same window), with
+// the mean height of the top wall above the bottom one over the window and the bed's kinetic
+// energy at the start of shear.
 Analyzed analyze(const fs::path& trajectory, const analysis::AnalysisOptions& options, double t_end) {
   const Stopwatch clock;
   schema::TrajectoryReader reader(trajectory);
@@ -106,57 +105,9 @@ Analyzed analyze(const fs::path& trajectory, const analysis::AnalysisOptions& op
     out.top_height = b.value;
     out.top_height_err = b.error;
   }
+  std::tie(out.rest_time, out.rest_kinetic_energy) = kinetic_energy_near(reader, options.shear_start.value_or(0.0));
   out.seconds = clock.seconds();
   return out;
-}
-
-// Both engines' runs in the work directory: wall seconds, and the JSON record that --reuse reads back.
-struct EngineRuns {
-  double minimal_dem_seconds = 0, liggghts_seconds = 0;
-};
-
-EngineRuns run_engines(const std::vector<std::string>& md_argv, const fs::path& md_log,
-                       const std::vector<std::string>& lig_argv, const fs::path& lig_dir, bool sequential) {
-  process::ChildResult md, lg;
-  const process::ChildOptions md_options = combined_log(md_log), lig_options = combined_log(lig_dir / "screen.txt", lig_dir);
-  if (sequential) {
-    md = process::run(md_argv, md_options);
-    lg = process::run(lig_argv, lig_options);
-  } else {
-    std::exception_ptr failure;
-    std::thread t([&] {
-      try {
-        lg = process::run(lig_argv, lig_options);
-      } catch (...) {
-        failure = std::current_exception();
-      }
-    });
-    md = process::run(md_argv, md_options);
-    t.join();
-    if (failure) std::rethrow_exception(failure);
-  }
-  const std::pair<const process::ChildResult*, const char*> engines[] = {{&md, "minimal_dem"}, {&lg, "LIGGGHTS"}};
-  const fs::path logs[] = {md_log, lig_dir / "screen.txt"};
-  for (int k = 0; k < 2; ++k)
-    if (!engines[k].first->ok())
-      throw DataError(std::string(kWhat) + ": " + engines[k].second + " failed (" +
-                      (engines[k].first->signal ? "signal " + std::to_string(engines[k].first->signal)
-                                                : "exit " + std::to_string(engines[k].first->exit_code)) +
-                      "), log " + logs[k].string());
-  return {md.wall_seconds, lg.wall_seconds};
-}
-
-EngineRuns reread_engines(const fs::path& engines_file, const fs::path& md_log, const fs::path& lig_log) {
-  if (std::ifstream in(engines_file); in) {
-    try {
-      nlohmann::json j;
-      in >> j;
-      return {j.at("minimal_dem_seconds").get<double>(), j.at("liggghts_seconds").get<double>()};
-    } catch (const std::exception& e) {
-      throw DataError(std::string(kWhat) + " --reuse: " + engines_file.string() + ": " + e.what());
-    }
-  }
-  return {simulate_logged_seconds(md_log), liggghts_logged_seconds(lig_log)};
 }
 
 std::string read_notes(const std::string& path) {
@@ -168,6 +119,26 @@ std::string read_notes(const std::string& path) {
   return text.str();
 }
 
+// Imports one LIGGGHTS realisation's dumps into its trajectory; returns the import's one-line
+// summary and adds the dump count and warnings to run.
+std::string import_realisation(const RealisationFiles& f, const io::Deck& deck, double dt,
+                               const std::string& command_line, CrosscheckRun& run) {
+  io::ImportOptions imp;
+  for (const auto& entry : fs::directory_iterator(f.liggghts_dir)) {
+    const std::string n = entry.path().filename().string();
+    if (n.rfind("dump.cs.", 0) == 0 && n.size() > 4 && n.substr(n.size() - 4) == ".txt") imp.inputs.push_back(entry.path());
+  }
+  if (imp.inputs.empty())
+    throw DataError(std::string(kWhat) + ": LIGGGHTS wrote no dump " + (f.liggghts_dir / deck.dump_pattern).string());
+  imp.output = f.liggghts_trajectory;
+  imp.dt = dt;
+  imp.scene = f.scene;
+  imp.command_line = command_line;
+  imp.warn = [&](const std::string& m) { run.import_warnings.push_back(f.liggghts + ": " + m); };
+  run.dump_files += imp.inputs.size();
+  return io::import_liggghts(imp).one_line();
+}
+
 }  // namespace
 
 bool CrosscheckOptions::IsValid(std::string* why) const {
@@ -175,17 +146,20 @@ bool CrosscheckOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
+  if (replicas < 1) return fail("replicas must be >= 1");
   if (!(settle > 0)) return fail("settle must be > 0");
+  if (!(rest_kinetic_energy > 0)) return fail("rest_kinetic_energy must be > 0");
   if (!(run_time > 0)) return fail("run_time must be > 0");
   if (!(output_interval > 0) || output_interval > run_time) return fail("output_interval must be in (0, run_time]");
   if (!(window_after >= 0) || window_after >= run_time) return fail("window_after must be in [0, run_time)");
+  if (seed < 0) return fail("seed must be >= 0");
   if (ranks < 1) return fail("ranks must be >= 1");
   if (threads < 0) return fail("threads must be >= 0");
   if (reuse && work.empty()) return fail("reuse needs a work directory (work)");
   return true;
 }
 
-scene::Scene crosscheck_scene(const CrosscheckOptions& o) {
+scene::Scene crosscheck_scene(const CrosscheckOptions& o, int realisation) {
   scene::Scene s = scene::preset(scene::Kind::kCs);
   s.lx = 21.0;
   s.n_particles = 500;
@@ -195,7 +169,7 @@ scene::Scene crosscheck_scene(const CrosscheckOptions& o) {
   s.settle_time = o.settle;
   s.run_time = o.run_time;
   s.output_interval = o.output_interval;
-  s.seed = o.seed;
+  s.seed = o.seed + realisation - 1;
   s.damping_velocity = o.damping_velocity;
   s = scene::resolve(s);
   scene::validate(s, "bench crosscheck scene");
@@ -214,95 +188,121 @@ CrosscheckOutcome run_crosscheck(const CrosscheckOptions& o, const std::string& 
   run.version = kVersion;
   run.timestamp = utc_timestamp();
   run.scene = crosscheck_scene(o);
-  const scene::Scene& s = run.scene;
+  run.replicas = o.replicas;
+  run.rest_threshold = o.rest_kinetic_energy;
+  run.workers = o.sequential ? 1 : kParallelRuns;
+  run.reused = o.reuse;
+  const int n = o.replicas;
 
   const WorkDirectory work(o.work, "rodflow-crosscheck", o.keep);
-  const fs::path scene_file = work.path() / "scene.toml", lig_dir = work.path() / "liggghts";
-  write_text_atomically(scene_file, scene::to_toml(s));
+  const fs::path engines_file = work.path() / "engines.json";
   io::DeckOptions deck_options;
   deck_options.name = "cs";
   deck_options.ranks = o.ranks;
-  const io::Deck deck = io::make_liggghts_deck(s, deck_options);
-
   const int md_threads = o.threads > 0 ? o.threads : (o.sequential ? 0 : 1);
-  const fs::path md_traj = work.path() / "minimal_dem.h5", lig_traj = work.path() / "liggghts.h5";
-  const fs::path md_log = work.path() / "minimal_dem.log", engines_file = work.path() / "engines.json";
-  fs::remove(lig_traj);
-  const std::vector<std::string> md_argv = {process::self_executable().string(), "simulate", scene_file.string(), "-o",
-                                            md_traj.string(), "--threads", std::to_string(md_threads)};
-  const std::vector<std::string> lig_argv = liggghts_argv(o.liggghts, o.ranks, deck.main_input, "log.cs");
-  run.minimal_dem.command = "rodflow simulate scene.toml --threads " + std::to_string(md_threads);
-  run.liggghts.command = process::command_line(lig_argv);
-  run.sequential = o.sequential;
-  run.reused = o.reuse;
-  EngineRuns engines;
+  std::vector<RealisationFiles> files;
+  std::vector<io::Deck> decks;
+  std::vector<EngineJob> liggghts_jobs, minimal_dem_jobs;
+  for (int k = 1; k <= n; ++k) {
+    const RealisationFiles& f = files.emplace_back(realisation_files(work.path(), k, n));
+    const scene::Scene s = crosscheck_scene(o, k);
+    write_text_atomically(f.scene, scene::to_toml(s));
+    const io::Deck& deck = decks.emplace_back(io::make_liggghts_deck(s, deck_options));
+    minimal_dem_jobs.push_back({f.minimal_dem,
+                                {process::self_executable().string(), "simulate", f.scene.string(), "-o",
+                                 f.minimal_dem_trajectory.string(), "--threads", std::to_string(md_threads)},
+                                combined_log(f.minimal_dem_log),
+                                f.minimal_dem_log});
+    liggghts_jobs.push_back({f.liggghts, liggghts_argv(o.liggghts, o.ranks, deck.main_input, "log.cs"),
+                             combined_log(f.liggghts_dir / "screen.txt", f.liggghts_dir), f.liggghts_dir / "screen.txt"});
+  }
+  run.minimal_dem.command = "rodflow simulate " + files[0].scene.filename().string() + " --threads " + std::to_string(md_threads);
+  run.liggghts.command = process::command_line(liggghts_jobs[0].argv);
+
+  std::map<std::string, double> seconds;
   if (o.reuse) {
     // Analyse the trajectories and dumps of an earlier run in this work directory again.
-    if (!fs::exists(md_traj) || !fs::exists(lig_dir / "log.cs"))
-      throw DataError(std::string(kWhat) + " --reuse: no earlier run in " + work.path().string());
-    engines = reread_engines(engines_file, md_log, lig_dir / "log.cs");
+    for (const RealisationFiles& f : files)
+      if (!fs::exists(f.minimal_dem_trajectory) || !fs::exists(f.liggghts_dir / "log.cs"))
+        throw DataError(std::string(kWhat) + " --reuse: no earlier run of " + f.minimal_dem + " and " + f.liggghts +
+                        " in " + work.path().string() + " (" + f.minimal_dem_trajectory.filename().string() + ", " +
+                        (f.liggghts_dir / "log.cs").string() + ")");
+    seconds = read_engines_record(engines_file, std::string(kWhat) + " --reuse");
   } else {
-    fs::remove_all(lig_dir);  // stale dumps of an earlier run would be imported
-    io::write_deck(deck, lig_dir);
-    fs::remove(md_traj);
+    for (std::size_t k = 0; k < files.size(); ++k) {
+      fs::remove_all(files[k].liggghts_dir);  // stale dumps of an earlier run would be imported
+      io::write_deck(decks[k], files[k].liggghts_dir);
+      fs::remove(files[k].minimal_dem_trajectory);
+      fs::remove(files[k].liggghts_trajectory);
+    }
     fs::remove(engines_file);
-    std::fprintf(stderr, "%s: work directory %s; %s\n", kWhat, work.path().c_str(),
-                 o.sequential ? "engines one after the other" : "engines side by side (one core each)");
-    engines = run_engines(md_argv, md_log, lig_argv, lig_dir, o.sequential);
-    const nlohmann::ordered_json j{{"minimal_dem_seconds", engines.minimal_dem_seconds},
-                                   {"liggghts_seconds", engines.liggghts_seconds},
-                                   {"side_by_side", !o.sequential},
-                                   {"minimal_dem_threads", md_threads},
-                                   {"ranks", o.ranks}};
-    write_text_atomically(engines_file, j.dump(2) + "\n");
+    std::fprintf(stderr, "%s: work directory %s; %d realisation%s per engine, %s\n", kWhat, work.path().c_str(), n,
+                 n == 1 ? "" : "s", o.sequential ? "one run at a time" : "two runs at a time (one core each)");
+    // The longer LIGGGHTS runs first, so that the two slots finish close together.
+    std::vector<EngineJob> jobs = liggghts_jobs;
+    jobs.insert(jobs.end(), minimal_dem_jobs.begin(), minimal_dem_jobs.end());
+    seconds = run_jobs(jobs, run.workers, kWhat);
+    write_engines_record(engines_file, seconds,
+                         {{"replicas", n}, {"workers", run.workers}, {"minimal_dem_threads", md_threads}, {"ranks", o.ranks}});
   }
-  run.minimal_dem.wall_seconds = engines.minimal_dem_seconds;
-  run.liggghts.wall_seconds = engines.liggghts_seconds;
 
-  // Import the LIGGGHTS dumps.
-  io::ImportOptions imp;
-  for (const auto& entry : fs::directory_iterator(lig_dir)) {
-    const std::string n = entry.path().filename().string();
-    if (n.rfind("dump.cs.", 0) == 0 && n.size() > 4 && n.substr(n.size() - 4) == ".txt") imp.inputs.push_back(entry.path());
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const RealisationFiles& f = files[k];
+    run.import_summaries.push_back(import_realisation(f, decks[k], run.scene.dt, command_line, run));
+    add_liggghts_notes(f.liggghts_dir / "screen.txt", n == 1 ? "" : f.liggghts + ": ", run.liggghts_notes);
   }
-  if (imp.inputs.empty())
-    throw DataError(std::string(kWhat) + ": LIGGGHTS wrote no dump " + (lig_dir / deck.dump_pattern).string());
-  imp.output = lig_traj;
-  imp.dt = s.dt;
-  imp.scene = scene_file;
-  imp.command_line = command_line;
-  imp.warn = [&](const std::string& m) { run.import_warnings.push_back(m); };
-  run.import_summary = io::import_liggghts(imp).one_line();
-  run.dump_files = imp.inputs.size();
 
   analysis::AnalysisOptions& ao = run.analysis;
-  ao.shear_start = s.settle_time;
-  ao.window_start = s.settle_time + o.window_after;
+  ao.shear_start = run.scene.settle_time;
+  ao.window_start = run.scene.settle_time + o.window_after;
   ao.strain_kinematic = o.strain_kinematic;
   ao.strain_orientation = o.strain_orientation;
   ao.order = o.order;
   if (!ao.IsValid(&why)) throw UsageError(std::string(kWhat) + ": " + why);
   // A shorter run (a LIGGGHTS run stopped early, --reuse) is compared over the common window.
-  run.window_end = std::min(last_time(md_traj), last_time(lig_traj));
-  const Analyzed A = analyze(md_traj, ao, run.window_end), B = analyze(lig_traj, ao, run.window_end);
-  for (auto [e, x] : {std::pair{&run.minimal_dem, &A}, std::pair{&run.liggghts, &B}}) {
-    e->frames = x->frames;
-    e->window_frames = x->result.global.window_frames;
-    e->analysis_seconds = x->seconds;
+  run.window_end = std::numeric_limits<double>::infinity();
+  for (const RealisationFiles& f : files)
+    run.window_end = std::min({run.window_end, last_time(f.minimal_dem_trajectory), last_time(f.liggghts_trajectory)});
+  std::vector<analysis::CaseResult> md_results, lig_results;
+  RealisationEstimate md_height, lig_height;
+  for (const RealisationFiles& f : files) {
+    const std::int64_t seed = o.seed + f.index - 1;
+    for (auto [name, trajectory, fallback, engine, results, height] :
+         {std::tuple{f.minimal_dem, f.minimal_dem_trajectory, simulate_logged_seconds(f.minimal_dem_log), &run.minimal_dem,
+                     &md_results, &md_height},
+          std::tuple{f.liggghts, f.liggghts_trajectory, liggghts_logged_seconds(f.liggghts_dir / "log.cs"), &run.liggghts,
+                     &lig_results, &lig_height}}) {
+      const Analyzed x = analyze(trajectory, ao, run.window_end);
+      RealisationSummary r;
+      r.name = name;
+      r.seed = seed;
+      r.wall_seconds = seconds.count(name) ? seconds.at(name) : fallback;
+      r.frames = x.frames;
+      r.window_frames = x.result.global.window_frames;
+      r.analysis_seconds = x.seconds;
+      r.rest_time = x.rest_time;
+      r.rest_kinetic_energy = x.rest_kinetic_energy;
+      engine->realisations.push_back(r);
+      results->push_back(x.result);
+      height->values.push_back(x.top_height);
+      height->block_errors.push_back(x.top_height_err);
+    }
   }
-  run.rows = compare_analyses(A.result, B.result);
-  run.rows.push_back({"top-wall height (global)", NAN, A.top_height, A.top_height_err, B.top_height, B.top_height_err});
-  run.liggghts_notes = liggghts_notes(lig_dir / "screen.txt");
+  run.rows = compare_realisations(md_results, lig_results);
+  run.rows.push_back({"top-wall height (global)", NAN, md_height, lig_height});
   run.notes = notes;
 
   report::DirectoryOutput out(o.output);
   const fs::path dir = out.path();
   write_text_atomically(dir / "crosscheck.csv", comparison_csv(run.rows));
-  write_text_atomically(dir / "profiles_minimal_dem.csv", profiles_csv(A.result.profiles));
-  write_text_atomically(dir / "profiles_liggghts.csv", profiles_csv(B.result.profiles));
-  write_text_atomically(dir / "scene.toml", scene::to_toml(s));
+  write_text_atomically(dir / "realisations.csv", realisations_csv(run));
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    write_text_atomically(dir / ("profiles_" + files[k].minimal_dem + ".csv"), profiles_csv(md_results[k].profiles));
+    write_text_atomically(dir / ("profiles_" + files[k].liggghts + ".csv"), profiles_csv(lig_results[k].profiles));
+  }
+  write_text_atomically(dir / "scene.toml", scene::to_toml(run.scene));
   for (const ProfileQuantity& q : compared_profiles()) {
-    const report::Figure f = profile_figure(q, A.result.profiles, B.result.profiles, *ao.window_start);
+    const report::Figure f = profile_figure(q, run.rows, *ao.window_start);
     const report::RenderResult rr = report::render(f, dir / "figures");
     if (!rr.rendered) run.figure_note = rr.message;
     run.figures.push_back(f.name);
@@ -310,6 +310,9 @@ CrosscheckOutcome run_crosscheck(const CrosscheckOptions& o, const std::string& 
   run.total_seconds = total_clock.seconds();
   write_text_atomically(dir / "report.md", crosscheck_markdown(run));
   out.commit();
+  for (const std::string& name : run.not_at_rest())
+    std::fprintf(stderr, "%s: warning: %s was not at rest when the shear started (kinetic energy per grain above %g); "
+                 "a longer --settle gives a bed at rest\n", kWhat, name.c_str(), o.rest_kinetic_energy);
   return {run, work.path().string(), work.kept()};
 }
 

@@ -1,11 +1,24 @@
-// The verdict of `rodflow bench crosscheck`: two analyses of the same scene (minimal_dem and
-// LIGGGHTS, analysis/case_analysis.h with the same options) compared quantity by quantity —
-// the slice profiles v_x(z), omega_paper(z), gdot(z), S(z), theta_bar(z) slice by slice, then the
-// global S, theta_bar and k. Each comparison agrees when |a - b| <= 2 sigma_c with the combined
-// error sigma_c = sqrt(err_a^2 + err_b^2) (block-averaged standard errors in time).
+// The verdict of `rodflow bench crosscheck`: N independent realisations (insertion seeds) per
+// engine of the same scene (minimal_dem and LIGGGHTS, analysis/case_analysis.h with the same
+// options) compared quantity by quantity — the slice profiles v_x(z), omega_paper(z), gdot(z),
+// S(z), theta_bar(z) slice by slice, then the global S, theta_bar and k.
+//
+// Per quantity and engine: the mean over realisations, the between-realisation standard
+// deviation s (n - 1 in the denominator), the standard error of that mean s / sqrt(n), and the
+// mean of the realisations' block-averaged errors in time (analysis/block_average.h). A block
+// error measures the time noise of one run only; s also holds what differs between insertions
+// (the packing's memory), so s / (mean block error) shows how far a single run's error bar
+// understates the spread.
+//
+// Rule: agree when |mean_a - mean_b| <= 2 sigma_c, sigma_c = sqrt(sem_a^2 + sem_b^2), the
+// standard errors of the two means over realisations (each realisation's value already carries
+// its own time noise, so the block errors are not added again). With one realisation per engine
+// there is no spread to measure: sigma_c falls back to the block errors of the single runs (the
+// single-run rule), and the row says so (RuleBasis).
 #pragma once
 #include <cstddef>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,15 +28,39 @@ namespace rodflow::bench {
 
 inline constexpr double kAgreementSigmas = 2.0;  // agree when |difference| <= 2 sigma_c
 
+// One quantity from one engine: a value and its block error per realisation (NaN where the
+// realisation has none, e.g. an empty slice). Statistics use the realisations with a finite value.
+struct RealisationEstimate {
+  std::vector<double> values, block_errors;
+  std::size_t count() const;          // realisations with a finite value
+  double mean() const;                // NaN with none
+  double spread() const;              // sample standard deviation between realisations; NaN for count < 2
+  double standard_error() const;      // spread / sqrt(count)
+  double mean_block_error() const;    // mean of the finite block errors of those realisations
+  double spread_ratio() const;        // spread / mean_block_error
+  // The error of mean() the rule uses: standard_error() with two or more realisations, the
+  // block error with one (the single-run rule), NaN with none.
+  double error() const;
+};
+
+// What sigma_c of a row is made of.
+enum class RuleBasis {
+  kRealisations,  // both engines: standard error of the mean over >= 2 realisations
+  kBlockErrors,   // both engines: one realisation, its block error (the single-run rule)
+  kMixed,         // one engine has a single finite realisation (its block error), the other several
+};
+std::string to_string(RuleBasis b);  // "realisations" | "block errors" | "mixed"
+bool from_string(const std::string& text, RuleBasis* b);
+
 struct ComparisonRow {
   std::string quantity;
   double z = std::numeric_limits<double>::quiet_NaN();  // slice centre (d); NaN: a global quantity
-  double a = std::numeric_limits<double>::quiet_NaN(), a_err = std::numeric_limits<double>::quiet_NaN();
-  double b = std::numeric_limits<double>::quiet_NaN(), b_err = std::numeric_limits<double>::quiet_NaN();
-  double difference() const { return a - b; }
-  double sigma() const;  // sqrt(a_err^2 + b_err^2)
+  RealisationEstimate a, b;                             // minimal_dem, LIGGGHTS
+  double difference() const { return a.mean() - b.mean(); }
+  double sigma() const;  // sqrt(a.error()^2 + b.error()^2)
   double score() const;  // |difference| / sigma
-  // Both values finite and a finite, positive sigma_c.
+  RuleBasis basis() const;
+  // Both means finite and a finite, positive sigma_c.
   bool comparable() const;
   bool agree() const;
   // "agree", "DISAGREE" or "n/a" (not comparable).
@@ -39,13 +76,16 @@ struct ProfileQuantity {
 };
 const std::vector<ProfileQuantity>& compared_profiles();
 
-// Rows for every compared profile at the slices present in both (slice k is the same layer:
-// same thickness and reference) where both have bodies and either value is finite, then the
-// global S, theta_bar and k.
-std::vector<ComparisonRow> compare_analyses(const analysis::CaseResult& a, const analysis::CaseResult& b);
+// Rows for every compared profile at every slice (slice k is the same layer in every
+// realisation: same thickness and reference) that has bodies in at least one realisation of each
+// engine and a finite value somewhere, then the global S, theta_bar and k. A realisation without
+// bodies in a slice (or without the slice) contributes NaN there.
+std::vector<ComparisonRow> compare_realisations(std::span<const analysis::CaseResult> a,
+                                                std::span<const analysis::CaseResult> b);
 
 struct Tally {
   std::size_t agree = 0, comparable = 0;
+  std::size_t by_realisations = 0;  // comparable rows judged on the realisation spread
 };
 Tally tally(const std::vector<ComparisonRow>& rows);
 
