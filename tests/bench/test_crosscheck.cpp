@@ -2,10 +2,13 @@
 // validation names the field, realisation k's scene differs from realisation 1's only by its
 // seed (seed + k - 1), both engines' inputs carry that seed (the LIGGGHTS deck's random fixes),
 // and the command line refuses bad options (exit 2) and a --reuse of a directory without runs
-// (exit 1) before any engine starts.
+// (exit 1, its logs untouched) before any engine starts.
 #include "rodflow/bench/crosscheck.h"
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "rodflow/io/liggghts_deck.h"
 #include "test_util.h"
@@ -72,10 +75,14 @@ TEST(Crosscheck, CommandLineRefusesBadOptionsAndAReuseWithoutRuns) {
   std::string out;
   EXPECT_EQ(test::run_rodflow("bench crosscheck --replicas 0 -o " + (dir / "r").string(), &out), 2) << out;
   EXPECT_NE(out.find("replicas must be >= 1"), std::string::npos) << out;
+  // A work directory with an engine log but no trajectory: refused, and the log is left alone.
+  std::filesystem::create_directories(dir / "w");
+  std::ofstream(dir / "w/minimal_dem.r1.log") << "an earlier run's log\n";
   EXPECT_EQ(test::run_rodflow("bench crosscheck --reuse --work " + (dir / "w").string() + " -o " + (dir / "r").string(), &out),
             1)
       << out;
   EXPECT_NE(out.find("--reuse: no earlier run of minimal_dem.r1 and liggghts.r1"), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "w/minimal_dem.r1.log"));
 }
 
 }  // namespace

@@ -34,17 +34,19 @@ TEST(CrosscheckReport, ComparisonCsv) {
 TEST(CrosscheckReport, TableCells) {
   const report::Table t = comparison_table(rows());
   ASSERT_EQ(t.rows.size(), 3u);
-  ASSERT_EQ(t.header.size(), 12u);
+  ASSERT_EQ(t.header.size(), 14u);
   EXPECT_EQ(t.rows[0][1], "1");
   EXPECT_EQ(t.rows[0][2], "0.50 ± 0.10");  // mean ± standard error over the realisations
-  EXPECT_EQ(t.rows[0][3], "0.03");         // mean block error
-  EXPECT_EQ(t.rows[0][4], "4.7");          // sd / block error = 0.1414 / 0.03
-  EXPECT_EQ(t.rows[0][10], "realisations");
-  EXPECT_EQ(t.rows[0][11], "agree");
+  EXPECT_EQ(t.rows[0][3], "0.14");         // sd between the realisations
+  EXPECT_EQ(t.rows[0][4], "0.03");         // mean block error
+  EXPECT_EQ(t.rows[0][5], "4.7");          // sd / block error = 0.1414 / 0.03
+  EXPECT_EQ(t.rows[0][7], "0");            // LIGGGHTS's two realisations are equal
+  EXPECT_EQ(t.rows[0][12], "realisations");
+  EXPECT_EQ(t.rows[0][13], "agree");
   EXPECT_EQ(t.rows[1][1], "global");
-  EXPECT_EQ(t.rows[1][11], "DISAGREE");
-  EXPECT_EQ(t.rows[2][3], "–");  // no block error: no ratio either
-  EXPECT_EQ(t.rows[2][4], "–");
+  EXPECT_EQ(t.rows[1][13], "DISAGREE");
+  EXPECT_EQ(t.rows[2][4], "–");  // no block error: no ratio either
+  EXPECT_EQ(t.rows[2][5], "–");
 }
 
 CrosscheckRun small_run() {

@@ -202,22 +202,19 @@ CrosscheckOutcome run_crosscheck(const CrosscheckOptions& o, const std::string& 
   const int md_threads = o.threads > 0 ? o.threads : (o.sequential ? 0 : 1);
   std::vector<RealisationFiles> files;
   std::vector<io::Deck> decks;
-  std::vector<EngineJob> liggghts_jobs, minimal_dem_jobs;
+  auto minimal_dem_argv = [&](const RealisationFiles& f) {
+    return std::vector<std::string>{process::self_executable().string(), "simulate", f.scene.string(), "-o",
+                                    f.minimal_dem_trajectory.string(), "--threads", std::to_string(md_threads)};
+  };
   for (int k = 1; k <= n; ++k) {
     const RealisationFiles& f = files.emplace_back(realisation_files(work.path(), k, n));
     const scene::Scene s = crosscheck_scene(o, k);
     write_text_atomically(f.scene, scene::to_toml(s));
-    const io::Deck& deck = decks.emplace_back(io::make_liggghts_deck(s, deck_options));
-    minimal_dem_jobs.push_back({f.minimal_dem,
-                                {process::self_executable().string(), "simulate", f.scene.string(), "-o",
-                                 f.minimal_dem_trajectory.string(), "--threads", std::to_string(md_threads)},
-                                combined_log(f.minimal_dem_log),
-                                f.minimal_dem_log});
-    liggghts_jobs.push_back({f.liggghts, liggghts_argv(o.liggghts, o.ranks, deck.main_input, "log.cs"),
-                             combined_log(f.liggghts_dir / "screen.txt", f.liggghts_dir), f.liggghts_dir / "screen.txt"});
+    decks.push_back(io::make_liggghts_deck(s, deck_options));
   }
+  const std::vector<std::string> lig_argv = liggghts_argv(o.liggghts, o.ranks, decks[0].main_input, "log.cs");
   run.minimal_dem.command = "rodflow simulate " + files[0].scene.filename().string() + " --threads " + std::to_string(md_threads);
-  run.liggghts.command = process::command_line(liggghts_jobs[0].argv);
+  run.liggghts.command = process::command_line(lig_argv);
 
   std::map<std::string, double> seconds;
   if (o.reuse) {
@@ -238,9 +235,14 @@ CrosscheckOutcome run_crosscheck(const CrosscheckOptions& o, const std::string& 
     fs::remove(engines_file);
     std::fprintf(stderr, "%s: work directory %s; %d realisation%s per engine, %s\n", kWhat, work.path().c_str(), n,
                  n == 1 ? "" : "s", o.sequential ? "one run at a time" : "two runs at a time (one core each)");
-    // The longer LIGGGHTS runs first, so that the two slots finish close together.
-    std::vector<EngineJob> jobs = liggghts_jobs;
-    jobs.insert(jobs.end(), minimal_dem_jobs.begin(), minimal_dem_jobs.end());
+    // The longer LIGGGHTS runs first, so that the two slots finish close together. (combined_log
+    // empties the logs: only here, never on --reuse.)
+    std::vector<EngineJob> jobs;
+    for (const RealisationFiles& f : files)
+      jobs.push_back({f.liggghts, lig_argv, combined_log(f.liggghts_dir / "screen.txt", f.liggghts_dir),
+                      f.liggghts_dir / "screen.txt"});
+    for (const RealisationFiles& f : files)
+      jobs.push_back({f.minimal_dem, minimal_dem_argv(f), combined_log(f.minimal_dem_log), f.minimal_dem_log});
     seconds = run_jobs(jobs, run.workers, kWhat);
     write_engines_record(engines_file, seconds,
                          {{"replicas", n}, {"workers", run.workers}, {"minimal_dem_threads", md_threads}, {"ranks", o.ranks}});

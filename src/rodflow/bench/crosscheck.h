@@ -18,11 +18,13 @@
 // m g d: 0.15% of the sheared bed's). Why 7 time units were not enough: minimal_dem inserts its
 // grains on a lattice of (length + gap)^3 cells, about 26 d tall for this scene, LIGGGHTS in a
 // region filled to a packing fraction of 0.18, about 21 d tall; the last grains land near
-// t = 6 and 5, and the impacts' energy then decays by about 10x per time unit, so at t = 7
-// minimal_dem's bed still holds KE 65 (0.13 per grain), LIGGGHTS's about 8 (the top wall is
-// parked during settling and plays no part). The pile then creeps in small bursts (seed 1:
+// t = 6 and 5, and the impacts' energy then decays by a factor 2-4 per time unit, so at t = 7
+// minimal_dem's bed still holds KE 65 (0.13 per grain), LIGGGHTS's about 8 (translational; the
+// top wall is parked during settling and plays no part). The pile then creeps in small bursts (seed 1:
 // 4e-4 to 1.1e-3 per grain between t = 12 and 14) before it comes to rest (below 1e-4 from
-// t = 14.5); settle = 16 leaves every measured realisation of both engines below the threshold.
+// t = 14.5; seed 2 still 1.9e-3 at t = 12). Measured at t = 16: minimal_dem seeds 1-3 at 7e-5,
+// 3e-5 and 3e-5 per grain, LIGGGHTS seed 2 at 1.4e-6 (translational, its thermo output; at rest
+// from t ~ 12, seed 1 3e-4 at t = 12), so settle = 16 is the default.
 //
 // Matching the engines: both use the translational effective mass; gamman per LIGGGHTS type pair
 // gives every contact minimal_dem's damping coefficient (the top wall's includes the rigid wall's

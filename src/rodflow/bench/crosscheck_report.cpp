@@ -144,8 +144,8 @@ void analysis_section(std::ostream& md, const CrosscheckRun& r) {
      << ", strain thresholds " << format_value(ao.strain_kinematic, 3) << " (kinematic) and "
      << format_value(ao.strain_orientation, 3) << " (orientation), S definition " << analysis::to_string(ao.order)
      << ", dv_x/dz in-slice fit.\n\n"
-     << "**Errors.** Per quantity and engine: the mean over realisations ± its standard error (sd/√N, sd the "
-        "between-realisation standard deviation); `block err`, the mean of the realisations' block-averaged "
+     << "**Errors.** Per quantity and engine: the mean over realisations ± its standard error sd/√N; `sd`, the "
+        "between-realisation standard deviation; `block err`, the mean of the realisations' block-averaged "
         "standard errors in time (analysis/block_average.h), which measure one run's time noise but not what "
         "differs between insertions; `sd/block`, how many block errors the realisations actually spread over "
         "(about 1 if a single run's error bar were honest).\n\n"
@@ -181,12 +181,13 @@ std::vector<std::string> CrosscheckRun::not_at_rest() const {
 
 report::Table comparison_table(const std::vector<ComparisonRow>& rows) {
   report::Table t;
-  t.header = {"quantity",  "z (d)",    "minimal_dem", "block err", "sd/block", "LIGGGHTS", "block err",
-              "sd/block",  "Δ",        "|Δ|/σ_c",     "σ from",    "verdict"};
+  t.header = {"quantity", "z (d)",    "minimal_dem", "sd",      "block err", "sd/block", "LIGGGHTS",
+              "sd",       "block err", "sd/block",    "Δ",       "|Δ|/σ_c",   "σ from",   "verdict"};
   for (const ComparisonRow& r : rows) {
     std::vector<std::string> row = {r.quantity, std::isfinite(r.z) ? format_value(r.z, 3) : "global"};
     for (const RealisationEstimate* e : {&r.a, &r.b}) {
       row.push_back(cell(e->mean(), e->error()));
+      row.push_back(number(e->spread(), 2));
       row.push_back(number(e->mean_block_error(), 2));
       row.push_back(number(e->spread_ratio(), 2));
     }
