@@ -23,8 +23,8 @@
 // top wall is parked during settling and plays no part). The pile then creeps in small bursts (seed 1:
 // 4e-4 to 1.1e-3 per grain between t = 12 and 14) before it comes to rest (below 1e-4 from
 // t = 14.5; seed 2 still 1.9e-3 at t = 12). Measured at t = 16: minimal_dem seeds 1-3 at 7e-5,
-// 3e-5 and 3e-5 per grain, LIGGGHTS seed 2 at 1.4e-6 (translational, its thermo output; at rest
-// from t ~ 12, seed 1 3e-4 at t = 12), so settle = 16 is the default.
+// 3e-5 and 3e-5 per grain, LIGGGHTS seed 2 at 3e-6 (its imported dump; below 1e-4 from t ~ 12
+// in its thermo output, seed 1 3e-4 at t = 12), so settle = 16 is the default.
 //
 // Matching the engines: both use the translational effective mass; gamman per LIGGGHTS type pair
 // gives every contact minimal_dem's damping coefficient (the top wall's includes the rigid wall's
