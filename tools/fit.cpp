@@ -87,7 +87,8 @@ void run_fit(const Options& opt) {
     std::cout << "  functional forms (AIC weight):";
     for (const auto& f : best.forms.forms)
       std::cout << " " << fit::form_formula(f.form) << " " << (f.ok ? std::to_string(f.aic_weight).substr(0, 5) : "n/a");
-    std::cout << "; preferred " << fit::form_formula(*best.forms.preferred) << "\n";
+    std::cout << "; preferred " << fit::form_formula(*best.forms.preferred)
+              << (best.forms.decisive() ? "" : " (not decisive: dAIC to the next < 2)") << "\n";
   }
   std::cout << "  relations chi2/dof:";
   for (const auto& r : relations) {

@@ -41,6 +41,14 @@ inline void h5_attr_double(hid_t obj, const std::string& name, double value) {
   H5Sclose(space);
 }
 
+inline void h5_attr_int(hid_t obj, const std::string& name, int value) {
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t a = H5Acreate2(obj, name.c_str(), H5T_STD_I32LE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_INT, &value);
+  H5Aclose(a);
+  H5Sclose(space);
+}
+
 inline void h5_attr_string(hid_t obj, const std::string& name, const std::string& value) {
   hid_t type = H5Tcopy(H5T_C_S1);
   H5Tset_size(type, value.size() + 1);
@@ -52,8 +60,10 @@ inline void h5_attr_string(hid_t obj, const std::string& name, const std::string
   H5Tclose(type);
 }
 
-// Writes the profile's columns under their interface names; the case name and R go to
-// /parameters/scene (as the analysis writer copies the scene), R also to /global.
+// Writes the profile's columns under their interface names (the drift-test columns S_drift_z,
+// k_drift_z, steady_ok too when given); the case name and R go to /parameters/scene (as the
+// analysis writer copies the scene), R also to /global; group and replica (when set) are
+// attributes of /parameters.
 // layout kFitHelper: uint8 flags, order_parameter in /parameters/analysis.
 // layout kAnalysisWriter: int32 flags and order_parameter attributes on /profiles and /global,
 // as src/rodflow/analysis/analysis_file.cpp writes them.
@@ -93,6 +103,9 @@ inline void write_analysis_file(const std::filesystem::path& path, const CasePro
   auto flags = writer ? h5_write_ints : h5_write_flags;
   if (!c.kinematic_ok.empty()) flags(prof, "kinematic_ok", c.kinematic_ok);
   if (!c.orientation_ok.empty()) flags(prof, "orientation_ok", c.orientation_ok);
+  put("S_drift_z", c.S_drift_z);
+  put("k_drift_z", c.k_drift_z);
+  if (!c.steady_ok.empty()) h5_write_flags(prof, "steady_ok", c.steady_ok);
   if (writer && !c.s_definition.empty()) h5_attr_string(prof, "order_parameter", c.s_definition);
   H5Gclose(prof);
   hid_t global = H5Gcreate2(f, "/global", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -101,6 +114,8 @@ inline void write_analysis_file(const std::filesystem::path& path, const CasePro
   h5_attr_double(global, "theta_bar", 8.0);
   H5Gclose(global);
   hid_t params = H5Gcreate2(f, "/parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (!c.group.empty()) h5_attr_string(params, "group", c.group);
+  if (c.replica > 0) h5_attr_int(params, "replica", c.replica);
   hid_t scene = H5Gcreate2(params, "scene", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (!c.name.empty()) h5_attr_string(scene, "name", c.name);
   h5_attr_string(scene, "kind", "cs");

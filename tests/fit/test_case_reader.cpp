@@ -2,6 +2,7 @@
 // table, the same fit from both, and one-line errors that name the file for bad inputs.
 #include "rodflow/fit/case_reader.h"
 
+#include <cmath>
 #include <fstream>
 
 #include "fit/analysis_file_writer.h"
@@ -65,6 +66,53 @@ TEST(CaseReader, AnalysisWriterLayoutInt32FlagsAndProfilesAttribute) {
   EXPECT_EQ(r.s_definition, "qtensor");
   EXPECT_EQ(r.kinematic_ok, c.kinematic_ok);
   EXPECT_EQ(r.orientation_ok, c.orientation_ok);
+}
+
+TEST(CaseReader, RealisationAndDriftColumnsFromAnAnalysisFile) {
+  rodflow::test::TempDir dir;
+  CaseProfile c = test::make_synthetic_cases({}, 3)[1];
+  c.name = "R2.r3";
+  c.group = "R2";
+  c.replica = 3;
+  c.steady_ok.assign(c.size(), 1);
+  c.steady_ok[2] = 0;
+  c.S_drift_z.assign(c.size(), 0.5);
+  c.S_drift_z[2] = 3.1;
+  c.k_drift_z.assign(c.size(), CaseProfile::kUnknown);
+  test::write_analysis_file(dir / "r3.analysis.h5", c);
+  const CaseProfile r = read_case_file(dir / "r3.analysis.h5");
+  EXPECT_EQ(r.group, "R2");
+  EXPECT_EQ(r.group_name(), "R2");
+  EXPECT_EQ(r.replica, 3);
+  EXPECT_EQ(r.steady_ok, c.steady_ok);
+  EXPECT_FALSE(r.steady(2));
+  EXPECT_EQ(r.S_drift_z, c.S_drift_z);
+  ASSERT_EQ(r.k_drift_z.size(), c.size());
+  EXPECT_TRUE(std::isnan(r.k_drift_z[0]));
+  // Without the attributes: group = the case name, replica 0; no drift columns: all steady.
+  CaseProfile plain = test::make_synthetic_cases({}, 3)[0];
+  test::write_analysis_file(dir / "plain.analysis.h5", plain);
+  const CaseProfile q = read_case_file(dir / "plain.analysis.h5");
+  EXPECT_EQ(q.group_name(), q.name);
+  EXPECT_EQ(q.replica, 0);
+  EXPECT_TRUE(q.steady_ok.empty());
+  EXPECT_TRUE(q.steady(0));
+}
+
+TEST(CaseReader, CsvRealisationAndSteadyColumn) {
+  rodflow::test::TempDir dir;
+  write_text(dir / "r.csv", "# case: R2.r2\n# group: R2\n# replica: 2\nz,gdot,omega_paper,S,steady_ok,S_drift_z\n"
+                            "1,0.5,-0.2,0.6,1,0.3\n3,0.4,-0.15,0.6,0,2.5\n");
+  const CaseProfile r = read_case_file(dir / "r.csv");
+  EXPECT_EQ(r.group, "R2");
+  EXPECT_EQ(r.replica, 2);
+  EXPECT_EQ(r.steady_ok, (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_EQ(r.S_drift_z, (std::vector<double>{0.3, 2.5}));
+  write_text(dir / "bad.csv", "# replica: two\nz,gdot,omega_paper,S\n1,0.5,-0.2,0.6\n");
+  EXPECT_NE(error_of(dir / "bad.csv").find("bad.csv: replica 'two' is not a non-negative integer"), std::string::npos)
+      << error_of(dir / "bad.csv");
+  write_text(dir / "flag.csv", "z,gdot,omega_paper,S,steady_ok\n1,0.5,-0.2,0.6,2\n");
+  EXPECT_NE(error_of(dir / "flag.csv").find("'steady_ok' must be 0 or 1"), std::string::npos);
 }
 
 TEST(CaseReader, NameFromFileWhenParametersHaveNone) {

@@ -77,6 +77,44 @@ TEST(FitResultFile, WrittenJsonReadsBack) {
   for (std::size_t i = 0; i < run.cases.size(); ++i) EXPECT_EQ(back.cases[i].name, run.cases[i].name);
   EXPECT_EQ(back.relations.size(), run.relations.size());
   EXPECT_EQ(back.command_line, "rodflow fit a b");
+  EXPECT_EQ(back.ci_method, "jackknife-t");
+  EXPECT_EQ(back.n_realisations, best.n_realisations);
+  EXPECT_EQ(back.b_err_covariance, best.b_err_covariance);
+  ASSERT_EQ(back.forms.size(), 3u);
+  EXPECT_EQ(back.forms[0].alpha, "1 - S^b");
+  EXPECT_EQ(back.forms[0].value, best.forms.forms[0].q);
+  EXPECT_EQ(back.preferred_form, to_string(*best.forms.preferred));
+}
+
+TEST(FitResultFile, RealisationsAndSpheresReadBack) {
+  test::SyntheticSpec spec;
+  spec.n_cases = 4;
+  auto cases = test::make_synthetic_cases(spec, 9);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    cases[i].group = i < 2 ? "A" : "B";
+    cases[i].replica = static_cast<int>(i % 2) + 1;
+  }
+  CaseProfile sphere = cases[0];
+  sphere.name = "R1.r1";
+  sphere.group = "R1";
+  sphere.aspect_ratio = 1.0;
+  for (std::size_t i = 0; i < sphere.size(); ++i) sphere.omega_paper[i] = -0.49 * sphere.gdot[i];
+  cases.push_back(sphere);
+  const FitRun run = run_collapse_fits(cases, CollapseFitOptions{});
+  const FitRequest request{"planar", "none", "absolute", 1.0, 0.0, 0, 1};
+  FitProvenance provenance{"0.test", "rodflow fit", "2026-12-17T00:00:00Z", std::nullopt, {}};
+  rodflow::test::TempDir dir;
+  write_fit_result(dir / "fit.json", fit_result_json(run, request, provenance));
+  const report::FitResult back = report::read_fit_result(dir / "fit.json");
+  ASSERT_EQ(back.cases.size(), 5u);
+  EXPECT_EQ(back.cases[1].group, "A");
+  EXPECT_EQ(back.cases[1].replica, 2);
+  EXPECT_EQ(back.cases[4].group, "R1");
+  EXPECT_EQ(back.n_realisations, 4);  // the sphere is not a unit of b
+  EXPECT_TRUE(back.spheres.available);
+  EXPECT_NEAR(back.spheres.k, 0.49, 1e-12);  // exact data: round-off of a 12-point line fit
+  EXPECT_EQ(back.spheres.n_realisations, 1);
+  EXPECT_NE(back.summary.find("4 realisations of 2 cases"), std::string::npos) << back.summary;
 }
 
 }  // namespace

@@ -288,6 +288,17 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
   EXPECT_EQ(deriv[2][1], format_with_error(central.b, central.b_err));
   EXPECT_EQ(deriv[2][3], format_value(central.b - main.b, 3));
   EXPECT_NE(central.b, main.b);
+  // The fit line with its systematic part (central against inslice) and the paper's values.
+  EXPECT_NE(md.find("```\n" + fit_line_with_systematics(main, "inslice", {{"central", central}}) + "\n```"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("paper: 2.6 (CS, SS, SSH with gravity"), std::string::npos);
+  // The functional forms, one row each, and the sentence naming the preferred one.
+  const auto forms = read_csv(out / "functional_forms.csv");
+  ASSERT_EQ(forms.size(), 4u);
+  EXPECT_EQ(forms[1][0], "1 - S^b");
+  EXPECT_NE(md.find(functional_forms_sentence(main)), std::string::npos);
+  EXPECT_FALSE(functional_forms_sentence(main).empty());
   const auto rel = read_csv(out / "relations.csv");
   ASSERT_EQ(rel.size(), 5u);
   EXPECT_EQ(rel[3][0], "jeffery");

@@ -96,7 +96,9 @@ std::string CollapseFitSummary::FullReport() const {
     out += buf;
   }
   if (!forms.forms.empty()) {
-    out += "  functional forms (same slices, residuals and weights):\n";
+    std::snprintf(buf, sizeof buf, "  functional forms (same slices, residuals and weights; dAIC to the runner-up %.3g%s):\n",
+                  forms.delta_aic_next, forms.decisive() ? "" : ", not decisive");
+    out += buf;
     for (const FormFit& f : forms.forms) {
       std::snprintf(buf, sizeof buf, "    alpha = %-10s %s = %-18s chi2 %9.4g  dof %4d  AIC %9.4g  weight %.3g%s\n",
                     form_formula(f.form), form_parameter(f.form),

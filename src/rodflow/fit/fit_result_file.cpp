@@ -57,6 +57,8 @@ ordered_json forms_json(const FormComparison& c) {
   ordered_json j;
   j["preferred"] = c.preferred ? ordered_json(fit::to_string(*c.preferred)) : ordered_json(nullptr);
   j["criterion"] = "aic";
+  j["delta_aic_next"] = c.delta_aic_next;
+  j["decisive"] = c.decisive();
   ordered_json list = ordered_json::array();
   for (const FormFit& f : c.forms)
     list.push_back({{"form", fit::to_string(f.form)}, {"alpha", form_formula(f.form)},

@@ -81,8 +81,11 @@ FormComparison compare_forms(const std::vector<CollapsePoint>& points, const std
     out.forms.push_back(f);
   }
   double total = 0;
-  for (const FormFit& f : out.forms)
-    if (f.ok) total += std::exp(-(f.aic - best_aic) / 2);
+  for (const FormFit& f : out.forms) {
+    if (!f.ok) continue;
+    total += std::exp(-(f.aic - best_aic) / 2);
+    if (f.form != out.preferred && !(f.aic - best_aic >= out.delta_aic_next)) out.delta_aic_next = f.aic - best_aic;
+  }
   for (FormFit& f : out.forms)
     f.aic_weight = f.ok ? std::exp(-(f.aic - best_aic) / 2) / total : 0.0;
   return out;

@@ -33,6 +33,11 @@ struct FormFit {
 struct FormComparison {
   std::vector<FormFit> forms;             // power, complement, linear
   std::optional<CollapseForm> preferred;  // least AIC among the forms that converged
+  // AIC of the runner-up minus the least (NaN with fewer than two converged forms). Below 2 the
+  // data support the runner-up about as well (Burnham & Anderson, Model Selection and Multimodel
+  // Inference, 2002, Sec. 2.6): the preference is not decisive.
+  double delta_aic_next = std::numeric_limits<double>::quiet_NaN();
+  bool decisive() const { return preferred && delta_aic_next >= 2; }
 };
 
 // The three forms on points[use[k]] with base's residual, loss, bounds and solver (base.form is

@@ -56,8 +56,9 @@ SphereRotation sphere_rotation(const std::vector<CaseProfile>& cases) {
 std::string SphereRotation::BriefReport() const {
   if (!available()) return "spheres: none";
   char buf[200];
-  std::snprintf(buf, sizeof buf, "spheres k = %s (95%% CI %.4g–%.4g, %d realisation%s; 1/2 expected)",
-                format_value_error(k, k_err).c_str(), ci95[0], ci95[1], n_used, n_used == 1 ? "" : "s");
+  const int d = decimals_for(k_err);
+  std::snprintf(buf, sizeof buf, "spheres k = %s (95%% CI %.*f–%.*f, %d realisation%s; 1/2 expected)",
+                format_value_error(k, k_err).c_str(), d, ci95[0], d, ci95[1], n_used, n_used == 1 ? "" : "s");
   return buf;
 }
 

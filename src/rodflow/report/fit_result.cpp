@@ -170,6 +170,7 @@ FitResult read_fit_result(const std::filesystem::path& path) {
   if (j.contains("functional_forms") && j["functional_forms"].is_object()) {
     const ordered_json& ff = j["functional_forms"];
     f.preferred_form = ff.contains("preferred") ? r.text(ff, "preferred", "functional_forms.") : "";
+    f.delta_aic_next = r.optional_number(ff, "delta_aic_next");
     if (ff.contains("forms") && ff["forms"].is_array())
       for (const auto& e : ff["forms"]) {
         const std::string where = "functional_forms.forms[].";
@@ -252,10 +253,16 @@ Table functional_forms_table(const FitResult& fit) {
   return t;
 }
 
+namespace {
+bool preference_is_decisive(const FitResult& fit) { return fit.delta_aic_next >= 2; }
+}  // namespace
+
 std::string functional_forms_sentence(const FitResult& fit) {
   const auto best = std::find_if(fit.forms.begin(), fit.forms.end(), [&](const FormRow& f) { return f.form == fit.preferred_form; });
   if (best == fit.forms.end()) return "";
-  std::string out = "The data prefer alpha = " + best->alpha + " (Akaike weight " + format_value(best->aic_weight, 3) + ")";
+  const bool decisive = preference_is_decisive(fit);
+  std::string out = std::string(decisive ? "The data prefer" : "The data do not single out one form (dAIC < 2); least AIC:") +
+                    " alpha = " + best->alpha + " (Akaike weight " + format_value(best->aic_weight, 3) + ")";
   for (const FormRow& f : fit.forms)
     if (&f != &*best && f.ok) out += "; alpha = " + f.alpha + ": dAIC " + format_value(f.aic - best->aic, 3);
   return out + ".";

@@ -86,6 +86,7 @@ struct FitResult {
   SphereFit spheres;
   std::vector<FormRow> forms;  // empty when not compared
   std::string preferred_form;  // "" when none
+  double delta_aic_next = 0;   // AIC of the runner-up minus the least (NaN: unknown)
   bool require_orientation_ok = true;  // options.require_orientation_ok
   std::string options_json;            // options, compact JSON
   std::string rodflow_version, command_line, created;
@@ -112,7 +113,9 @@ std::string fit_line_with_systematics(const FitResult& main, const std::string& 
 
 // One row per functional form: alpha, parameter ± error, chi2, dof, AIC, Akaike weight, preferred.
 Table functional_forms_table(const FitResult& fit);
-// "The data prefer alpha = 1 - S^b (Akaike weight 0.81; ...)" or "" when the forms were not compared.
+// "The data prefer alpha = 1 - S^b (Akaike weight 0.81); alpha = ...: dAIC 4.2." when the runner-up
+// is 2 or more above, else "The data do not single out one form (dAIC < 2): ..."; "" when the
+// forms were not compared.
 std::string functional_forms_sentence(const FitResult& fit);
 
 }  // namespace rodflow::report
