@@ -1,14 +1,16 @@
 // `rodflow report` (issue 5 item 4; docs/report.md): from a fit result (`rodflow fit`,
 // fit_result.h) and the case analysis files it was fitted on (analysis_file.h), writes
-//   <output>/report.md     the main page: the fit line exactly as `rodflow fit` printed it, b for
-//                          each S definition (paper Eq. 2), b for each shear-rate derivative
+//   <output>/report.md     the main page: the fit line exactly as `rodflow fit` printed it, the
+//                          same b with statistical and systematic parts combined beside the
+//                          paper's values (fit_result.h), the spheres' k, the functional forms, b
+//                          for each S definition (paper Eq. 2), b for each shear-rate derivative
 //                          method when fits for them are given (systematic beside statistical),
 //                          the Jeffery/Talbot comparison numbers, the case table, the figures
 //                          (paper Figs. 2-5, paper_figures.h), notes, and provenance (rodflow
 //                          version, every input file with its sha256, options, command line, date)
 //   <output>/tables.tex    the tables as LaTeX (booktabs)
 //   <output>/*.csv         every table as CSV: cases, b_by_definition, b_by_derivative (when
-//                          given), relations, inputs
+//                          given), functional_forms (when compared), relations, inputs
 //   <output>/figures/      <name>.gp, and .png and .svg when gnuplot is installed
 // Every number is computed from the input files at this run. The directory is written as a whole:
 // into a temporary sibling, renamed over <output> only when everything succeeded (an existing
