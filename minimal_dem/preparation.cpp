@@ -47,6 +47,9 @@ Setup preset_setup(const scene::Scene& s) {
   setup.templates.push_back(geometry::make_clump_template(s.aspect_ratio, s.spheres_per_clump));
   const auto& t = setup.templates[0];
   if (s.kind == scene::Kind::kSsh) setup.gravity = s.gravity ? Vec3{0, 0, -1} : Vec3{};  // settle flat first
+  // Without gravity (a pressure-loaded top wall) the grains deposit under gravity; g is switched
+  // off when the drive starts (as the LIGGGHTS deck does).
+  if (s.pressure_loaded() && !s.gravity) setup.gravity = {0, 0, -1};
 
   // Bottom bumpy wall, sphere centres at z = 0.
   BumpyWallSpec bottom;
@@ -116,6 +119,7 @@ Setup preset_setup(const scene::Scene& s) {
       for (const auto& b : setup.bodies) mg += t.mass * b.scale * b.scale * b.scale;
       top.mass = s.m_tilde * mg;
     }
+    if (s.pressure_loaded()) top.load = scene::top_wall_load_force(s);  // P Lx Ly in place of M_w g
     setup.bumpy.push_back(top);
   }
   return setup;
@@ -182,6 +186,7 @@ void Run::apply(const Change& c) {
         sys.set_wall_motion(top_, WallMotion::kFreeZ, v_top);
       }
       if (scene_.kind == scene::Kind::kCs) sys.set_wall_motion(0, WallMotion::kPrescribed, {V, 0, 0});
+      if (scene_.pressure_loaded() && !scene_.gravity) sys.set_gravity({});  // deposited under gravity
       break;
     }
     case 1:

@@ -5,6 +5,9 @@
 //        top wall is placed at z_max(grain sphere centres) + 1.2 (as the shipped LIGGGHTS deck)
 //        and is free in z under M_w = m_tilde M_g; the bottom moves at V in x for run_time.
 //   ss   the same with the bottom at rest and the top wall driven at V in x (free in z).
+//   cs, ss with [top_wall] load = "pressure": the free wall is pushed by P Lx Ly instead of its
+//        weight; without gravity the grains settle under gravity and g is switched off when the
+//        drive starts (the energy ledger books the jump in gravity_work).
 //   ssh  aligned cloud (theta = 0) settled at psi = 0 for settle_time, a flow at psi_prep_deg
 //        for prep_time, then psi_deg for run_time; no top wall.
 //   custom  one stage of settle_time + run_time.

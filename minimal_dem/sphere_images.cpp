@@ -98,7 +98,7 @@ void System::wall_velocities() {
   for (Bumpy& w : bumpy_) {
     w.velocity_pred = w.velocity;
     if (predicted && w.spec.motion == WallMotion::kFreeZ)
-      w.velocity_pred.z += 0.5 * dt_ * (w.force.z * w.inv_mass + setup_.gravity.z);
+      w.velocity_pred.z += 0.5 * dt_ * free_wall_acceleration(w);
     for (int k = w.first; k < w.first + w.count; ++k) kin_[k] = {w.velocity, Vec3{}, w.velocity_pred, w.inv_mass, w.spec.mu};
   }
 }

@@ -43,7 +43,7 @@ void System::step() {
 #pragma omp single nowait
     {
       for (Bumpy& w : bumpy_) {
-        if (w.spec.motion == WallMotion::kFreeZ) w.velocity.z += h * (w.force.z * w.inv_mass + setup_.gravity.z);
+        if (w.spec.motion == WallMotion::kFreeZ) w.velocity.z += h * free_wall_acceleration(w);
         if (w.spec.motion != WallMotion::kFixed) w.shift += dt * w.velocity;
       }
       wall_spheres();
@@ -92,7 +92,7 @@ void System::step() {
       {
         sum_walls();
         for (Bumpy& w : bumpy_) {
-          if (w.spec.motion == WallMotion::kFreeZ) w.velocity.z += h * (w.force.z * w.inv_mass + setup_.gravity.z);
+          if (w.spec.motion == WallMotion::kFreeZ) w.velocity.z += h * free_wall_acceleration(w);
           // Power delivered to the grains by the wall: -(force on the wall) . v_wall.
           if (w.spec.motion != WallMotion::kFixed) wall_work_ -= dt * dot(w.force, w.velocity);
         }

@@ -13,15 +13,16 @@
 //   v += dt/2 F/M, L += dt/2 T.
 //
 // Walls: flat planes (sidewalls, custom walls) with their own mu; bumpy walls made of fixed
-// spheres moving rigidly: fixed, at a prescribed velocity, or free in z under their weight and
-// the grains' forces (with a prescribed x, y velocity). A scene without planes or bumpy walls
-// runs none of their code.
+// spheres moving rigidly: fixed, at a prescribed velocity, or free in z under the grains'
+// forces and either their weight or a prescribed constant load in its place (with a prescribed
+// x, y velocity). A scene without planes or bumpy walls runs none of their code.
 //
 // Determinism: forces are computed per pair and summed per sphere and per body in a fixed
 // order, so results are bit-identical for any thread count.
 #pragma once
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,9 @@ struct BumpyWallSpec {
   WallMotion motion = WallMotion::kFixed;
   Vec3 velocity;    // prescribed velocity (kPrescribed; x, y components for kFreeZ)
   double mass = 0;  // kFreeZ: the wall mass M_w
+  // kFreeZ: a constant force -load along z (m g) pushes the wall instead of its weight M_w g
+  // (the wall keeps M_w for its inertia); unset: its weight under the Setup's gravity.
+  std::optional<double> load;
 };
 
 struct BodySpec {
@@ -184,6 +188,11 @@ class System {
   double pair_row(int i, bool fresh);  // forces of the pairs of row i and the planes; max overlap
   void sum_body(int b);
   void sum_walls();
+  // z acceleration of a wall free in z: the grains' force plus its weight, or minus its
+  // prescribed load instead of the weight.
+  double free_wall_acceleration(const Bumpy& w) const {
+    return w.spec.load ? (w.force.z - *w.spec.load) * w.inv_mass : w.force.z * w.inv_mass + setup_.gravity.z;
+  }
   void compute_forces();
 
   Setup setup_;

@@ -1,5 +1,6 @@
 // Scene file: Table 1's particle counts from the paper's rule, derived Lx and dt, TOML round
-// trip, --set by key and section.key, and errors for unknown keys and bad values.
+// trip, --set by key and section.key, errors for unknown keys and bad values, and the top wall's
+// load ([top_wall]: weight by default, or a pressure that defaults to the gravity case's).
 #include "rodflow/scene/scene.h"
 
 #include <cmath>
@@ -260,6 +261,90 @@ TEST(Scene, CustomBodyAndWallLimits) {
   for (int i = 0; i < 33; ++i) walls += "[[wall]]\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n";
   EXPECT_THROW(from_toml(walls, "walls.toml"), DataError);
   EXPECT_THROW(from_toml("[scene]\nkind = \"custom\"\n[box]\nhi = [2000.0, 10.0, 10.0]\n", "box.toml"), DataError);
+}
+
+// [top_wall]: the default weight load leaves every scene's text as it was (no section written),
+// so scene files and their SHA-256 from before the section existed are unchanged.
+TEST(Scene, WeightLoadIsTheDefaultAndWritesNoSection) {
+  for (Kind k : {Kind::kCs, Kind::kSs, Kind::kSsh}) {
+    const Scene s = resolve(preset(k));
+    EXPECT_EQ(s.top_wall_load, TopWallLoad::kWeight);
+    EXPECT_FALSE(s.top_wall_pressure.has_value());
+    EXPECT_EQ(to_toml(s).find("[top_wall]"), std::string::npos) << to_string(k);
+  }
+  const Scene cs = resolve(preset(Kind::kCs));
+  EXPECT_NEAR(top_wall_load_force(cs), nominal_top_wall_mass(cs), kRoundOff * nominal_top_wall_mass(cs));  // M_w g
+  EXPECT_EQ(top_wall_load_force(resolve(preset(Kind::kSsh))), 0.0);  // no top wall
+}
+
+// The default pressure is the gravity case's stress on the top of the bed, M_w g/(Lx Ly) =
+// m_tilde N_p m_p/(Lx Ly), about 25 m_tilde (the area load, off by the rounding of N_p and Lx).
+TEST(Scene, PressureLoadDefaultsToTheGravityCasesTopStress) {
+  Scene s = preset(Kind::kSs);
+  set(s, "gravity", "false");
+  set(s, "top_wall.load", "pressure");
+  s = resolve(s);
+  ASSERT_TRUE(s.top_wall_pressure.has_value());
+  const double mp = geometry::make_clump_template(s.aspect_ratio).mass;
+  const double expected = s.m_tilde * static_cast<double>(s.n_particles) * mp / (s.lx * s.ly);
+  EXPECT_NEAR(*s.top_wall_pressure, expected, kRoundOff * expected);
+  // N_p is set by the unrounded 40 d x 10 d; the cell is 40.5 d x 10.39 d (bump periods, an even
+  // number of bump rows): 5% more area.
+  constexpr double kRoundingOfNpAndLx = 0.06;
+  EXPECT_NEAR(*s.top_wall_pressure / (25.0 * s.m_tilde), 1.0, kRoundingOfNpAndLx);
+  EXPECT_NEAR(top_wall_load_force(s), expected * s.lx * s.ly, kRoundOff * expected * s.lx * s.ly);
+  // Written out, read back exactly; resolving again keeps it.
+  const std::string text = to_toml(s);
+  EXPECT_NE(text.find("[top_wall]\nload = 'pressure'"), std::string::npos) << text;
+  const Scene r = from_toml(text, "p.toml");
+  EXPECT_EQ(r.top_wall_pressure, s.top_wall_pressure);
+  EXPECT_EQ(to_toml(resolve(r)), text);
+  // A given pressure is kept.
+  Scene given = preset(Kind::kCs);
+  set(given, "load", "pressure");
+  set(given, "pressure", "30");
+  EXPECT_EQ(resolve(given).top_wall_pressure, 30.0);
+  // A pressure load with gravity: the wall is pushed by P Lx Ly in place of its weight.
+  EXPECT_NEAR(top_wall_load_force(resolve(given)), 30.0 * resolve(given).lx * resolve(given).ly, kRoundOff * 1e4);
+}
+
+TEST(Scene, TopWallLoadErrorsNameTheKey) {
+  struct Case {
+    const char* text;
+    const char* named;
+    const char* why;
+  };
+  const Case cases[] = {
+      {"[scene]\nkind = \"ssh\"\n[top_wall]\nload = \"pressure\"\n", "[top_wall] load", "needs a top wall"},
+      {"[scene]\nkind = \"custom\"\n[top_wall]\nload = \"pressure\"\n", "[top_wall] load", "needs a top wall"},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\nload = \"pressure\"\npressure = 0.0\n", "[top_wall] pressure", "> 0"},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\nload = \"pressure\"\npressure = -3.0\n", "[top_wall] pressure", "> 0"},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\nload = \"pressure\"\npressure = nan\n", "[top_wall] pressure", "finite"},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\nload = \"pressure\"\npressure = inf\n", "[top_wall] pressure", "finite"},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\nload = \"pressure\"\npressure = 1e5\n", "[top_wall] pressure", "rigid grains"},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\npressure = 30.0\n", "[top_wall] pressure", "only used with load"},
+      {"[scene]\nkind = \"ss\"\ngravity = false\n", "[top_wall] load", "loads the top wall with nothing"},
+      {"[scene]\nkind = \"cs\"\ngravity = false\n[top_wall]\nload = \"weight\"\n", "[top_wall] load", "set load = \"pressure\""},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\nload = \"spring\"\n", "[top_wall] load", "weight | pressure"},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\nload = 3.0\n", "[top_wall] load", "expected a string"},
+      {"[scene]\nkind = \"ss\"\n[top_wall]\nforce = 3.0\n", "[top_wall] force", "unknown key"},
+  };
+  for (const Case& c : cases) {
+    try {
+      from_toml(c.text, "wall.toml");
+      ADD_FAILURE() << c.text << ": no error";
+    } catch (const DataError& e) {
+      const std::string m = e.what();
+      EXPECT_EQ(m.rfind("wall.toml: ", 0), 0u) << m;
+      EXPECT_NE(m.find(c.named), std::string::npos) << m;
+      EXPECT_NE(m.find(c.why), std::string::npos) << m;
+    }
+  }
+  // Gravity off with a pressure load, and a weight load in a scene without top wall, are fine.
+  EXPECT_NO_THROW(from_toml("[scene]\nkind = \"ss\"\ngravity = false\n[top_wall]\nload = \"pressure\"\n", "ok.toml"));
+  EXPECT_NO_THROW(from_toml("[scene]\nkind = \"ssh\"\ngravity = false\n", "ok.toml"));
+  Scene s = preset(Kind::kSs);
+  EXPECT_THROW(set(s, "top_wall.load", "springs"), UsageError);  // --set: a usage error
 }
 
 }  // namespace

@@ -212,9 +212,22 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
        << "set             group top diameter 1.0 density ${rhotop}\n"
        << "print           \"rodflow: M_g = ${Mgrain}, top-wall sphere density ${rhotop}\"\n"
        << "velocity        top set 0.0 0.0 0.0 units box\n";
-    if (!s.gravity) in << "unfix grav\nfix gravtop top gravity 1.0 vector 0.0 0.0 -1.0\n";
-    in << "# the wall moves rigidly in z: every atom gets the group-mean force\n"
-       << "fix topave top aveforce NULL NULL 0.0\n";
+    if (s.pressure_loaded()) {
+      const double force = scene::top_wall_load_force(s);
+      const auto bumps = static_cast<double>(lattice.x.size());
+      in << "# top wall load: pressure P = " << num(*s.top_wall_pressure) << " m g/d^2, force P Lx Ly = " << num(force)
+         << " towards the bed in place of its weight (gravity " << (s.gravity ? "on the grains only" : "off from here on")
+         << "); the wall moves rigidly in z: every atom gets the group-mean force minus P Lx Ly / "
+         << lattice.x.size() << "\nunfix grav\n";
+      if (s.gravity) in << "fix grav grains gravity 1.0 vector 0.0 0.0 -1.0\n";
+      in << "fix topave top aveforce NULL NULL " << num(-force / bumps) << "\n"
+         << "# f_topave[3]: the grains' force on the wall (before aveforce), averaged over every step of each "
+            "output interval\nvariable        ftop equal f_topave[3]\n"
+         << "fix topforce all ave/time 1 " << every << " " << every << " v_ftop file top_force." << opt.name << ".txt\n";
+    } else {
+      in << "# the wall moves rigidly in z: every atom gets the group-mean force\n"
+         << "fix topave top aveforce NULL NULL 0.0\n";
+    }
     if (s.kind == scene::Kind::kCs) {
       in << "fix topxy top setforce 0.0 0.0 NULL\nfix topint top nve\n"
          << "fix botmove bottom move linear " << num(s.v_tilde) << " 0.0 0.0\n";
@@ -232,7 +245,8 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
        << "unfix grav\nfix grav all gravity 1.0 vector " << num(std::sin(psi)) << " 0.0 " << num(-std::cos(psi)) << "\n";
   }
   in << "variable vxg equal vcm(grains,x)\n"
-     << "thermo_style    custom step time atoms v_gke v_vxg" << (top_wall ? " v_ztopw v_vztop" : "") << "\n"
+     << "thermo_style    custom step time atoms v_gke v_vxg" << (top_wall ? " v_ztopw v_vztop" : "")
+     << (s.pressure_loaded() ? " v_ftop" : "") << "\n"
      << "thermo_modify   norm no lost error\n"
      << "thermo          " << every << "\n";
   if (opt.dumps) {

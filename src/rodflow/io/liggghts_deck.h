@@ -21,8 +21,11 @@
 //     (aveforce + setforce + nve in CS; aveforce + move linear V 0 NULL in SS); flat frictional
 //     sidewalls (wall/gran primitive yplane, model keywords after `primitive`); gravity, tilted
 //     by psi in SSH (vertical during deposition, psi_prep_deg for prep_time, then psi_deg);
-//     without gravity (SS option) the grains deposit under gravity and only the top wall keeps
-//     its weight once the drive starts;
+//     the top wall's load ([top_wall]): its weight, or a pressure P: aveforce adds -P Lx Ly spread
+//     over the wall's spheres, gravity then acts on the grains only, and the grains' force on the
+//     wall (aveforce's vector) is written every output interval to top_force.<name>.txt, averaged
+//     over every step; without gravity (a pressure load) the grains deposit under gravity and g is
+//     switched off when the top wall is placed, as in minimal_dem;
 //   - insertion: insert/pack with random (or, aligned, template) orientation in a region tall
 //     enough for a packing fraction of 0.18, topped up in 8 passes 0.02 apart because LIGGGHTS's
 //     default subdomain-border check refuses grains near rank borders (the

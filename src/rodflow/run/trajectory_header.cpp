@@ -24,6 +24,13 @@ SceneKey scene_number(const char* name, const char* meaning, T scene::Scene::*me
   return number(name, meaning, [member](const dem::Run& r) { return static_cast<double>(r.scene().*member); });
 }
 bool custom(const dem::Run& r) { return r.scene().kind == scene::Kind::kCustom; }
+// The force pushing the top wall towards the bed (m g): its prescribed load, or its weight
+// M_w g_z under the drive's gravity (a pressure-loaded wall feels no gravity); 0 without one.
+double top_wall_force(const dem::Run& r) {
+  for (const auto& spec : r.system().setup().bumpy)
+    if (spec.name == "top") return spec.load ? *spec.load : (r.scene().gravity ? -spec.mass * r.system().setup().gravity.z : 0.0);
+  return 0.0;
+}
 
 }  // namespace
 
@@ -52,6 +59,12 @@ const std::vector<SceneKey>& scene_keys() {
       number("ly", "cell width along y, d",
              [](const dem::Run& r) { return custom(r) ? r.system().domain().length(1) : r.scene().ly; }),
       scene_number("m_tilde", "top wall mass / grain mass", &scene::Scene::m_tilde),
+      text("top_wall_load", "[top_wall] load: weight | pressure (none without a top wall)",
+           [](const dem::Run& r) { return r.scene().has_top_wall() ? scene::to_string(r.scene().top_wall_load) : std::string("none"); }),
+      number("top_wall_force", "force pushing the top wall towards the bed, m g: M_w g or P Lx Ly (0 without a top wall)",
+             top_wall_force),
+      number("top_wall_pressure", "top_wall_force / (Lx Ly), m g/d^2",
+             [](const dem::Run& r) { return top_wall_force(r) / (r.system().domain().length(0) * r.scene().ly); }),
       scene_number("v_tilde", "driving wall velocity / sqrt(g d)", &scene::Scene::v_tilde),
       scene_number("mu_p", "grain-grain friction", &scene::Scene::mu_p),
       scene_number("mu_w", "sidewall friction", &scene::Scene::mu_w),

@@ -1,6 +1,8 @@
 // The values a scene derives from its keys (scene.h): N_p from the paper's area load (Table 1),
 // Lx and Ly rounded to the bump lattice, the smallest effective contact mass, the contact time
-// and dt = t_c/50 (paper Sec. II; the damping itself is physics/linear_contact.h's).
+// and dt = t_c/50 (paper Sec. II; the damping itself is physics/linear_contact.h's), and the top
+// wall's load: its weight, or a pressure P that defaults to the gravity case's stress on the top
+// of the bed, M_w g/(Lx Ly) (App. B: the top pressure is set by M~).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -59,6 +61,17 @@ double rounded_lx(const Scene& s) {
   return std::max(1.0, std::round(lx0 / geometry::kBumpSpacing)) * geometry::kBumpSpacing;
 }
 
+double nominal_top_wall_mass(const Scene& s) {
+  if (!s.has_top_wall()) return 0.0;
+  return s.m_tilde * static_cast<double>(s.n_particles) * geometry::make_clump_template(s.aspect_ratio, s.spheres_per_clump).mass;
+}
+
+double top_wall_load_force(const Scene& s) {
+  if (!s.has_top_wall()) return 0.0;
+  if (s.pressure_loaded()) return s.top_wall_pressure.value_or(0.0) * s.lx * s.ly;
+  return s.gravity ? nominal_top_wall_mass(s) * std::cos(s.psi_deg * geometry::kPi / 180.0) : 0.0;
+}
+
 Scene resolve(Scene s, const std::string& where) {
   validate(s, where);
   if (s.kind != Kind::kCustom) {
@@ -66,6 +79,8 @@ Scene resolve(Scene s, const std::string& where) {
     s.lx = rounded_lx(s);
     if (s.periodic_y()) s.ly = std::max(2.0, 2.0 * std::round(s.ly / (2.0 * geometry::kBumpRowSpacing))) * geometry::kBumpRowSpacing;
   }
+  // The gravity case's stress on the top of the bed: the wall's weight over the cell's area.
+  if (s.pressure_loaded() && !s.top_wall_pressure) s.top_wall_pressure = nominal_top_wall_mass(s) / (s.lx * s.ly);
   if (s.dt == 0) s.dt = contact_time(s, smallest_effective_mass(s)) / 50.0;
   validate(s, where);
   return s;

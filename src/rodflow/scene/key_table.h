@@ -1,6 +1,7 @@
 // The scene file's key table and typed TOML values (internal to scene/): one entry per scalar
-// key of [scene], [contact], [run], [box] with its comment, how it is written (to_toml) and how
-// it is read (from_toml, set). Every reading error is a DataError "WHERE: KEY: why".
+// key of [scene], [contact], [run], [top_wall], [box] with its comment, how it is written (to_toml;
+// an empty text: the key is unset and not written) and how it is read (from_toml, set). Every
+// reading error is a DataError "WHERE: KEY: why".
 #pragma once
 #include <array>
 #include <cstdint>

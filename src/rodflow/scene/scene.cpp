@@ -41,6 +41,13 @@ Alignment alignment_from_string(const std::string& s) {
   throw UsageError("unknown initial alignment '" + s + "' (random | aligned)");
 }
 
+std::string to_string(TopWallLoad l) { return l == TopWallLoad::kWeight ? "weight" : "pressure"; }
+TopWallLoad top_wall_load_from_string(const std::string& s) {
+  if (s == "weight") return TopWallLoad::kWeight;
+  if (s == "pressure") return TopWallLoad::kPressure;
+  throw UsageError("unknown top wall load '" + s + "' (weight | pressure)");
+}
+
 std::string Scene::drive() const {
   switch (kind) {
     case Kind::kCs: return "bottom";

@@ -21,12 +21,20 @@
 // walls Ly rounded to an even number of lattice rows (1.5 sqrt(3)/2 d apart); dt = t_c/50 from
 // the smallest effective contact mass when dt = 0.
 //
-// Keys are unique across the sections [scene], [contact], [run], [box], so set("lx", ...) and
-// set("run.dt", ...) both work. Unknown keys are an error.
+// Top wall load ([top_wall], cs and ss): "weight" (the default; the wall's weight M_w g, App. B)
+// or "pressure": a constant normal force P Lx Ly pushing the wall towards the bed instead of its
+// weight (the wall keeps its mass M_w for its inertia), so that SS runs without gravity at the
+// gravity case's top stress. P defaults to M_w g/(Lx Ly) with the nominal M_g = N_p m_p (resolve()).
+// Without gravity the grains still deposit under gravity during settle_time; g is switched off
+// when the drive starts (minimal_dem and the LIGGGHTS deck alike).
+//
+// Keys are unique across the sections [scene], [contact], [run], [top_wall], [box], so
+// set("lx", ...) and set("run.dt", ...) both work. Unknown keys are an error.
 #pragma once
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +51,8 @@ enum class EffectiveMass { kTranslational, kContactPoint };
 // t_c/50), or kHalfStep v(n+1/2) as LIGGGHTS does (+1% at t_c/50).
 enum class DampingVelocity { kPredicted, kHalfStep };
 enum class Alignment { kRandom, kAligned };
+// What pushes the top wall (cs, ss) towards the bed: its weight M_w g, or a prescribed pressure.
+enum class TopWallLoad { kWeight, kPressure };
 
 std::string to_string(Kind k);
 Kind kind_from_string(const std::string& s);  // throws UsageError
@@ -52,6 +62,8 @@ std::string to_string(DampingVelocity v);
 DampingVelocity damping_velocity_from_string(const std::string& s);
 std::string to_string(Alignment a);
 Alignment alignment_from_string(const std::string& s);
+std::string to_string(TopWallLoad l);
+TopWallLoad top_wall_load_from_string(const std::string& s);
 
 struct Box {
   std::array<double, 3> lo{0.0, 0.0, 0.0};
@@ -108,6 +120,9 @@ struct Scene {
   int threads = 0;  // 0: all cores
   double skin = 0.15;           // Verlet skin, d (0.15: 7% faster than 0.3 on the dense CS bench bed)
   double overlap_limit = 0.05;  // stop when an overlap exceeds this, d
+  // [top_wall] (cs, ss)
+  TopWallLoad top_wall_load = TopWallLoad::kWeight;
+  std::optional<double> top_wall_pressure;  // m g/d^2, load = pressure; unset: M_w g/(Lx Ly) (resolve)
   // [box], [[wall]], [[body]] (custom scenes only)
   Box box;
   std::vector<FlatWall> walls;
@@ -117,6 +132,7 @@ struct Scene {
   bool has_sidewalls() const { return kind == Kind::kCs || kind == Kind::kSsh; }
   bool has_top_wall() const { return kind == Kind::kCs || kind == Kind::kSs; }
   bool has_bumpy_bottom() const { return kind != Kind::kCustom; }
+  bool pressure_loaded() const { return has_top_wall() && top_wall_load == TopWallLoad::kPressure; }
   bool periodic_y() const { return kind == Kind::kSs || (kind == Kind::kCustom && box.periodic[1]); }
   // Trajectory header "drive": "bottom" (cs), "top" (ss; and ssh, gravity-driven with v_x
   // growing towards the free surface), "none" (custom).
@@ -134,7 +150,8 @@ void set(Scene& scene, const std::string& key, const std::string& value);
 // `where` and the key.
 void validate(const Scene& scene, const std::string& where);
 
-// Fills the derived values: n_particles, lx, ly (y-periodic bumpy scenes), dt. Idempotent.
+// Fills the derived values: n_particles, lx, ly (y-periodic bumpy scenes), dt, and the top
+// wall's pressure when load = "pressure" leaves it unset. Idempotent.
 // Validates before and after (errors name `where`).
 Scene resolve(Scene scene, const std::string& where = "scene");
 
@@ -142,6 +159,11 @@ Scene resolve(Scene scene, const std::string& where = "scene");
 std::int64_t particle_count_rule(const Scene& scene);
 // Lx0 rounded to the nearest whole number of 1.5d bump periods (at least one).
 double rounded_lx(const Scene& scene);
+// The top wall's nominal mass M_w = m_tilde N_p m_p of a resolved scene (m; the engine uses the
+// inserted grains' mass with polydispersity), and the force that pushes it towards the bed,
+// in m g: P Lx Ly with a pressure load, M_w g with its weight (0 without gravity or top wall).
+double nominal_top_wall_mass(const Scene& resolved);
+double top_wall_load_force(const Scene& resolved);
 // The smallest effective mass over the contacts the scene can have (grain-grain; grain-wall
 // when there is a single body), with the scene's effective-mass rule and polydispersity.
 double smallest_effective_mass(const Scene& scene);

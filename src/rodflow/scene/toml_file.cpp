@@ -112,8 +112,8 @@ Scene from_toml(const std::string& text, const std::string& where) {
       read_bodies(s, sec_node, where);
       continue;
     }
-    if (sec != "scene" && sec != "contact" && sec != "run" && sec != "box")
-      bad(where, "[" + sec + "]", "unknown section (known: scene, contact, run, box, wall, body)");
+    if (sec != "scene" && sec != "contact" && sec != "run" && sec != "top_wall" && sec != "box")
+      bad(where, "[" + sec + "]", "unknown section (known: scene, contact, run, top_wall, box, wall, body)");
     auto table = sec_node.as_table();
     if (!table) bad(where, "[" + sec + "]", "expected a table");
     for (auto&& [k, v] : *table) {
@@ -144,16 +144,21 @@ std::string to_toml(const Scene& s) {
   // This header line is part of every scene text's SHA-256 (campaign reruns reuse trajectories by
   // it): changing it makes every campaign simulate its cases again.
   os << "# rodflow scene (docs/scene-file.md); every key written out, units d, m, sqrt(d/g)\n";
-  const char* sections[] = {"scene", "contact", "run", "box"};
+  const char* sections[] = {"scene", "contact", "run", "top_wall", "box"};
   for (const char* sec : sections) {
     if (std::string(sec) == "box" && s.kind != Kind::kCustom) continue;
+    // [top_wall] only when it is not the default weight load: the text (and SHA-256) of every
+    // scene written before the section existed stays the same.
+    if (std::string(sec) == "top_wall" && s.top_wall_load == TopWallLoad::kWeight && !s.top_wall_pressure) continue;
     os << "\n[" << sec << "]\n";
     std::size_t width = 0;
     for (const auto& f : detail::fields())
       if (std::string(f.section) == sec) width = std::max(width, std::string(f.key).size() + 3 + f.render(s).size());
     for (const auto& f : detail::fields()) {
       if (std::string(f.section) != sec) continue;
-      std::string line = std::string(f.key) + " = " + f.render(s);
+      const std::string value = f.render(s);
+      if (value.empty()) continue;  // unset (derived on resolve)
+      std::string line = std::string(f.key) + " = " + value;
       line.resize(std::max(line.size(), width), ' ');
       os << line << "  # " << f.comment << "\n";
     }

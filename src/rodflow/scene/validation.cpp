@@ -1,6 +1,6 @@
 // Validation of a scene (scene.h): each value in its range, the limits of limits.h (with their
 // reasons in docs/limits.md), and the checks that follow from the physics: dt against the contact
-// time (paper Sec. II), the top wall's oscillation, bodies inserted overlapping. Every message
+// time (paper Sec. II), the top wall's oscillation and load, bodies inserted overlapping. Every message
 // names the key ("[run] dt") and the file.
 #include <algorithm>
 #include <cmath>
@@ -55,6 +55,31 @@ void check_top_wall(const Scene& s, const std::string& where) {
     os << "a grain-top wall contact (reduced mass " << Mw * M / (Mw + M) << ") lasts t_c = " << tc
        << " < 10 dt = " << 10.0 * s.dt << "; raise m_tilde or lower dt below " << tc / 10.0;
     bad(where, "[scene] m_tilde", os.str());
+  }
+}
+
+// [top_wall]: a pressure load needs a top wall; a pressure is positive, finite and soft enough
+// for rigid grains (its mean overlap P d / kn at most kMaxPressureOverlap d: the paper's
+// P = 30 m g/d^2 on kn = 5e6 gives 6e-6); without gravity the weight loads nothing.
+constexpr double kMaxPressureOverlap = 1e-3;  // d
+void check_top_wall_load(const Scene& s, const std::string& where) {
+  const bool pressure = s.top_wall_load == TopWallLoad::kPressure;
+  if (pressure && !s.has_top_wall())
+    bad(where, "[top_wall] load", "\"pressure\" needs a top wall (kind cs or ss; this scene is " + to_string(s.kind) + ")");
+  if (!pressure && s.top_wall_pressure)
+    bad(where, "[top_wall] pressure", "is only used with load = \"pressure\" (the load is \"weight\")");
+  if (s.has_top_wall() && !pressure && !s.gravity)
+    bad(where, "[top_wall] load",
+        "\"weight\" loads the top wall with nothing when gravity = false; set load = \"pressure\" "
+        "(default pressure M_w g/(Lx Ly), the gravity case's stress on the top of the bed)");
+  if (!s.top_wall_pressure) return;
+  const double p = *s.top_wall_pressure;
+  if (!(std::isfinite(p) && p > 0)) bad(where, "[top_wall] pressure", "must be > 0 and finite (m g/d^2)");
+  if (p / s.kn > kMaxPressureOverlap) {
+    std::ostringstream os;
+    os << "P d/kn = " << p / s.kn << " d: contacts under this pressure overlap by more than " << kMaxPressureOverlap
+       << " d (rigid grains); lower the pressure below " << kMaxPressureOverlap * s.kn << " or raise kn";
+    bad(where, "[top_wall] pressure", os.str());
   }
 }
 
@@ -194,6 +219,7 @@ void validate(const Scene& s, const std::string& where) {
     need(s.walls.empty(), "[[wall]]", "only for kind = \"custom\"");
     need(s.bodies.empty(), "[[body]]", "only for kind = \"custom\"");
   }
+  check_top_wall_load(s, where);
   if (s.dt > 0) {
     const double limit = max_stable_dt(s);
     if (s.dt > limit) {
