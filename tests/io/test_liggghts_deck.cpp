@@ -2,8 +2,10 @@
 // `primitive`, dump after fix multisphere, prime seeds), the damping of every type pair gives the
 // scene's restitution at that pair's effective mass (checked through the damped-oscillator
 // formula, independent of how the writer computed it), scenes leave out what they do not need,
-// and impossible requests are refused. With liggghts and mpirun installed, a tiny generated CS
-// deck runs on 2 MPI ranks and its dumps import and read back.
+// and impossible requests are refused; a pressure-loaded top wall gets the load from aveforce in
+// place of its weight. With liggghts and mpirun installed, a tiny generated CS deck runs on 2 MPI
+// ranks and its dumps import and read back, and the gravity-free SS cell of gravity_free_shear.h
+// runs through `rodflow deck` with its wall carrying the set load.
 #include "rodflow/io/liggghts_deck.h"
 
 #include <cmath>
@@ -13,6 +15,7 @@
 
 #include "rodflow/common/error.h"
 #include "rodflow/geometry/clump_template.h"
+#include "gravity_free_shear.h"
 #include "test_util.h"
 
 namespace rodflow::io {
@@ -206,6 +209,93 @@ TEST(LiggghtsDeck, RunsUnderMpiAndImports) {
   ASSERT_EQ(test::run_rodflow(args, &out), 0) << out;
   EXPECT_NE(out.find("\"frames\": 5"), std::string::npos) << out;  // steps 30000 .. 35000 every 1250
   EXPECT_NE(out.find("\"bodies\": 60"), std::string::npos) << out;
+}
+
+TEST(LiggghtsDeck, PressureLoadReplacesTheTopWallsWeight) {
+  // Without gravity: g off when the wall is placed, aveforce adds -P Lx Ly over the wall's spheres.
+  const scene::Scene g0 = test::gravity_free_shear();
+  const Deck d = make_liggghts_deck(g0, {"g0", 1});
+  const std::string& in = file(d, "in.g0");
+  const double bumps = 6 * 4;  // 9 / 1.5 per row, 5.2 d periodic: 4 rows
+  std::ostringstream aveforce;
+  aveforce << "fix topave top aveforce NULL NULL " << -480.0 / bumps << "\n";
+  EXPECT_NE(in.find(aveforce.str()), std::string::npos) << in;
+  const auto placed = in.find("include         top_wall.in");
+  ASSERT_NE(placed, std::string::npos);
+  EXPECT_NE(in.find("unfix grav\n", placed), std::string::npos);
+  EXPECT_EQ(in.find("fix grav grains gravity"), std::string::npos) << "no gravity once the drive starts";
+  EXPECT_NE(in.find("fix topforce all ave/time 1 2857 2857 v_ftop file top_force.g0.txt"), std::string::npos) << in;
+  EXPECT_NE(file(d, "scene.toml").find("load = 'pressure'"), std::string::npos);
+  // With gravity: the grains keep it, the wall does not (the load is in its place).
+  scene::Scene with_g = small_cs();
+  with_g.top_wall_load = scene::TopWallLoad::kPressure;
+  with_g.top_wall_pressure = 10.0;
+  const std::string& cs = file(make_liggghts_deck(with_g, {"cs", 2}), "in.cs");
+  EXPECT_NE(cs.find("unfix grav\nfix grav grains gravity 1.0 vector 0.0 0.0 -1.0\n"), std::string::npos) << cs;
+  EXPECT_NE(cs.find("fix topave top aveforce NULL NULL -" + std::to_string(10 * 6 * 5 / 12)), std::string::npos) << cs;
+  // The weight load is the deck of before: the wall under gravity, no extra force.
+  const std::string& weight = file(make_liggghts_deck(small_cs(), {"cs", 2}), "in.cs");
+  EXPECT_NE(weight.find("fix topave top aveforce NULL NULL 0.0\n"), std::string::npos);
+  EXPECT_EQ(weight.find("top_force"), std::string::npos);
+  EXPECT_EQ(weight.find("unfix grav"), std::string::npos);
+}
+
+// The gravity-free SS cell (gravity_free_shear.h) through `rodflow deck`, run by LIGGGHTS on one
+// process (about 10 s): the grains' force on the top wall (aveforce's vector, averaged over every
+// step in top_force.g0.txt) over t = 17 .. 57 is the load P Lx Ly = 480 within 1%, and exactly
+// what the wall's momentum change says it is.
+TEST(LiggghtsDeck, GravityFreeTopWallCarriesTheLoad) {
+  if (std::system("command -v liggghts > /dev/null 2>&1") != 0) GTEST_SKIP() << "liggghts not installed";
+  test::TempDir dir;
+  const scene::Scene s = test::gravity_free_shear();
+  std::ofstream(dir / "g0.toml") << scene::to_toml(s);
+  std::string out;
+  ASSERT_EQ(test::run_rodflow("deck " + (dir / "g0.toml").string() + " -o " + (dir / "deck").string() + " --ranks 1", &out), 0)
+      << out;
+  std::string cmd = "cd '";
+  cmd.append((dir / "deck").string()).append("' && liggghts -in in.g0 -log log.g0 > screen.g0 2>&1");
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << "liggghts failed: see " << (dir / "deck" / "screen.g0");
+  const double dt = s.dt, load = scene::top_wall_load_force(s);
+  // Blocks of top_force.g0.txt: "step mean", the mean over the block's steps (step - every, step].
+  const long long every = std::llround(s.output_interval / dt), first = std::llround(test::kGravityFreeWindowStart / dt);
+  std::ifstream blocks(dir / "deck" / "top_force.g0.txt");
+  std::string line;
+  long long start = -1, end = -1;
+  double sum = 0;
+  int n = 0;
+  while (std::getline(blocks, line)) {
+    long long step;
+    double mean;
+    if (line.empty() || line[0] == '#' || !(std::istringstream(line) >> step >> mean)) continue;
+    if (step - every < first) continue;
+    if (start < 0) start = step - every;
+    end = step;
+    sum += mean;
+    ++n;
+  }
+  ASSERT_GE(n, 30) << "blocks after t = 17";
+  const double mean_force = sum / n;
+  constexpr double kLoadBalance = 0.01;  // the brief's; M_w dv_z / T is about 0.4% of the load over T = 40
+  EXPECT_TRUE(test::near_relative(mean_force, load, kLoadBalance)) << mean_force << " vs " << load;
+  // Thermo rows "step time atoms gke vxg ztopw vztop ftop" at the window's ends, and M_g.
+  std::ifstream screen(dir / "deck" / "screen.g0");
+  const std::string text((std::istreambuf_iterator<char>(screen)), std::istreambuf_iterator<char>());
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(text, m, std::regex("rodflow: M_g = ([0-9.eE+-]+)"))) << text.substr(0, 2000);
+  const double wall_mass = s.m_tilde * std::stod(m[1].str());
+  auto row = [&](long long step) {
+    const std::regex re("\n\\s*" + std::to_string(step) + "\\s+(?:[-0-9.eE+]+\\s+){5}([-0-9.eE+]+)\\s+([-0-9.eE+]+)\\s*\n");
+    std::smatch r;
+    EXPECT_TRUE(std::regex_search(text, r, re)) << "no thermo row at step " << step;
+    return std::pair<double, double>{std::stod(r[1].str()), std::stod(r[2].str())};  // vztop, ftop
+  };
+  const auto [v0, f0] = row(start);
+  const auto [v1, f1] = row(end);
+  const double T = static_cast<double>(end - start) * dt;
+  // Velocity Verlet (fix move with a NULL z): v1 - v0 = dt sum (F - load)/M_w + dt/2 (a0 - a1).
+  const double momentum_force = load + wall_mass * (v1 - v0) / T - 0.5 * dt * (f0 - f1) / T;
+  constexpr double kThermoDigits = 1e-4;  // relative: thermo and block means printed with 6 to 8 digits
+  EXPECT_TRUE(test::near_relative(mean_force, momentum_force, kThermoDigits)) << mean_force << " vs " << momentum_force;
 }
 
 }  // namespace

@@ -1,13 +1,15 @@
 // The top wall's prescribed load (scene [top_wall] load = "pressure"; minimal_dem/preparation.h,
 // system.h): a free wall pushed by a constant force accelerates under that force in place of its
-// weight; and the paper's SS cell without gravity (App. B), confined at the gravity case's top
-// stress, carries the set load on average and shears uniformly across the bulk.
+// weight; and the paper's SS cell without gravity (App. B; gravity_free_shear.h), confined at the
+// gravity case's top stress, carries the set load on average (to 1%, and to round-off once the
+// wall's momentum change is counted) and shears uniformly across the bulk.
 #include <cmath>
 #include <vector>
 
 #include "minimal_dem/preparation.h"
 #include "minimal_dem/setup.h"
 #include "rodflow/scene/scene.h"
+#include "gravity_free_shear.h"
 #include "test_util.h"
 
 namespace rodflow::dem {
@@ -40,12 +42,8 @@ TEST(TopWallLoad, FreeWallAcceleratesUnderTheLoadInPlaceOfItsWeight) {
   EXPECT_NEAR(fall(std::nullopt), -1.0, kRoundOff);
 }
 
-// The SS cell without gravity, small enough for seconds: 400 spheres of diameter 1 +- 0.2 (no
-// crystal), 9 d x 5.2 d, about 9 d deep, soft (kn = 5e4: P d/kn = 2e-4) and dt = t_c/20, top wall
-// driven at V = 5. Deposited under gravity for 7 time units, then g = 0 and the wall pushed by
-// P Lx Ly with P the default M_w g/(Lx Ly). Measured over t = 17 .. 57 (the drive's first 10 time
-// units, a strain of about 5, left out): every step's force of the grains on the wall, and the
-// bodies' (z, v_x) every 0.25. About 10 s on one core.
+// The SS cell without gravity of gravity_free_shear.h, measured over its window: every step's
+// force of the grains on the wall, and the bodies' (z, v_x) every 0.25. About 10 s on one core.
 struct LoadedShear {
   double load = 0;        // P Lx Ly
   double mean_force = 0;  // time average of the grains' force on the wall
@@ -57,27 +55,13 @@ struct LoadedShear {
 
 const LoadedShear& loaded_shear() {
   static const LoadedShear result = [] {
-    scene::Scene s = scene::preset(scene::Kind::kSs);
-    s.gravity = false;
-    s.top_wall_load = scene::TopWallLoad::kPressure;
-    s.aspect_ratio = 1.0;
-    s.polydispersity = 0.2;
-    s.n_particles = 400;
-    s.lx = 9.0;
-    s.ly = 5.0;
-    s.kn = 5e4;
-    s.dt = 3.5e-4;  // about t_c/20 at the lightest pair (t_c/10 is the engine's limit)
-    s.v_tilde = 5.0;
-    s.settle_time = 7.0;
-    s.run_time = 50.0;
-    s.threads = 1;
-    s = scene::resolve(s, "loaded shear scene");
+    const scene::Scene s = test::gravity_free_shear();
     Run run(s);
     System& sys = run.system();
     LoadedShear r;
     r.load = scene::top_wall_load_force(s);
     const auto steps = [&](double t) { return static_cast<std::int64_t>(std::llround(t / s.dt)); };
-    run.advance(steps(s.settle_time + 10.0));
+    run.advance(steps(test::kGravityFreeWindowStart));
     const std::int64_t window = run.total_steps() - sys.steps_done(), sample_every = steps(0.25);
     double force = 0, top = 0;
     const WallReport start = sys.bumpy_report(1);
