@@ -1,7 +1,7 @@
 // The trajectory header and frames of a minimal_dem run (run/trajectory_header.h,
 // run/frame_observables.h): /parameters/scene holds exactly the keys of the one scene-key table,
-// with the scene's values; the frame's observables follow observable_names() and the energy
-// ledger starts at zero dissipation.
+// with the scene's values, the top wall's load among them; the frame's observables follow
+// observable_names() and the energy ledger starts at zero dissipation.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -49,6 +49,37 @@ TEST(TrajectoryHeader, SceneParametersAreExactlyTheKeyTable) {
   EXPECT_EQ(h.provenance.inputs[0].path, "tiny.toml");
   EXPECT_EQ(h.observables, observable_names());
   EXPECT_EQ(h.bodies(), run.system().bodies());
+}
+
+// The load on the top wall is recorded so that a user can compare the mean top_force_z with it:
+// the weight M_w g (the engine's wall mass), or P Lx Ly, and none without a top wall.
+TEST(TrajectoryHeader, RecordsTheTopWallLoad) {
+  constexpr double kMassRoundOff = 1e-9;  // relative: M_w from N_p m_p, P Lx Ly / (Lx Ly)
+  const dem::Run weight(tiny_scene());
+  const schema::TrajectoryHeader w = make_header(weight, {"w.toml", "", ""});
+  EXPECT_EQ(w.scene.strings.at("top_wall_load"), "weight");
+  const double mass = weight.system().setup().bumpy[1].mass;
+  EXPECT_NEAR(w.scene.numbers.at("top_wall_force"), mass, kMassRoundOff * mass);
+  EXPECT_NEAR(w.scene.numbers.at("top_wall_pressure"), mass / (weight.scene().lx * weight.scene().ly), kMassRoundOff * mass);
+
+  scene::Scene s = tiny_scene();
+  s.gravity = false;
+  s.top_wall_load = scene::TopWallLoad::kPressure;
+  s.top_wall_pressure = 12.5;
+  const dem::Run pressure(scene::resolve(s));
+  const schema::TrajectoryHeader p = make_header(pressure, {"p.toml", "", ""});
+  EXPECT_EQ(p.scene.strings.at("top_wall_load"), "pressure");
+  EXPECT_NEAR(p.scene.numbers.at("top_wall_pressure"), 12.5, kMassRoundOff * 12.5);
+  EXPECT_NEAR(p.scene.numbers.at("top_wall_force"), 12.5 * s.lx * s.ly, kMassRoundOff * 12.5 * s.lx * s.ly);
+  EXPECT_EQ(p.scene.numbers.at("gravity"), 0.0);
+
+  scene::Scene heap = scene::preset(scene::Kind::kSsh);
+  heap.n_particles = 20;
+  heap.settle_time = heap.prep_time = heap.run_time = 0.01;
+  const dem::Run ssh(scene::resolve(heap));
+  const schema::TrajectoryHeader h = make_header(ssh, {"h.toml", "", ""});
+  EXPECT_EQ(h.scene.strings.at("top_wall_load"), "none");
+  EXPECT_EQ(h.scene.numbers.at("top_wall_force"), 0.0);
 }
 
 TEST(FrameObservables, FirstFrameHasNoDissipationAndNamedObservables) {
