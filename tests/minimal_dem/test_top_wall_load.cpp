@@ -53,40 +53,37 @@ struct LoadedShear {
   std::vector<double> z, vx;
 };
 
-const LoadedShear& loaded_shear() {
-  static const LoadedShear result = [] {
-    const scene::Scene s = test::gravity_free_shear();
-    Run run(s);
-    System& sys = run.system();
-    LoadedShear r;
-    r.load = scene::top_wall_load_force(s);
-    const auto steps = [&](double t) { return static_cast<std::int64_t>(std::llround(t / s.dt)); };
-    run.advance(steps(test::kGravityFreeWindowStart));
-    const std::int64_t window = run.total_steps() - sys.steps_done(), sample_every = steps(0.25);
-    double force = 0, top = 0;
-    const WallReport start = sys.bumpy_report(1);
-    for (std::int64_t k = 1; k <= window; ++k) {
-      run.advance(1);
-      const WallReport w = sys.bumpy_report(1);
-      force += w.force.z;
-      top += w.position.z;
-      if (k % sample_every == 0)
-        for (std::size_t b = 0; b < sys.bodies(); ++b) {
-          r.z.push_back(sys.position()[b].z);
-          r.vx.push_back(sys.velocity()[b].x);
-        }
-    }
-    const WallReport end = sys.bumpy_report(1);
-    const double T = static_cast<double>(window) * s.dt, mass = sys.setup().bumpy[1].mass;
-    r.mean_force = force / static_cast<double>(window);
-    // Velocity Verlet sums the wall's accelerations (F - load)/M_w exactly (the trapezoid rule):
-    // v_end - v_start = dt sum_k a_k + dt/2 (a_start - a_end).
-    r.momentum_force = r.load + mass * (end.velocity.z - start.velocity.z) / T - 0.5 * s.dt * (start.force.z - end.force.z) / T;
-    r.top_z = top / static_cast<double>(window);
-    r.gravity_after = norm(sys.setup().gravity);
-    return r;
-  }();
-  return result;
+LoadedShear loaded_shear() {
+  const scene::Scene s = test::gravity_free_shear();
+  Run run(s);
+  System& sys = run.system();
+  LoadedShear r;
+  r.load = scene::top_wall_load_force(s);
+  const auto steps = [&](double t) { return static_cast<std::int64_t>(std::llround(t / s.dt)); };
+  run.advance(steps(test::kGravityFreeWindowStart));
+  const std::int64_t window = run.total_steps() - sys.steps_done(), sample_every = steps(0.25);
+  double force = 0, top = 0;
+  const WallReport start = sys.bumpy_report(1);
+  for (std::int64_t k = 1; k <= window; ++k) {
+    run.advance(1);
+    const WallReport w = sys.bumpy_report(1);
+    force += w.force.z;
+    top += w.position.z;
+    if (k % sample_every == 0)
+      for (std::size_t b = 0; b < sys.bodies(); ++b) {
+        r.z.push_back(sys.position()[b].z);
+        r.vx.push_back(sys.velocity()[b].x);
+      }
+  }
+  const WallReport end = sys.bumpy_report(1);
+  const double T = static_cast<double>(window) * s.dt, mass = sys.setup().bumpy[1].mass;
+  r.mean_force = force / static_cast<double>(window);
+  // Velocity Verlet sums the wall's accelerations (F - load)/M_w exactly (the trapezoid rule):
+  // v_end - v_start = dt sum_k a_k + dt/2 (a_start - a_end).
+  r.momentum_force = r.load + mass * (end.velocity.z - start.velocity.z) / T - 0.5 * s.dt * (start.force.z - end.force.z) / T;
+  r.top_z = top / static_cast<double>(window);
+  r.gravity_after = norm(sys.setup().gravity);
+  return r;
 }
 
 // Least-squares slope of v_x against z over the samples with z in [lo, hi).
@@ -103,8 +100,9 @@ double shear_rate(const LoadedShear& r, double lo, double hi) {
   return (szv - sz * sv / n) / (szz - sz * sz / n);
 }
 
-TEST(TopWallLoad, GrainsCarryTheSetLoadWithoutGravity) {
-  const LoadedShear& r = loaded_shear();
+// One test (one run of about 10 s): each TEST is a process of its own under ctest.
+TEST(TopWallLoad, GravityFreeShearCarriesTheLoadAndShearsUniformly) {
+  const LoadedShear r = loaded_shear();
   EXPECT_EQ(r.gravity_after, 0.0);  // switched off when the drive started
   // P = M_w g/(Lx Ly) with M_w = 1.2 x 400 nominal grain masses: the load is 480 m g.
   constexpr double kLoadRoundOff = 1e-9;  // 1.2 x 400 / (Lx Ly) x Lx Ly
@@ -118,10 +116,7 @@ TEST(TopWallLoad, GrainsCarryTheSetLoadWithoutGravity) {
   // about 0.1 (rms), i.e. 480 x 0.1 x sqrt(2) / 40 = 0.35% of the load over T = 40; the bound is 1%.
   constexpr double kLoadBalance = 0.01;
   EXPECT_TRUE(test::near_relative(r.mean_force, r.load, kLoadBalance)) << r.mean_force << " vs " << r.load;
-}
 
-TEST(TopWallLoad, GravityFreeSimpleShearIsUniform) {
-  const LoadedShear& r = loaded_shear();
   // Bulk: 2 d clear of the bottom bumps (centres at z = 0) and of the wall's spheres, split in a
   // lower and an upper half.
   const double lo = 2.0, hi = r.top_z - 2.0, mid = 0.5 * (lo + hi);
@@ -132,7 +127,7 @@ TEST(TopWallLoad, GravityFreeSimpleShearIsUniform) {
   // shear under the driven wall (upper/lower slope 2.9, measured), so 10% tells the two apart
   // with room for the round-off paths of other machines.
   constexpr double kUniformShear = 0.10;
-  EXPECT_TRUE(test::near_relative(upper, lower, kUniformShear)) << "lower " << lower << ", upper " << upper;
+  EXPECT_TRUE(test::near_relative(upper / lower, 1.0, kUniformShear)) << "lower " << lower << ", upper " << upper;
   // The bulk carries the drive: most of V / h (the rest slips at the bumpy walls).
   const double nominal = 5.0 / r.top_z;
   EXPECT_GT(whole, 0.5 * nominal) << whole << " vs V/h = " << nominal;
