@@ -216,14 +216,20 @@ TEST(CollapseFit, DriftingSlicesAreLeftOutUnlessKept) {
   SyntheticSpec spec;
   auto cases = make_synthetic_cases(spec, 14);
   cases[2].steady_ok.assign(cases[2].size(), 1);
+  cases[2].S_drift_z.assign(cases[2].size(), 0.5);
+  cases[2].k_drift_z.assign(cases[2].size(), CaseProfile::kUnknown);
   cases[2].steady_ok[0] = cases[2].steady_ok[3] = 0;
+  cases[2].S_drift_z[0] = cases[2].S_drift_z[3] = 3.0;  // flagged
   cases[2].omega_paper[0] = 0;  // a drifting slice with nonsense in it
+  cases[2].steady_ok[5] = 0;    // not tested (both z missing): kept, counted in a note
+  cases[2].S_drift_z[5] = CaseProfile::kUnknown;
   const CollapseFitSummary s = CollapseFit(quick_options(0)).compute(cases);
   ASSERT_TRUE(s.ok);
   EXPECT_EQ(s.n_points, 8 * 12 - 2);
   EXPECT_EQ(s.n_excluded, 2);
   EXPECT_EQ(s.n_drifting, 2);
   EXPECT_NE(s.FullReport().find("--keep-drifting"), std::string::npos);
+  EXPECT_NE(s.FullReport().find("1 slice(s) used could not be drift-tested"), std::string::npos) << s.FullReport();
   CollapseFitOptions keep = quick_options(0);
   keep.keep_drifting = true;
   const CollapseFitSummary k = CollapseFit(keep).compute(cases);

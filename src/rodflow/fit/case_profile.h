@@ -12,7 +12,8 @@
 //   theta_bar     axial mean orientation [deg], paper sense              optional (Talbot relation)
 //   kinematic_ok, orientation_ok   0/1 strain criteria of §5             optional (all 1)
 //   S_drift_z, k_drift_z  z-score of second minus first half of the window  optional
-//   steady_ok     0/1: 0 when |z| > 2 for S or k (the drift test)         optional (all 1)
+//   steady_ok     0/1: 0 when |z| > 2 for S or k, or not tested (drift test) optional (all 1)
+//   S_drift_z, k_drift_z   the drift test's z-scores (NaN: not tested)      optional
 // One CaseProfile is one realisation (one run): `group` names the case it realises (several
 // replicas share it) and `replica` is its 1-based number (0: not a replica).
 // A slice with a NaN in a column a fit needs is skipped by that fit (empty slices are NaN).
@@ -22,6 +23,7 @@
 // of elongated particles").
 #pragma once
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -47,7 +49,7 @@ struct CaseProfile {
   std::array<std::vector<double>, 3> S_by, S_by_err;  // indexed by OrderParameter
   std::vector<std::uint8_t> kinematic_ok, orientation_ok;
   std::vector<double> S_drift_z, k_drift_z;  // drift z-scores (NaN: not tested)
-  std::vector<std::uint8_t> steady_ok;       // the drift test passed
+  std::vector<std::uint8_t> steady_ok;       // 1: the drift test passed; 0: flagged or not tested
 
   // Case-level values from /global (NaN when absent), copied into the fit output.
   double global_S = kUnknown, global_S_err = kUnknown, global_theta_bar = kUnknown;
@@ -61,7 +63,13 @@ struct CaseProfile {
 
   bool kinematic(std::size_t i) const { return kinematic_ok.empty() || kinematic_ok[i] != 0; }
   bool oriented(std::size_t i) const { return orientation_ok.empty() || orientation_ok[i] != 0; }
-  bool steady(std::size_t i) const { return steady_ok.empty() || steady_ok[i] != 0; }
+  // The drift test ran on slice i (a finite z for S or k; docs/analysis-file.md).
+  bool drift_tested(std::size_t i) const {
+    return (!S_drift_z.empty() && std::isfinite(S_drift_z[i])) || (!k_drift_z.empty() && std::isfinite(k_drift_z[i]));
+  }
+  // False only for a slice the drift test flagged: an untested slice (window too short, gdot not
+  // resolved) is not evidence of drift; the fit counts those apart (untested_slices).
+  bool steady(std::size_t i) const { return steady_ok.empty() || steady_ok[i] != 0 || !drift_tested(i); }
   // The group, or the name when no group is recorded.
   const std::string& group_name() const { return group.empty() ? name : group; }
 

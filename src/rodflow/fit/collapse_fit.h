@@ -28,8 +28,8 @@
 // coverage: tests/fit/test_collapse_coverage.cpp (400 synthetic campaigns shaped like the real
 // ones). The Ceres covariance error is kept as a diagnostic (b_err_covariance, FullReport).
 //
-// Slices used: kinematic_ok and (by default) orientation_ok, steady_ok (the drift test; unless
-// keep_drifting), finite values, gdot > 0 and 0 <= S <= 1. The same slices are also fitted with
+// Slices used: kinematic_ok and (by default) orientation_ok, not flagged by the drift test
+// (CaseProfile::steady; unless keep_drifting; untested slices are kept and counted in a note), finite values, gdot > 0 and 0 <= S <= 1. The same slices are also fitted with
 // two other hampering laws and compared by AIC (functional_forms.h).
 #pragma once
 #include <array>

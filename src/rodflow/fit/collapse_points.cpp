@@ -25,7 +25,7 @@ std::vector<CollapsePoint> collapse_points(const std::vector<CaseProfile>& cases
                                            int* excluded, std::vector<std::string>* notes, int* drifting) {
   constexpr double kNaN = CaseProfile::kUnknown;
   std::vector<CollapsePoint> points;
-  int dropped = 0, unsteady = 0;
+  int dropped = 0, unsteady = 0, untested = 0;
   for (std::size_t ci = 0; ci < cases.size(); ++ci) {
     const CaseProfile& c = cases[ci];
     const bool sphere = o.spheres_have_zero_order && c.aspect_ratio == 1.0;
@@ -55,6 +55,7 @@ std::vector<CollapsePoint> collapse_points(const std::vector<CaseProfile>& cases
       if (o.residual == ResidualKind::kLog) keep = keep && p.omega < 0 && p.S < 1;
       const bool steady = o.keep_drifting || c.steady(i);
       if (keep && !steady) ++unsteady;
+      if (keep && steady && !sphere && !c.steady_ok.empty() && !c.drift_tested(i)) ++untested;
       if (keep && steady)
         points.push_back(p);
       else
@@ -63,6 +64,9 @@ std::vector<CollapsePoint> collapse_points(const std::vector<CaseProfile>& cases
   }
   if (excluded) *excluded = dropped;
   if (drifting) *drifting = unsteady;
+  if (untested > 0 && notes)
+    notes->push_back(std::to_string(untested) + " slice(s) used could not be drift-tested (a window half with too "
+                     "few blocks, or gdot not resolved from 0): their steadiness rests on the strain criterion alone");
   return points;
 }
 
