@@ -141,7 +141,8 @@ inline const Inputs& inputs() {
     const Outcome i = run_rodflow_argv({"import", "liggghts", in.dump, "-o", in.trajectory, "--dt", "1e-5"});
     const Outcome a = run_rodflow_argv({"analyze", in.trajectory, "-o", in.analysis, "--strain-kinematic", "0",
                                         "--strain-orientation", "0", "--window-start", "0"});
-    const Outcome f = run_rodflow_argv({"fit", in.analysis, "-o", in.fit, "--bootstrap", "0"});
+    // The dump is a transient from a random deposit: its slices drift, and the fit only has to exist.
+    const Outcome f = run_rodflow_argv({"fit", in.analysis, "-o", in.fit, "--bootstrap", "0", "--keep-drifting"});
     if (i.exit_code != 0 || a.exit_code != 0 || f.exit_code != 0)
       ADD_FAILURE() << "fault inputs: import " << i.err << "analyze " << a.err << "fit " << f.err;
     return in;

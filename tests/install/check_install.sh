@@ -47,7 +47,8 @@ check_dry_run() {
   local cases
   cases=$(sed -n 's/^name = "\(.*\)"/\1/p' "$P/share/rodflow/datasets/campaigns/quick.toml")
   [ -n "$cases" ] || fail "no cases in the installed quick.toml"
-  for c in $cases; do grep -qE "^ +[0-9]+ $c " <<< "$out" || fail "case $c not listed"; done
+  # A case is listed by its name, or by its realisations' names <case>.r<k> (replicas).
+  for c in $cases; do grep -qE "^ +[0-9]+ ${c//./\\.}(\.r[0-9]+)? " <<< "$out" || fail "case $c not listed"; done
   [ -z "$(ls -A)" ] || fail "the dry run wrote files: $(ls -A)"
 }
 
