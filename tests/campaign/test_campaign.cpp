@@ -246,13 +246,14 @@ TEST(CampaignPlan, CostIsStepsTimesGrainSpheresAndFramesFollowTheOutputInterval)
 std::string tiny_manifest(int seed_of_b) {
   // Tiny cells (4.5 x 5 d, 237-562 bodies on the dense aligned insertion lattice), 0.6 time
   // units: seconds each. The strain thresholds are off (0) because such a short run is a
-  // transient, as for the shipped dump; the test checks the plumbing, not the physics.
+  // transient, as for the shipped dump, and so is the fit's drift test (keep_drifting); the test
+  // checks the plumbing, not the physics.
   std::ostringstream m;
   m << "campaign = \"tiny\"\ntitle = \"Tiny campaign\"\n"
     << "[defaults.scene]\nlx = 4.5\nly = 5.0\nsettle_time = 0.3\nrun_time = 0.3\noutput_interval = 0.05\n"
     << "initial_alignment = \"aligned\"\n"
     << "[defaults.analysis]\nstrain_kinematic = 0\nstrain_orientation = 0\nmin_bodies = 1\n"
-    << "[defaults.fit]\nbootstrap = 40\n"
+    << "[defaults.fit]\nbootstrap = 40\nkeep_drifting = true\n"
     << "[[case]]\nname = \"R1\"\npreset = \"cs\"\nscene = { aspect_ratio = 1.0 }\n"
     << "[[case]]\nname = \"R2\"\npreset = \"cs\"\nreplicas = 2\nscene = { aspect_ratio = 2.0, seed = " << seed_of_b
     << " }\n"
