@@ -18,14 +18,14 @@ std::string flow_of(const ClaimRealisation& r) {
   return "";
 }
 
-ExponentFit exponent_fit(const fit::CollapseFitSummary& s, int realisations) {
+ExponentFit exponent_fit(const fit::CollapseFitSummary& s) {
   ExponentFit f;
   f.ok = s.ok;
   f.b = s.b;
   f.b_err = s.b_err;
   f.ci_lo = s.ci95[0];
   f.ci_hi = s.ci95[1];
-  f.realisations = realisations;
+  f.realisations = s.n_realisations;  // those with a slice in the fit
   return f;
 }
 
@@ -58,7 +58,7 @@ ClaimInputs claim_inputs(const std::vector<ReportCase>& cases, const std::vector
 
   in.all.ok = std::isfinite(fit.b) && !fit.fixed_b;
   in.all.b = fit.b, in.all.b_err = fit.b_err, in.all.ci_lo = fit.ci95[0], in.all.ci_hi = fit.ci95[1];
-  in.all.realisations = fit.n_cases;
+  in.all.realisations = fit.n_realisations > 0 ? fit.n_realisations : fit.n_cases;  // 0 in older files
   for (const RelationFit& rel : fit.relations) in.relations.push_back({rel.name, rel.available, rel.chi2_dof, rel.case_spread});
 
   fit::CollapseFitOptions options;
@@ -67,7 +67,7 @@ ClaimInputs claim_inputs(const std::vector<ReportCase>& cases, const std::vector
   options.require_orientation_ok = fit.require_orientation_ok;
   for (const auto& [flow, profiles] : by_flow) {
     if (elongated[flow] < 2) continue;  // one elongated realisation: no interval on b
-    in.by_flow[flow] = exponent_fit(fit::CollapseFit(options).compute(profiles), elongated[flow]);
+    in.by_flow[flow] = exponent_fit(fit::CollapseFit(options).compute(profiles));
   }
   return in;
 }
