@@ -8,6 +8,7 @@
 #include <random>
 
 #include "rodflow/common/error.h"
+#include "rodflow/stats/bootstrap.h"
 
 namespace rodflow::bench {
 namespace {
@@ -102,7 +103,7 @@ CoverageResult measure_coverage(const CoverageSpec& spec, const fit::CollapseFit
     ++r.converged;
     if (s.ci_method) r.method = fit::to_string(*s.ci_method);
     r.covered += s.ci95[0] <= spec.b && spec.b <= s.ci95[1];
-    r.covered_covariance += std::abs(s.b - spec.b) <= 1.959963984540054 * s.b_err_covariance_scaled;
+    r.covered_covariance += std::abs(s.b - spec.b) <= stats::kNormalQuantile95TwoSided * s.b_err_covariance_scaled;
     r.mean_b += s.b;
     r.mean_half_width += (s.ci95[1] - s.ci95[0]) / 2;
     pull2 += (s.b - spec.b) * (s.b - spec.b) / (s.b_err * s.b_err);

@@ -4,13 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
-#include <optional>
+
+#include "rodflow/report/fit_result.h"
 
 namespace rodflow::report {
 namespace {
 
-constexpr double kPaperB = 2.6;             // paper Fig. 4 (CS, SS, SSH with gravity)
-constexpr double kPaperBNoGravity = 2.9;    // paper Sec. V (SS without gravity)
 constexpr double kSameParameter = 1e-6;     // scene values are written with 17 digits
 constexpr double kPhiMaximumLo = 1.2, kPhiMaximumHi = 1.8;  // "a maximum around R = 1.5"
 constexpr double kNarrowLy = 5.0;           // the paper's "very narrow cell"

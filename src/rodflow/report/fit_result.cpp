@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "rodflow/common/error.h"
+#include "rodflow/stats/bootstrap.h"
 
 namespace rodflow::report {
 namespace {
@@ -227,8 +228,8 @@ std::string fit_line_with_systematics(const FitResult& main, const std::string& 
   } else {
     line += "; syst. (shear-rate derivative) not evaluated: no fits for other derivative methods";
   }
-  std::snprintf(buf, sizeof buf, " (95%% %.3g–%.3g)", main.b - 1.959963984540054 * combined,
-                main.b + 1.959963984540054 * combined);
+  std::snprintf(buf, sizeof buf, " (95%% %.3g–%.3g)", main.b - stats::kNormalQuantile95TwoSided * combined,
+                main.b + stats::kNormalQuantile95TwoSided * combined);
   line += buf;
   std::snprintf(buf, sizeof buf,
                 "; paper: %.1f (CS, SS, SSH with gravity: %+.1f errors away), %.1f (SS without gravity: %+.1f)",
