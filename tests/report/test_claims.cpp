@@ -142,6 +142,21 @@ TEST(Claims, FrictionSeries) {
   EXPECT_NE(claim(r, 6).rule.find("failed: k"), std::string::npos) << claim(r, 6).rule;
 }
 
+// No orientation_ok slice at mu_p = 1 (S and phi unknown there): S and phi are judged over the
+// two mu_p values that have them, k over all three; with S known at one mu_p only, not tested.
+TEST(Claims, FrictionSeriesOverTheKnownValues) {
+  ClaimInputs in;
+  auto lo = base_case("R2_mu0.1", 2.0, 0.70, 0.63, -8, 0.28);
+  lo.mu_p = 0.1;
+  auto mid = base_case("R2", 2.0, 0.60, 0.62, -9, 0.33);
+  auto hi = base_case("R2_mu1", 2.0, NAN, NAN, NAN, 0.37);
+  hi.mu_p = 1.0;
+  in.realisations = {hi, lo, mid};
+  EXPECT_EQ(claim(evaluate_claims(in), 6).verdict, Verdict::kReproduced) << claim(evaluate_claims(in), 6).rule;
+  in.realisations[1].S = NAN;
+  EXPECT_EQ(claim(evaluate_claims(in), 6).verdict, Verdict::kNotTested);
+}
+
 TEST(Claims, WallFrictionWidthAndMassLeavePdfAlone) {
   ClaimInputs in;
   auto base = base_case("R2", 2.0, 0.60, 0.62, -9, 0.33);
@@ -163,7 +178,11 @@ TEST(Claims, WallFrictionWidthAndMassLeavePdfAlone) {
   EXPECT_EQ(claim(evaluate_claims(in), 8).verdict, Verdict::kNotReproduced);
 }
 
-ExponentFit fit(double b, double err) { return {true, b, err, b - 1.96 * err, b + 1.96 * err, 9}; }
+ExponentFit fit(double b, double err) {
+  ExponentFit f;
+  f.ok = true, f.b = b, f.b_err = err, f.ci_lo = b - 1.96 * err, f.ci_hi = b + 1.96 * err, f.realisations = 9;
+  return f;
+}
 
 TEST(Claims, ExponentClaims) {
   ClaimInputs in;
@@ -184,6 +203,12 @@ TEST(Claims, ExponentClaims) {
   EXPECT_EQ(claim(evaluate_claims(in), 2).verdict, Verdict::kReproduced);
   in.by_flow["ss_no_gravity"] = fit(2.3, 0.1);
   EXPECT_EQ(claim(evaluate_claims(in), 2).verdict, Verdict::kNotReproduced);
+  ExponentFit failed;  // e.g. one slice left after the drift test
+  failed.drifting = 7, failed.why = "one slice";
+  in.by_flow["ss_no_gravity"] = failed;
+  const ClaimResult c2 = claim(evaluate_claims(in), 2);
+  EXPECT_EQ(c2.verdict, Verdict::kNotTested);
+  EXPECT_NE(c2.measured.find("7 slices left out by the drift test; one slice"), std::string::npos) << c2.measured;
 }
 
 TEST(Claims, Relations) {

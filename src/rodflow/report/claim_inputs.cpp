@@ -26,6 +26,8 @@ ExponentFit exponent_fit(const fit::CollapseFitSummary& s) {
   f.ci_lo = s.ci95[0];
   f.ci_hi = s.ci95[1];
   f.realisations = s.n_realisations;  // those with a slice in the fit
+  f.drifting = s.n_drifting;
+  if (!s.ok) f.why = s.message;
   return f;
 }
 
@@ -64,7 +66,11 @@ ClaimInputs claim_inputs(const std::vector<ReportCase>& cases, const std::vector
   fit::CollapseFitOptions options;
   if (!fit::from_string(fit.order_parameter, &options.order_parameter))
     throw DataError(fit.path.string() + ": unknown S definition '" + fit.order_parameter + "'");
+  // The per-flow refits use the main fit's slice selection and interval method.
   options.require_orientation_ok = fit.require_orientation_ok;
+  options.keep_drifting = fit.keep_drifting;
+  if (!fit.ci_method.empty() && !fit::from_string(fit.ci_method, &options.interval))
+    throw DataError(fit.path.string() + ": unknown interval method '" + fit.ci_method + "'");
   for (const auto& [flow, profiles] : by_flow) {
     if (elongated[flow] < 2) continue;  // one elongated realisation: no interval on b
     in.by_flow[flow] = exponent_fit(fit::CollapseFit(options).compute(profiles));

@@ -43,7 +43,9 @@ std::string fmt(const Measured& m) {
   return s;
 }
 std::string fmt(const ExponentFit& f) {
-  if (!f.ok) return "fit failed";
+  if (!f.ok)
+    return "fit failed (" + std::to_string(f.drifting) + " slices left out by the drift test" +
+           (f.why.empty() ? "" : "; " + f.why) + ")";
   char buf[96];
   std::snprintf(buf, sizeof buf, "%s (95%% CI %.2f–%.2f, %d runs)", format_with_error(f.b, f.b_err).c_str(), f.ci_lo,
                 f.ci_hi, f.realisations);
@@ -234,8 +236,14 @@ ClaimResult claim6(const std::vector<ClaimGroup>& groups, double drive) {
   if (s.size() < 2) return untested(6, claim, "needs CS R = 2 at two or more mu_p, has " + std::to_string(s.size()));
   const std::string measured = "S: " + listing(s, "mu_p", mu, S_of) + " | phi: " + listing(s, "mu_p", mu, phi_of) +
                                " | k: " + listing(s, "mu_p", mu, k_of);
-  const bool S_ok = monotonic(s, S_of, false), phi_ok = monotonic(s, phi_of, false), k_ok = monotonic(s, k_of, true);
-  std::string rule = "with mu_p rising: S and phi fall, k rises (each beyond " + fmt(kSignificance) + " sigma end to end)";
+  // Each quantity over the mu_p values where it is known (S and phi need orientation_ok slices).
+  const auto S_s = with(s, S_of), phi_s = with(s, phi_of), k_s = with(s, k_of);
+  if (S_s.size() < 2 || phi_s.size() < 2 || k_s.size() < 2)
+    return untested(6, claim, measured + " (S, phi and k each need two mu_p values with data)");
+  const bool S_ok = monotonic(S_s, S_of, false), phi_ok = monotonic(phi_s, phi_of, false),
+             k_ok = monotonic(k_s, k_of, true);
+  std::string rule = "with mu_p rising: S and phi fall, k rises (each beyond " + fmt(kSignificance) +
+                     " sigma end to end, over the mu_p values where it is known)";
   if (!(S_ok && phi_ok && k_ok))
     rule += std::string("; failed:") + (S_ok ? "" : " S") + (phi_ok ? "" : " phi") + (k_ok ? "" : " k");
   return {6, claim, measured, rule, verdict(S_ok && phi_ok && k_ok)};

@@ -75,6 +75,8 @@ struct ExponentFit {
   bool ok = false;
   double b = kClaimUnknown, b_err = kClaimUnknown, ci_lo = kClaimUnknown, ci_hi = kClaimUnknown;
   int realisations = 0;
+  int drifting = 0;  // slices left out by the drift test alone
+  std::string why;   // why the fit failed ("" when ok)
 };
 
 struct RelationChi2 {

@@ -193,6 +193,7 @@ FitResult read_fit_result(const std::filesystem::path& path) {
   const ordered_json& options = r.at(j, "options", "");
   f.options_json = options.dump();
   f.require_orientation_ok = r.flag(options, "require_orientation_ok", true);
+  f.keep_drifting = r.flag(options, "keep_drifting", false);
 
   const ordered_json& prov = r.at(j, "provenance", "");
   f.rodflow_version = r.text(prov, "rodflow_version", "provenance.");

@@ -88,6 +88,7 @@ struct FitResult {
   std::string preferred_form;  // "" when none
   double delta_aic_next = 0;   // AIC of the runner-up minus the least (NaN: unknown)
   bool require_orientation_ok = true;  // options.require_orientation_ok
+  bool keep_drifting = false;          // options.keep_drifting (absent in older files: false)
   std::string options_json;            // options, compact JSON
   std::string rodflow_version, command_line, created;
   std::vector<FitInputFile> inputs;
