@@ -1,85 +1,801 @@
 # rodflow figure 'statistics_errors': data inline; render with gnuplot 5
 $data0 << EOD
-65.96287358 0.005111809095
-71.17046887 0.008550986309
-82.45359198 0.007752668703
-104.1613014 0.01284905907
+171.421409 0.01359300242
+187.0051735 0.010224256
+218.1727024 0.01089044967
+283.3166584 0.009885681949
 EOD
 $data1 << EOD
-65.96287358 0.0021188976
-71.17046887 0.01051695141
-82.45359198 0.01592235378
-104.1613014 0.01045393291
+171.421409 0.01378264077
+187.0051735 0.01457305279
+218.1727024 0.02338708092
+283.3166584 0.02704764347
 EOD
 $data2 << EOD
-65.96287358 0.1197231642
-71.17046887 0.05206000398
-82.45359198 0.03797428354
-104.1613014 0.02264667219
+171.421409 0.0484272219
+187.0051735 0.02792027065
+218.1727024 0.03766542059
+283.3166584 0.02470154487
 EOD
 $data3 << EOD
+293.5957558 0.01266000588
+320.286279 0.01375824227
+373.6673255 0.01242010777
+485.2402562 0.007188624523
 EOD
 $data4 << EOD
+293.5957558 0.01506493769
+320.286279 0.0188671815
+373.6673255 0.02624884268
+485.2402562 0.02487109638
 EOD
 $data5 << EOD
+293.5957558 0.03241590427
+320.286279 0.02568312356
+373.6673255 0.02826269752
+485.2402562 0.02191662411
 EOD
 $data6 << EOD
-52.30982633 0.005252748239
-56.43954946 0.002976486531
-65.38728291 0.01880985039
-82.60546265 0.01894257687
+284.9644962 0.008836980297
+310.8703595 0.007340105019
+362.6820861 0.009386073252
+470.9749457 0.0135761421
 EOD
 $data7 << EOD
-52.30982633 0.002997756988
-56.43954946 0.002303935489
-65.38728291 0.00609346471
-82.60546265 0.0124055987
+284.9644962 0.009591791494
+310.8703595 0.01093049961
+362.6820861 0.01219022405
+470.9749457 0.01438234575
 EOD
 $data8 << EOD
-52.30982633 0.06992613444
-56.43954946 0.0487566144
-65.38728291 0.04203437149
-82.60546265 0.02610134658
+284.9644962 0.03714495901
+310.8703595 0.02073509999
+362.6820861 0.02187087911
+470.9749457 0.01845967166
 EOD
 $data9 << EOD
-63.79901796 0.03822766728
-68.83578253 0.02749455717
-78.90931168 0.03493656398
-100.7328836 0.04799982018
+137.2726778 0.005694762354
+149.7520121 0.006180863974
+174.7106808 0.00713519259
+226.8806266 0.006843301567
 EOD
 $data10 << EOD
-63.79901796 0.01894258077
-68.83578253 0.05364528464
-78.90931168 0.07652832419
-100.7328836 0.05496474495
+137.2726778 0.003310026834
+149.7520121 0.01042172309
+174.7106808 0.008946598322
+226.8806266 0.01519541784
 EOD
 $data11 << EOD
-63.79901796 0.05368530581
-68.83578253 0.02989310032
-78.90931168 0.03889062892
-100.7328836 0.06274796801
+137.2726778 0.0357310321
+149.7520121 0.02640349327
+174.7106808 0.02429807598
+226.8806266 0.01950015049
 EOD
 $data12 << EOD
-44.44008995 0.004505741567
-46.55628471 0.007066266194
-51.84677161 0.00876973057
+219.9031436 0.005631157169
+239.8943384 0.007377701212
+279.8767282 0.009246034394
+363.4500603 0.009120310822
 EOD
 $data13 << EOD
-44.44008995 0.02210476408
-46.55628471 0.01934113812
-51.84677161 0.11317881
+219.9031436 0.007621328083
+239.8943384 0.0087413448
+279.8767282 0.01100487409
+363.4500603 0.01043989207
 EOD
 $data14 << EOD
-44.44008995 0.1034922454
-46.55628471 0.09930989212
-51.84677161 0.08910320576
-63.48290418 0.05446824564
+219.9031436 0.0375591112
+239.8943384 0.03520297992
+279.8767282 0.02735506836
+363.4500603 0.02898798179
 EOD
 $data15 << EOD
+136.0534661 0.00458425813
+148.4219631 0.00965846272
+173.1589569 0.01273161863
+224.8655461 0.01234331697
 EOD
 $data16 << EOD
+136.0534661 0.00827095094
+148.4219631 0.006501547722
+173.1589569 0.01533909817
+224.8655461 0.01914634104
 EOD
 $data17 << EOD
+136.0534661 0.04870107391
+148.4219631 0.02832865474
+173.1589569 0.02858818981
+224.8655461 0.01883196921
+EOD
+$data18 << EOD
+116.5458727 0.008722009258
+127.140952 0.007850841651
+149.2942997 0.01492634708
+192.6550105 0.01555543235
+EOD
+$data19 << EOD
+116.5458727 0.003840131827
+127.140952 0.00991578918
+149.2942997 0.009806493456
+192.6550105 0.00987335692
+EOD
+$data20 << EOD
+116.5458727 0.05593333677
+127.140952 0.03137530513
+149.2942997 0.03289563897
+192.6550105 0.01778628992
+EOD
+$data21 << EOD
+98.77328202 0.01075550708
+107.7526713 0.009990836351
+126.527758 0.007637748026
+163.2762041 0.009037381194
+EOD
+$data22 << EOD
+98.77328202 0.005685875492
+107.7526713 0.006492671601
+126.527758 0.005660198167
+163.2762041 0.005601929032
+EOD
+$data23 << EOD
+98.77328202 0.03377954561
+107.7526713 0.03138246789
+126.527758 0.02760282958
+163.2762041 0.02129127118
+EOD
+$data24 << EOD
+124.6734231 0.006307207368
+136.0073707 0.00543829761
+159.7056247 0.007680963011
+206.090178 0.005224200062
+EOD
+$data25 << EOD
+124.6734231 0.005177928463
+136.0073707 0.005347323496
+159.7056247 0.008338723658
+206.090178 0.01151155816
+EOD
+$data26 << EOD
+124.6734231 0.04078149149
+136.0073707 0.0328993159
+159.7056247 0.0219071444
+206.090178 0.02878838191
+EOD
+$data27 << EOD
+242.3399668 0.00399792147
+264.3708729 0.00417751457
+308.4326851 0.004129404348
+400.5430167 0.003300624565
+EOD
+$data28 << EOD
+242.3399668 0.09282355577
+264.3708729 0.1123444574
+308.4326851 0.1239900785
+400.5430167 0.1504055931
+EOD
+$data29 << EOD
+242.3399668 0.05242008684
+264.3708729 0.04064049498
+308.4326851 0.03916018311
+400.5430167 0.02595614414
+EOD
+$data30 << EOD
+215.3944051 0.009215160215
+234.9757147 0.00755133814
+274.1383338 0.006717568729
+356.007001 0.005214120915
+EOD
+$data31 << EOD
+215.3944051 0.07683054487
+234.9757147 0.1106144514
+274.1383338 0.1892512688
+356.007001 0.1342718396
+EOD
+$data32 << EOD
+215.3944051 0.0398142106
+234.9757147 0.02882090782
+274.1383338 0.02570020504
+356.007001 0.0335286621
+EOD
+$data33 << EOD
+166.3591891 0.007151947076
+181.4827517 0.006179305607
+211.729877 0.006138507064
+274.9608837 0.007394952106
+EOD
+$data34 << EOD
+166.3591891 0.09286672905
+181.4827517 0.1541327352
+211.729877 0.1415266585
+274.9608837 0.06956028715
+EOD
+$data35 << EOD
+166.3591891 0.03243912656
+181.4827517 0.0305973717
+211.729877 0.03322508555
+274.9608837 0.02978901056
+EOD
+$data36 << EOD
+160.4546379 0.003684916166
+175.0414231 0.004040258834
+204.2149936 0.007460236517
+265.2017558 0.007037607108
+EOD
+$data37 << EOD
+160.4546379 0.08346076383
+175.0414231 0.1153948665
+204.2149936 0.164892022
+265.2017558 0.1190561005
+EOD
+$data38 << EOD
+160.4546379 0.05045385672
+175.0414231 0.04702259244
+204.2149936 0.0290565618
+265.2017558 0.01729235709
+EOD
+$data39 << EOD
+155.331898 0.007821023154
+169.4529796 0.009752511975
+197.6951429 0.003254809163
+256.7348169 0.004044846032
+EOD
+$data40 << EOD
+155.331898 0.06338495945
+169.4529796 0.06267290829
+197.6951429 0.1452477153
+256.7348169 0.03692094485
+EOD
+$data41 << EOD
+155.331898 0.06642287785
+169.4529796 0.0339521111
+197.6951429 0.03313484355
+256.7348169 0.03713168623
+EOD
+$data42 << EOD
+100.9431825 0.005369459736
+110.1198355 0.005115938961
+128.4731414 0.004071616799
+166.8403581 0.007038000542
+EOD
+$data43 << EOD
+100.9431825 0.03133366616
+110.1198355 0.03390327096
+128.4731414 0.04418584689
+166.8403581 0.05199707681
+EOD
+$data44 << EOD
+100.9431825 0.05053656134
+110.1198355 0.02567316424
+128.4731414 0.02667062973
+166.8403581 0.01702360371
+EOD
+$data45 << EOD
+127.7814953 0.003317787063
+139.3979949 0.006096787246
+162.630994 0.007647999952
+211.1991113 0.005587634979
+EOD
+$data46 << EOD
+127.7814953 0.1019212446
+139.3979949 0.1421814382
+162.630994 0.1091894306
+211.1991113 0.1684537151
+EOD
+$data47 << EOD
+127.7814953 0.06760166337
+139.3979949 0.04345564455
+162.630994 0.04515389439
+211.1991113 0.02759575107
+EOD
+$data48 << EOD
+130.6904052 0.002525985415
+142.5713511 0.002253861446
+166.3332429 0.003019238434
+216.0069997 0.004545969167
+EOD
+$data49 << EOD
+130.6904052 0.07472711304
+142.5713511 0.170570384
+166.3332429 0.152722263
+216.0069997 0.1231208508
+EOD
+$data50 << EOD
+130.6904052 0.08107163743
+142.5713511 0.04581234737
+166.3332429 0.04464987272
+216.0069997 0.05329353038
+EOD
+$data51 << EOD
+95.58866071 0.003796366355
+104.278539 0.004759951844
+121.6582954 0.0074840008
+157.9903267 0.006243355964
+EOD
+$data52 << EOD
+95.58866071 0.02979298389
+104.278539 0.03455403924
+121.6582954 0.1145140799
+157.9903267 0.1419722373
+EOD
+$data53 << EOD
+95.58866071 0.1345801302
+104.278539 0.06778102874
+121.6582954 0.05595398725
+157.9903267 0.0269703053
+EOD
+$data54 << EOD
+72.38471553 0.0038011815
+78.96514422 0.004554098836
+92.72422238 0.01385855745
+119.6600353 0.01835637965
+EOD
+$data55 << EOD
+72.38471553 0.005458296612
+78.96514422 0.004558104634
+92.72422238 0.0167425669
+119.6600353 0.01474500483
+EOD
+$data56 << EOD
+72.38471553 0.04180705536
+78.96514422 0.03332081065
+92.72422238 0.02174164656
+119.6600353 0.01667512184
+EOD
+$data57 << EOD
+151.0658669 0.004538967999
+164.7991275 0.007817663659
+193.514127 0.007853451971
+249.7287837 0.007002830791
+EOD
+$data58 << EOD
+151.0658669 0.008156215203
+164.7991275 0.006408135583
+193.514127 0.005371851561
+249.7287837 0.01279703483
+EOD
+$data59 << EOD
+151.0658669 0.09835557156
+164.7991275 0.06622123913
+193.514127 0.0453121599
+249.7287837 0.03350470464
+EOD
+$data60 << EOD
+83.55003842 0.007643992817
+91.14549645 0.01217888352
+107.0269087 0.01130014417
+138.1175636 0.0084962377
+EOD
+$data61 << EOD
+83.55003842 0.004465264452
+91.14549645 0.00603682041
+107.0269087 0.007914533699
+138.1175636 0.006970550891
+EOD
+$data62 << EOD
+83.55003842 0.02471202017
+91.14549645 0.03197782426
+107.0269087 0.02240549617
+138.1175636 0.02099052067
+EOD
+$data63 << EOD
+111.8772416 0.003207050985
+122.0478999 0.004629077624
+143.3138219 0.005677965721
+184.9456005 0.006684585121
+EOD
+$data64 << EOD
+111.8772416 0.001274718451
+122.0478999 0.002105501761
+143.3138219 0.003708815594
+184.9456005 0.004232095376
+EOD
+$data65 << EOD
+111.8772416 0.06408226743
+122.0478999 0.05703372246
+143.3138219 0.03552233957
+184.9456005 0.03145990427
+EOD
+$data66 << EOD
+115.4857186 0.001289656336
+125.9844203 0.002094986316
+147.9362511 0.005144391394
+190.9108168 0.005859234568
+EOD
+$data67 << EOD
+115.4857186 0.004547133396
+125.9844203 0.005373030068
+147.9362511 0.004826313909
+190.9108168 0.008140584094
+EOD
+$data68 << EOD
+115.4857186 0.02585934164
+125.9844203 0.01999157631
+147.9362511 0.02139078446
+190.9108168 0.0180178778
+EOD
+$data69 << EOD
+110.5498023 0.003217539249
+120.5997843 0.005402727462
+141.6133831 0.008384101997
+182.7511948 0.007459996519
+EOD
+$data70 << EOD
+110.5498023 0.001116095398
+120.5997843 0.001269065939
+141.6133831 0.009369007149
+182.7511948 0.01147408487
+EOD
+$data71 << EOD
+110.5498023 0.035921368
+120.5997843 0.02015030929
+141.6133831 0.01858270017
+182.7511948 0.01637456958
+EOD
+$data72 << EOD
+91.3271953 0.01523306536
+99.6296676 0.01554373045
+116.9893824 0.01251832644
+150.9552678 0.02538929705
+EOD
+$data73 << EOD
+91.3271953 0.003541208045
+99.6296676 0.0175092982
+116.9893824 0.01834808198
+150.9552678 0.01764000701
+EOD
+$data74 << EOD
+91.3271953 0.1030653369
+99.6296676 0.08073969305
+116.9893824 0.0568014261
+150.9552678 0.03456438939
+EOD
+$data75 << EOD
+84.33722912 0.005689274952
+92.00424994 0.0135684314
+108.0352935 0.01753513655
+139.4015108 0.01481616553
+EOD
+$data76 << EOD
+84.33722912 0.005626177835
+92.00424994 0.008743967979
+108.0352935 0.007447356578
+139.4015108 0.006327104348
+EOD
+$data77 << EOD
+84.33722912 0.07334477442
+92.00424994 0.06207452993
+108.0352935 0.04467813372
+139.4015108 0.04074044241
+EOD
+$data78 << EOD
+84.99973384 0.01370130849
+92.72698238 0.01677814694
+108.8839566 0.01989722768
+140.4965688 0.02766406011
+EOD
+$data79 << EOD
+84.99973384 0.005471426281
+92.72698238 0.01434347202
+108.8839566 0.01698256253
+140.4965688 0.01556785363
+EOD
+$data80 << EOD
+84.99973384 0.2349527622
+92.72698238 0.1884303551
+108.8839566 0.1127666873
+140.4965688 0.04222150473
+EOD
+$data81 << EOD
+73.51088109 0.006431638755
+80.19368846 0.007801525987
+94.16683115 0.008503838184
+121.521713 0.00970566612
+EOD
+$data82 << EOD
+73.51088109 0.002553270622
+80.19368846 0.003229588592
+94.16683115 0.01282508739
+121.521713 0.01237271909
+EOD
+$data83 << EOD
+73.51088109 0.07914676481
+80.19368846 0.03876267669
+94.16683115 0.02405183037
+121.521713 0.02149041704
+EOD
+$data84 << EOD
+143.8644543 0.006295026075
+156.943041 0.005502697374
+184.289177 0.006082195119
+237.8240428 0.006556818776
+EOD
+$data85 << EOD
+143.8644543 0.002878160476
+156.943041 0.00414701789
+184.289177 0.007351106998
+237.8240428 0.005215083366
+EOD
+$data86 << EOD
+143.8644543 0.05230280569
+156.943041 0.05389920513
+184.289177 0.03711348237
+237.8240428 0.03338364297
+EOD
+$data87 << EOD
+72.54222475 0.005373871142
+79.13697245 0.006012437591
+92.92599038 0.01314087769
+119.9204157 0.01800460709
+EOD
+$data88 << EOD
+72.54222475 0.002822208169
+79.13697245 0.005798729737
+92.92599038 0.01467458047
+119.9204157 0.01193018241
+EOD
+$data89 << EOD
+72.54222475 0.0679223812
+79.13697245 0.05812823934
+92.92599038 0.03387778874
+119.9204157 0.02323997785
+EOD
+$data90 << EOD
+84.91945561 0.004859182707
+92.63940612 0.008170137669
+108.7811208 0.006922837734
+140.3813634 0.01500489214
+EOD
+$data91 << EOD
+84.91945561 0.003015749156
+92.63940612 0.003515081283
+108.7811208 0.007063676327
+140.3813634 0.008240802069
+EOD
+$data92 << EOD
+84.91945561 0.04654621065
+92.63940612 0.03309313013
+108.7811208 0.02717313936
+140.3813634 0.03621796844
+EOD
+$data93 << EOD
+157.6797035 0.006250540541
+172.014222 0.01010301818
+201.986397 0.01145867389
+260.6621958 0.009740841932
+EOD
+$data94 << EOD
+157.6797035 0.003679718584
+172.014222 0.007649901482
+201.986397 0.009274775242
+260.6621958 0.007285453689
+EOD
+$data95 << EOD
+157.6797035 0.03364963495
+172.014222 0.03265220067
+201.986397 0.01379278334
+260.6621958 0.03270954347
+EOD
+$data96 << EOD
+89.03009495 0.004366939776
+97.12373995 0.005338572258
+114.0468158 0.01174073432
+147.1767103 0.01131837285
+EOD
+$data97 << EOD
+89.03009495 0.005492074723
+97.12373995 0.004551489851
+114.0468158 0.006419986907
+147.1767103 0.007343559041
+EOD
+$data98 << EOD
+89.03009495 0.07357095898
+97.12373995 0.08133280694
+114.0468158 0.03940212275
+147.1767103 0.03544777324
+EOD
+$data99 << EOD
+50.72119672 0.00259742571
+55.3322146 0.00815809667
+64.97343381 0.01168402415
+83.84781438 0.01071204578
+EOD
+$data100 << EOD
+50.72119672 0.005561641765
+55.3322146 0.003097151383
+64.97343381 0.004075979355
+83.84781438 0.009047340114
+EOD
+$data101 << EOD
+50.72119672 0.05532469729
+55.3322146 0.05389012296
+64.97343381 0.04959491051
+83.84781438 0.03383154409
+EOD
+$data102 << EOD
+52.87746588 0.00328976863
+57.68450824 0.002926825218
+67.73559679 0.01391083738
+87.41236861 0.02291483408
+EOD
+$data103 << EOD
+52.87746588 0.002934179547
+57.68450824 0.004127988269
+67.73559679 0.009664885839
+87.41236861 0.01200242295
+EOD
+$data104 << EOD
+52.87746588 0.08105260203
+57.68450824 0.0422831572
+67.73559679 0.03034753561
+87.41236861 0.02673169816
+EOD
+$data105 << EOD
+EOD
+$data106 << EOD
+EOD
+$data107 << EOD
+EOD
+$data108 << EOD
+103.2100684 0.002956911555
+112.5928019 0.005240108884
+132.2112447 0.007247838189
+170.6177933 0.00400260278
+EOD
+$data109 << EOD
+103.2100684 0.005012022853
+112.5928019 0.003985463826
+132.2112447 0.00447515834
+170.6177933 0.002540264262
+EOD
+$data110 << EOD
+103.2100684 0.06201970452
+112.5928019 0.07558908335
+132.2112447 0.04325122468
+170.6177933 0.03238030542
+EOD
+$data111 << EOD
+139.0172579 0.005960785882
+151.6551904 0.008006103771
+178.0799584 0.0142281581
+229.8110847 0.0127079803
+EOD
+$data112 << EOD
+139.0172579 0.001357616693
+151.6551904 0.001705005802
+178.0799584 0.00276936449
+229.8110847 0.009344901124
+EOD
+$data113 << EOD
+139.0172579 0.07135345571
+151.6551904 0.06233772297
+178.0799584 0.05024383801
+229.8110847 0.02103110952
+EOD
+$data114 << EOD
+70.73564467 0.001527155083
+77.16615782 0.002595530909
+90.61177623 0.004288270667
+116.9339367 0.005065040155
+EOD
+$data115 << EOD
+70.73564467 0.001858388002
+77.16615782 0.004187719568
+90.61177623 0.005186201432
+116.9339367 0.006846349808
+EOD
+$data116 << EOD
+70.73564467 0.0252679845
+77.16615782 0.02441600124
+90.61177623 0.02436242749
+116.9339367 0.02161570919
+EOD
+$data117 << EOD
+100.4540844 0.001961966231
+109.5862738 0.005175608046
+127.8506528 0.005508211306
+166.0359392 0.0122841915
+EOD
+$data118 << EOD
+100.4540844 0.006553511632
+109.5862738 0.007237048044
+127.8506528 0.009700359477
+166.0359392 0.01228893589
+EOD
+$data119 << EOD
+100.4540844 0.02792333988
+109.5862738 0.0467620183
+127.8506528 0.02235116138
+166.0359392 0.01279991347
+EOD
+$data120 << EOD
+121.2571223 0.01333386453
+132.2804971 0.01965198732
+154.3272466 0.02188513413
+200.4203245 0.0200852645
+EOD
+$data121 << EOD
+121.2571223 0.005265941899
+132.2804971 0.006908695341
+154.3272466 0.01317982663
+200.4203245 0.01187838017
+EOD
+$data122 << EOD
+121.2571223 0.05918252612
+132.2804971 0.05441912199
+154.3272466 0.06386456952
+200.4203245 0.04131267735
+EOD
+$data123 << EOD
+101.3163464 0.003930576095
+110.5269234 0.00694560903
+128.9480773 0.005357332009
+167.4611325 0.0102763091
+EOD
+$data124 << EOD
+101.3163464 0.001884114011
+110.5269234 0.005776935955
+128.9480773 0.01057090342
+167.4611325 0.00836358149
+EOD
+$data125 << EOD
+101.3163464 0.02551374349
+110.5269234 0.04165418888
+128.9480773 0.07362045799
+167.4611325 0.03960930359
+EOD
+$data126 << EOD
+150.6952175 0.006486279525
+164.3947827 0.01023417848
+193.0393282 0.02472605821
+249.0859757 0.0276949237
+EOD
+$data127 << EOD
+150.6952175 0.007415531247
+164.3947827 0.007997135365
+193.0393282 0.00934889646
+249.0859757 0.006659426134
+EOD
+$data128 << EOD
+150.6952175 0.07977987493
+164.3947827 0.05422768521
+193.0393282 0.0924124898
+249.0859757 0.03633506078
+EOD
+$data129 << EOD
+138.9639038 0.0005694387405
+151.596986 0.002091345674
+178.0116123 0.001607995803
+229.6951432 0.01221071021
+EOD
+$data130 << EOD
+138.9639038 0.0008170549362
+151.596986 0.0008938387294
+178.0116123 0.001678728831
+229.6951432 0.002995516852
+EOD
+$data131 << EOD
+138.9639038 0.03313003967
+151.596986 0.0120997306
+178.0116123 0.04001352069
+229.6951432 0.02505756463
+EOD
+$data132 << EOD
+150.8671138 0.0085359676
+164.582306 0.007994374559
+193.2595259 0.02017578807
+249.3701052 0.02694763431
+EOD
+$data133 << EOD
+150.8671138 0.001352475118
+164.582306 0.008069641653
+193.2595259 0.009882294249
+249.3701052 0.01414929803
+EOD
+$data134 << EOD
+150.8671138 0.04163157936
+164.582306 0.05198981116
+193.2595259 0.04870954921
+249.3701052 0.03680744844
 EOD
 set title "Statistical error against run cost" noenhanced
 set xlabel "wall seconds of the run" noenhanced
@@ -88,21 +804,138 @@ set key outside right top box
 set grid
 set logscale x
 set logscale y
-plot $data0 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8 S_err" noenhanced, \
-     $data1 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8 theta_bar_err / 100 deg" noenhanced, \
-     $data2 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8 k_err" noenhanced, \
-     $data3 using 1:2 with linespoints pt 7 ps 0.8 title "liggghts_ss_R2 S_err" noenhanced, \
-     $data4 using 1:2 with linespoints pt 7 ps 0.8 title "liggghts_ss_R2 theta_bar_err / 100 deg" noenhanced, \
-     $data5 using 1:2 with linespoints pt 7 ps 0.8 title "liggghts_ss_R2 k_err" noenhanced, \
-     $data6 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2 S_err" noenhanced, \
-     $data7 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2 theta_bar_err / 100 deg" noenhanced, \
-     $data8 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2 k_err" noenhanced, \
-     $data9 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3 S_err" noenhanced, \
-     $data10 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3 theta_bar_err / 100 deg" noenhanced, \
-     $data11 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3 k_err" noenhanced, \
-     $data12 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1 S_err" noenhanced, \
-     $data13 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1 theta_bar_err / 100 deg" noenhanced, \
-     $data14 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1 k_err" noenhanced, \
-     $data15 using 1:2 with linespoints pt 7 ps 0.8 title "liggghts_cs_R2 S_err" noenhanced, \
-     $data16 using 1:2 with linespoints pt 7 ps 0.8 title "liggghts_cs_R2 theta_bar_err / 100 deg" noenhanced, \
-     $data17 using 1:2 with linespoints pt 7 ps 0.8 title "liggghts_cs_R2 k_err" noenhanced
+plot $data0 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r1 S_err" noenhanced, \
+     $data1 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data2 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r1 k_err" noenhanced, \
+     $data3 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r2 S_err" noenhanced, \
+     $data4 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data5 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r2 k_err" noenhanced, \
+     $data6 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r3 S_err" noenhanced, \
+     $data7 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data8 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.2.r3 k_err" noenhanced, \
+     $data9 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r1 S_err" noenhanced, \
+     $data10 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data11 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r1 k_err" noenhanced, \
+     $data12 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r2 S_err" noenhanced, \
+     $data13 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data14 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r2 k_err" noenhanced, \
+     $data15 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r3 S_err" noenhanced, \
+     $data16 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data17 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.5.r3 k_err" noenhanced, \
+     $data18 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r1 S_err" noenhanced, \
+     $data19 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data20 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r1 k_err" noenhanced, \
+     $data21 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r2 S_err" noenhanced, \
+     $data22 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data23 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r2 k_err" noenhanced, \
+     $data24 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r3 S_err" noenhanced, \
+     $data25 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data26 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.8.r3 k_err" noenhanced, \
+     $data27 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r1 S_err" noenhanced, \
+     $data28 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data29 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r1 k_err" noenhanced, \
+     $data30 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r2 S_err" noenhanced, \
+     $data31 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data32 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r2 k_err" noenhanced, \
+     $data33 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r3 S_err" noenhanced, \
+     $data34 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data35 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1.r3 k_err" noenhanced, \
+     $data36 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r1 S_err" noenhanced, \
+     $data37 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data38 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r1 k_err" noenhanced, \
+     $data39 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r2 S_err" noenhanced, \
+     $data40 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data41 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r2 k_err" noenhanced, \
+     $data42 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r3 S_err" noenhanced, \
+     $data43 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data44 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup0.1.r3 k_err" noenhanced, \
+     $data45 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r1 S_err" noenhanced, \
+     $data46 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data47 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r1 k_err" noenhanced, \
+     $data48 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r2 S_err" noenhanced, \
+     $data49 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data50 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r2 k_err" noenhanced, \
+     $data51 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r3 S_err" noenhanced, \
+     $data52 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data53 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R1_mup1.r3 k_err" noenhanced, \
+     $data54 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r1 S_err" noenhanced, \
+     $data55 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data56 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r1 k_err" noenhanced, \
+     $data57 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r2 S_err" noenhanced, \
+     $data58 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data59 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r2 k_err" noenhanced, \
+     $data60 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r3 S_err" noenhanced, \
+     $data61 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data62 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2.r3 k_err" noenhanced, \
+     $data63 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r1 S_err" noenhanced, \
+     $data64 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data65 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r1 k_err" noenhanced, \
+     $data66 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r2 S_err" noenhanced, \
+     $data67 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data68 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r2 k_err" noenhanced, \
+     $data69 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r3 S_err" noenhanced, \
+     $data70 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data71 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly15.r3 k_err" noenhanced, \
+     $data72 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r1 S_err" noenhanced, \
+     $data73 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data74 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r1 k_err" noenhanced, \
+     $data75 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r2 S_err" noenhanced, \
+     $data76 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data77 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r2 k_err" noenhanced, \
+     $data78 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r3 S_err" noenhanced, \
+     $data79 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data80 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_Ly5.r3 k_err" noenhanced, \
+     $data81 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r1 S_err" noenhanced, \
+     $data82 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data83 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r1 k_err" noenhanced, \
+     $data84 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r2 S_err" noenhanced, \
+     $data85 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data86 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r2 k_err" noenhanced, \
+     $data87 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r3 S_err" noenhanced, \
+     $data88 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data89 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_M2.4.r3 k_err" noenhanced, \
+     $data90 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r1 S_err" noenhanced, \
+     $data91 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data92 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r1 k_err" noenhanced, \
+     $data93 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r2 S_err" noenhanced, \
+     $data94 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data95 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r2 k_err" noenhanced, \
+     $data96 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r3 S_err" noenhanced, \
+     $data97 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data98 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup0.1.r3 k_err" noenhanced, \
+     $data99 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r1 S_err" noenhanced, \
+     $data100 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data101 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r1 k_err" noenhanced, \
+     $data102 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r2 S_err" noenhanced, \
+     $data103 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data104 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r2 k_err" noenhanced, \
+     $data105 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r3 S_err" noenhanced, \
+     $data106 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data107 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_mup1.r3 k_err" noenhanced, \
+     $data108 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r1 S_err" noenhanced, \
+     $data109 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data110 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r1 k_err" noenhanced, \
+     $data111 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r2 S_err" noenhanced, \
+     $data112 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data113 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r2 k_err" noenhanced, \
+     $data114 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r3 S_err" noenhanced, \
+     $data115 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data116 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R2_muw0.1.r3 k_err" noenhanced, \
+     $data117 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r1 S_err" noenhanced, \
+     $data118 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data119 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r1 k_err" noenhanced, \
+     $data120 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r2 S_err" noenhanced, \
+     $data121 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data122 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r2 k_err" noenhanced, \
+     $data123 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r3 S_err" noenhanced, \
+     $data124 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data125 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R3.r3 k_err" noenhanced, \
+     $data126 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r1 S_err" noenhanced, \
+     $data127 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r1 theta_bar_err / 100 deg" noenhanced, \
+     $data128 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r1 k_err" noenhanced, \
+     $data129 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r2 S_err" noenhanced, \
+     $data130 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r2 theta_bar_err / 100 deg" noenhanced, \
+     $data131 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r2 k_err" noenhanced, \
+     $data132 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r3 S_err" noenhanced, \
+     $data133 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r3 theta_bar_err / 100 deg" noenhanced, \
+     $data134 using 1:2 with linespoints pt 7 ps 0.8 title "cs_R4.r3 k_err" noenhanced
