@@ -7,6 +7,7 @@
 #include "rodflow/version.h"
 
 namespace rodflow::tools {
+void register_export(CLI::App& root);  // tools/export.cpp (XDMF, GSD, LAMMPS dump)
 namespace {
 std::string g_command_line;
 }
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   tools::register_fit(app);
   tools::register_report(app);
   tools::register_reproduce(app);
+  tools::register_export(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
