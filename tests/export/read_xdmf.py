@@ -7,8 +7,8 @@ import json
 import sys
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, Render, ResetCamera, SaveScreenshot, Show,
-                             XDMFReader)
+from paraview.simple import (ColorBy, GetActiveCamera, GetActiveViewOrCreate, Render, ResetCamera, SaveScreenshot,
+                             Show, XDMFReader)
 from paraview.vtk.numpy_interface import dataset_adapter as dsa
 
 path, k, png = sys.argv[1], int(sys.argv[2]), sys.argv[3]
@@ -52,5 +52,7 @@ display.RescaleTransferFunctionToDataRange(True, False)
 view.CameraPosition = [0, -60, 10]
 view.CameraViewUp = [0, 0, 1]
 ResetCamera(view)
+GetActiveCamera().Dolly(1.6)
+display.SetScalarBarVisibility(view, True)
 Render(view)
 SaveScreenshot(png, view, ImageResolution=[1600, 1000])
