@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(g++ cmake make pkg-config zlib1g-dev libssl-dev libhdf5-dev libeigen3-dev libgsl-dev libceres-dev
           libgtest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev gnuplot-nox
           liggghts openmpi-bin python3-numpy help2man man-db
-          python3-gsd paraview python3-paraview xvfb xauth python3-mdanalysis)  # the export readers' tests (docs/export.md)
+          python3-gsd paraview python3-paraview xvfb python3-mdanalysis)  # the export readers' tests (docs/export.md)
 # --fuzz: also clang and its libFuzzer, for the fuzz build (tests/fuzz/README.md).
 [ "${1:-}" = "--fuzz" ] && packages+=(clang-14 libclang-rt-14-dev)
 missing=()

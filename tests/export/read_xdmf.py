@@ -1,8 +1,8 @@
 # Opens a rodflow XDMF export with ParaView (pvpython), prints what frame K holds as JSON (per
 # block: point count, positions and the point arrays) and renders that frame to a PNG (1600 x 1000).
 # For tests/export/test_export_readers.cpp; also the demo of docs/export.md.
-# Usage: xvfb-run -a pvpython read_xdmf.py FILE.xdmf K OUT.png (Debian's ParaView renders through X:
-# xvfb-run provides a virtual display)
+# Usage: pvpython read_xdmf.py FILE.xdmf K OUT.png (without a display: tests/export/with_xvfb.sh pvpython ...;
+# Debian's ParaView renders through X)
 import json
 import sys
 
@@ -52,7 +52,7 @@ display.RescaleTransferFunctionToDataRange(True, False)
 view.CameraPosition = [0, -60, 10]
 view.CameraViewUp = [0, 0, 1]
 ResetCamera(view)
-GetActiveCamera().Dolly(1.6)
+GetActiveCamera().Dolly(1.3)
 display.SetScalarBarVisibility(view, True)
 Render(view)
 SaveScreenshot(png, view, ImageResolution=[1600, 1000])

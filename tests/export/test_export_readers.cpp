@@ -1,6 +1,6 @@
 // `rodflow export` read back by the real readers of each format, on the shipped CS dump imported
 // as a trajectory: the gsd package (python3-gsd) reads the GSD export, ParaView's pvpython (its
-// XDMF Reader, under xvfb-run) reads the XDMF sidecar and renders it to a PNG, MDAnalysis reads
+// XDMF Reader, on a private Xvfb display) reads the XDMF sidecar and renders it to a PNG, MDAnalysis reads
 // the LAMMPS dump, and rodflow's own importer reads the LAMMPS dump back. Each compares what the
 // reader got at one frame with what rodflow's TrajectoryReader reads from the trajectory. The
 // readers are Debian packages installed by scripts/setup-deps.sh; the Python scripts that drive
@@ -34,6 +34,13 @@ constexpr std::size_t kTrajectoryFrame = 21;
 constexpr std::size_t kSelected = 5;
 
 fs::path script(const std::string& name) { return test::data_dir().parent_path() / "tests" / "export" / name; }
+
+// pvpython under a private virtual X display (Debian's ParaView renders through X): with_xvfb.sh.
+std::vector<std::string> pvpython(const std::vector<std::string>& args) {
+  std::vector<std::string> argv{script("with_xvfb.sh").string(), "pvpython", script("read_xdmf.py").string()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return argv;
+}
 
 // Runs a reader and parses the first line of its standard output as JSON.
 nlohmann::json run_reader(const std::vector<std::string>& argv, const fs::path& log) {
@@ -147,9 +154,7 @@ TEST_F(ExportReaders, GsdPackageReadsOneParticlePerSphereWithItsBody) {
 TEST_F(ExportReaders, ParaViewOpensTheXdmfSidecarAndRendersIt) {
   const auto xdmf = export_to("xdmf", "bodies.xdmf");
   const auto png = (*dir_ / "bodies.png").string();
-  const auto j = run_reader({"xvfb-run", "-a", "-s", "-screen 0 1920x1200x24", "pvpython", script("read_xdmf.py").string(),
-                             xdmf, std::to_string(kExportFrame), png},
-                            log("pvpython.log"));
+  const auto j = run_reader(pvpython({xdmf, std::to_string(kExportFrame), png}), log("pvpython.log"));
   const schema::TrajectoryReader reader(trajectory_);
   const auto f = reader.read(kTrajectoryFrame);
   ASSERT_EQ(j["times"].size(), kSelected);
@@ -177,9 +182,8 @@ TEST_F(ExportReaders, ParaViewOpensTheXdmfSidecarAndRendersIt) {
 
 TEST_F(ExportReaders, ParaViewReadsTheSpheresBlockBesideTheBodies) {
   const auto xdmf = export_to("xdmf", "spheres.xdmf", "--spheres");
-  const auto j = run_reader({"xvfb-run", "-a", "-s", "-screen 0 1920x1200x24", "pvpython", script("read_xdmf.py").string(),
-                             xdmf, std::to_string(kExportFrame), (*dir_ / "spheres.png").string()},
-                            log("pvpython_spheres.log"));
+  const auto png = (*dir_ / "spheres.png").string();
+  const auto j = run_reader(pvpython({xdmf, std::to_string(kExportFrame), png}), log("pvpython_spheres.log"));
   const auto f = trajectory_frame();
   const auto h = header();
   ASSERT_EQ(j["blocks"].size(), 2u);

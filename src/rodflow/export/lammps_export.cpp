@@ -15,7 +15,7 @@ namespace {
 // printf of one line into a string (the dump's numbers: 12 significant digits).
 template <class... Args>
 std::string line(const char* format, Args... args) {
-  char buffer[512];
+  char buffer[1024];  // a row is at most 19 numbers of <= 20 characters
   const int n = std::snprintf(buffer, sizeof buffer, format, args...);
   return std::string(buffer, static_cast<std::size_t>(n < 0 ? 0 : n));
 }

@@ -25,8 +25,23 @@ struct H5Array {
   std::size_t precision = 8;
 };
 
+// Text as XML character data or attribute value.
+std::string xml_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 H5Array describe(const std::string& file, hid_t loc, const std::string& ref_file, const std::string& path) {
-  H5Array a{ref_file + ":" + path, hdf5::dataset_dims(file, loc, path), "Float", 8};
+  H5Array a{xml_escape(ref_file) + ":" + path, hdf5::dataset_dims(file, loc, path), "Float", 8};
   const auto type = hdf5::dataset_element_type(file, loc, path);
   a.number_type = type.type_class == H5T_FLOAT ? "Float" : "Int";
   a.precision = type.size;
@@ -81,66 +96,66 @@ struct DerivedArrays {
   H5Array body_director, sphere_position, sphere_velocity, sphere_director, sphere_body, sphere_species, sphere_radius;
 };
 
+// Streams the derived datasets of the selected frames into the open file f.
+void write_derived_rows(const ExportJob& job, const SphereTable& spheres, const std::string& name, hid_t f) {
+  const auto& header = job.reader.header();
+  const bool with_spheres = job.layout == ExportLayout::kSpheres;
+  const hsize_t n = header.bodies(), m = spheres.spheres();
+  hdf5::ensure_group(name, f, "/bodies");
+  auto director = hdf5::ExtendibleDataset::create(name, f, "/bodies/director", H5T_NATIVE_DOUBLE, {n, 3}, 1);
+  auto time = hdf5::ExtendibleDataset::create(name, f, "/time", H5T_NATIVE_DOUBLE, {}, 0);
+  auto step = hdf5::ExtendibleDataset::create(name, f, "/step", H5T_NATIVE_INT64, {}, 0);
+  hdf5::ExtendibleDataset position, velocity, sphere_director;
+  if (with_spheres) {
+    hdf5::ensure_group(name, f, "/spheres");
+    position = hdf5::ExtendibleDataset::create(name, f, "/spheres/position", H5T_NATIVE_DOUBLE, {m, 3}, 1);
+    velocity = hdf5::ExtendibleDataset::create(name, f, "/spheres/velocity", H5T_NATIVE_DOUBLE, {m, 3}, 1);
+    sphere_director = hdf5::ExtendibleDataset::create(name, f, "/spheres/director", H5T_NATIVE_DOUBLE, {m, 3}, 1);
+    std::vector<std::int64_t> body_id;
+    for (std::size_t b : spheres.body) body_id.push_back(header.id[b]);
+    hdf5::write_dataset<std::int64_t>(name, f, "/spheres/body", body_id);
+    hdf5::write_dataset<std::int32_t>(name, f, "/spheres/species", spheres.species);
+    hdf5::write_dataset<double>(name, f, "/spheres/radius", spheres.radius);
+  }
+  schema::Frame frame;
+  SphereState state;
+  std::vector<double> u, us(3 * m);
+  for (std::size_t r = 0; r < job.frames.size(); ++r) {
+    job.reader.read(job.frames[r], frame);
+    body_directors(frame, u);
+    director.write_row(r, u.data());
+    time.write_row(r, &frame.time);
+    step.write_row(r, &frame.step);
+    if (!with_spheres) continue;
+    place_spheres(spheres, frame, state);
+    for (std::size_t s = 0; s < m; ++s)
+      for (int a = 0; a < 3; ++a) us[3 * s + a] = u[3 * spheres.body[s] + a];
+    position.write_row(r, state.position.data());
+    velocity.write_row(r, state.velocity.data());
+    sphere_director.write_row(r, us.data());
+  }
+}
+
 DerivedArrays write_derived(const ExportJob& job, const SphereTable& spheres, const std::filesystem::path& path,
                             const std::string& ref) {
-  const auto& header = job.reader.header();
   const std::string name = path.string();
   AtomicOutput out(path);
-  const std::string file = out.temporary_path().string();
-  {
-    hdf5::Handle f = hdf5::create_file(out.temporary_path(), name);
-    const bool with_spheres = job.layout == ExportLayout::kSpheres;
-    const hsize_t n = header.bodies(), m = spheres.spheres();
-    hdf5::ensure_group(name, f.get(), "/bodies");
-    auto director = hdf5::ExtendibleDataset::create(name, f.get(), "/bodies/director", H5T_NATIVE_DOUBLE, {n, 3}, 1);
-    auto time = hdf5::ExtendibleDataset::create(name, f.get(), "/time", H5T_NATIVE_DOUBLE, {}, 0);
-    auto step = hdf5::ExtendibleDataset::create(name, f.get(), "/step", H5T_NATIVE_INT64, {}, 0);
-    hdf5::ExtendibleDataset position, velocity, sphere_director;
-    if (with_spheres) {
-      hdf5::ensure_group(name, f.get(), "/spheres");
-      position = hdf5::ExtendibleDataset::create(name, f.get(), "/spheres/position", H5T_NATIVE_DOUBLE, {m, 3}, 1);
-      velocity = hdf5::ExtendibleDataset::create(name, f.get(), "/spheres/velocity", H5T_NATIVE_DOUBLE, {m, 3}, 1);
-      sphere_director =
-          hdf5::ExtendibleDataset::create(name, f.get(), "/spheres/director", H5T_NATIVE_DOUBLE, {m, 3}, 1);
-      std::vector<std::int64_t> body_id;
-      for (std::size_t b : spheres.body) body_id.push_back(header.id[b]);
-      hdf5::write_dataset<std::int64_t>(name, f.get(), "/spheres/body", body_id);
-      hdf5::write_dataset<std::int32_t>(name, f.get(), "/spheres/species", spheres.species);
-      hdf5::write_dataset<double>(name, f.get(), "/spheres/radius", spheres.radius);
-    }
-    schema::Frame frame;
-    SphereState state;
-    std::vector<double> u, us;
-    for (std::size_t r = 0; r < job.frames.size(); ++r) {
-      job.reader.read(job.frames[r], frame);
-      body_directors(frame, u);
-      director.write_row(r, u.data());
-      time.write_row(r, &frame.time);
-      step.write_row(r, &frame.step);
-      if (!with_spheres) continue;
-      place_spheres(spheres, frame, state);
-      us.resize(3 * m);
-      for (std::size_t s = 0; s < m; ++s)
-        for (int a = 0; a < 3; ++a) us[3 * s + a] = u[3 * spheres.body[s] + a];
-      position.write_row(r, state.position.data());
-      velocity.write_row(r, state.velocity.data());
-      sphere_director.write_row(r, us.data());
-    }
-    hdf5::flush(f.get(), name);
-    DerivedArrays d;
-    d.body_director = describe(name, f.get(), ref, "/bodies/director");
-    if (with_spheres) {
-      d.sphere_position = describe(name, f.get(), ref, "/spheres/position");
-      d.sphere_velocity = describe(name, f.get(), ref, "/spheres/velocity");
-      d.sphere_director = describe(name, f.get(), ref, "/spheres/director");
-      d.sphere_body = describe(name, f.get(), ref, "/spheres/body");
-      d.sphere_species = describe(name, f.get(), ref, "/spheres/species");
-      d.sphere_radius = describe(name, f.get(), ref, "/spheres/radius");
-    }
-    f = hdf5::Handle();
-    out.commit();
-    return d;
+  hdf5::Handle f = hdf5::create_file(out.temporary_path(), name);
+  write_derived_rows(job, spheres, name, f.get());
+  hdf5::flush(f.get(), name);
+  DerivedArrays d;
+  d.body_director = describe(name, f.get(), ref, "/bodies/director");
+  if (job.layout == ExportLayout::kSpheres) {
+    d.sphere_position = describe(name, f.get(), ref, "/spheres/position");
+    d.sphere_velocity = describe(name, f.get(), ref, "/spheres/velocity");
+    d.sphere_director = describe(name, f.get(), ref, "/spheres/director");
+    d.sphere_body = describe(name, f.get(), ref, "/spheres/body");
+    d.sphere_species = describe(name, f.get(), ref, "/spheres/species");
+    d.sphere_radius = describe(name, f.get(), ref, "/spheres/radius");
   }
+  f = hdf5::Handle();  // closed before the rename
+  out.commit();
+  return d;
 }
 
 std::string clumps_path(const char* element) { return std::string(h5md::kClumps) + "/" + element; }
