@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(g++ cmake make pkg-config zlib1g-dev libssl-dev libhdf5-dev libeigen3-dev libgsl-dev libceres-dev
           libgtest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev gnuplot-nox
-          liggghts openmpi-bin python3-numpy help2man man-db)
+          liggghts openmpi-bin python3-numpy help2man man-db
+          slurm-wlm munge)  # slurm-wlm, munge: the private Slurm of tests/campaign/test_slurm_executor.cpp
 # --fuzz: also clang and its libFuzzer, for the fuzz build (tests/fuzz/README.md).
 [ "${1:-}" = "--fuzz" ] && packages+=(clang-14 libclang-rt-14-dev)
 missing=()

@@ -14,6 +14,7 @@ void register_bench_dem(CLI::App& bench) {
     bench::DemSpeedOptions run;
     std::string clumps = "500", threads = "0", ranks = "1";
     bool json = false;
+    bool no_cache = false;
   };
   auto opt = std::make_shared<Options>();
   bench::DemSpeedOptions& o = opt->run;
@@ -28,11 +29,15 @@ void register_bench_dem(CLI::App& bench) {
   cmd->add_option("--repeat", o.repeat, "rounds of every row, the engines alternating; each row keeps its best round");
   cmd->add_flag("--keep", o.keep, "keep the LIGGGHTS run folder");
   cmd->add_flag("--json", opt->json, "print JSON");
+  cmd->add_flag("--no-cache", opt->no_cache,
+                "do not cache the rate for `rodflow reproduce --dry-run` ($XDG_CACHE_HOME/rodflow/dem_speed.json)");
   cmd->callback([opt] {
     opt->run.clumps = bench::parse_int_list(opt->clumps, "bench dem: --clumps");
     opt->run.threads = bench::parse_int_list(opt->threads, "bench dem: --threads");
     opt->run.ranks = bench::parse_int_list(opt->ranks, "bench dem: --ranks");
+    if (!opt->no_cache) opt->run.cache = dem_speed_cache_path();
     const bench::DemSpeedResult r = bench::run_dem_speed(opt->run);
+    if (!r.cached_to.empty()) notice_line("rate cached in " + r.cached_to.string() + " (rodflow reproduce --dry-run)");
     std::cout << (opt->json ? bench::dem_speed_json(r) : bench::dem_speed_table(r));
   });
 }

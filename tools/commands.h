@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "rodflow/common/progress.h"
+
 namespace rodflow::tools {
 
 void register_clump(CLI::App& root);
@@ -30,6 +32,14 @@ void register_bench_coverage(CLI::App& bench);    // tools/bench_coverage.cpp
 
 // The command line as typed, for provenance.
 const std::string& command_line();
+
+// --progress-interval S and --quiet (tools/progress_options.cpp).
+struct ProgressFlags {
+  double interval = kDefaultProgressInterval;
+  bool quiet = false;
+  ProgressOptions options() const;  // the mode from --quiet and whether stderr is a terminal
+};
+void add_progress_options(CLI::App* cmd, ProgressFlags& flags);
 
 // Prints "rodflow: notice: MESSAGE" on stderr (one line).
 void notice_line(const std::string& message);

@@ -1,12 +1,13 @@
 // rodflow import liggghts: LIGGGHTS/LAMMPS dump files -> a rodflow trajectory (io/liggghts_import.h).
-// Prints a one-line summary (or JSON); warnings go to stderr; bad input exits 1.
-#include <unistd.h>
-
+// Prints a one-line summary (or JSON); warnings and progress go to stderr (a live line on a
+// terminal, else a line every --progress-interval s; none with --quiet); bad input exits 1.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/input_file.h"
 #include "rodflow/io/liggghts_import.h"
@@ -59,6 +60,7 @@ void register_import(CLI::App& root) {
     double rigidity_tolerance = io::ClumpOptions{}.rigidity_tolerance;
     int gzip = 1;
     bool json = false;
+    ProgressFlags progress;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = import->add_subcommand("liggghts", "Import LIGGGHTS/LAMMPS `dump custom` text files (plain or .gz)");
@@ -73,6 +75,7 @@ void register_import(CLI::App& root) {
   cmd->add_option("--rigidity-tolerance", opt->rigidity_tolerance, "max sphere-spacing deviation from the template, d");
   cmd->add_option("--gzip", opt->gzip, "HDF5 gzip level (0 = off)")->check(CLI::Range(0, 9));
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
+  add_progress_options(cmd, opt->progress);
   cmd->callback([opt] {
     io::ImportOptions o;
     for (const auto& p : opt->inputs) o.inputs.emplace_back(p);
@@ -86,34 +89,32 @@ void register_import(CLI::App& root) {
     o.clumps.rigidity_tolerance = opt->rigidity_tolerance;
     o.write.gzip_level = opt->gzip;
     o.command_line = command_line();
-    const bool terminal = isatty(fileno(stderr));
-    auto progress_shown = std::make_shared<bool>(false);
-    o.warn = [terminal, progress_shown](const std::string& m) {
-      if (terminal && *progress_shown) std::fputs("\r\033[K", stderr);  // clear the progress line
-      std::fprintf(stderr, "rodflow: %s\n", m.c_str());
-    };
-    if (terminal)
-      o.progress = [progress_shown](std::size_t frames, std::uint64_t bytes) {
-        if (frames % 10 != 0) return;
-        std::fprintf(stderr, "\r%zu frames, %.1f MB", frames, bytes / 1e6);
-        *progress_shown = true;
+    auto meter = std::make_shared<ProgressMeter>(opt->progress.options());
+    o.warn = [meter](const std::string& m) { meter->notice("rodflow: " + m); };
+    if (meter->mode() != ProgressMode::kQuiet)
+      o.progress = [meter, clock = Stopwatch()](std::size_t frames, std::uint64_t bytes) {
+        if (meter->mode() == ProgressMode::kLive && frames % 10 != 0) return;
+        meter->update([&] {
+          char line[160];
+          std::snprintf(line, sizeof line, "%s%zu frames, %.1f MB read, %.1f MB/s",
+                        meter->mode() == ProgressMode::kLines ? "rodflow import: " : "", frames, bytes / 1e6,
+                        bytes / 1e6 / std::max(1e-9, clock.seconds()));
+          return std::string(line);
+        });
       };
     std::string why;
     if (!o.IsValid(&why)) throw UsageError(why);
     for (const auto& p : o.inputs) require_input_file(p);
     if (o.scene) require_input_file(*o.scene);
     prepare_output_directory(o.output, notice_line);
-    auto clear_progress = [&] {
-      if (*progress_shown) std::fputs("\r\033[K", stderr);
-    };
     io::ImportSummary s;
     try {
       s = io::import_liggghts(o);
     } catch (...) {
-      clear_progress();  // the error line must start a clean line
+      meter->finish();  // the error line must start a clean line
       throw;
     }
-    clear_progress();
+    meter->finish();
     if (opt->json)
       std::cout << summary_json(s, opt->output).dump(2) << "\n";
     else

@@ -1,9 +1,8 @@
 // rodflow simulate SCENE -o TRAJ.h5: runs a scene file with minimal_dem and streams its
 // trajectory (run/simulation.h: guards, checkpoint/resume, the output written under another
 // name and renamed into place at the end; docs/trajectory-schema.md, docs/checkpoint.md).
-// Prints a one-line summary (or JSON); notices, warnings and progress go to stderr.
-#include <unistd.h>
-
+// Prints a one-line summary (or JSON); notices, warnings and progress go to stderr (progress: a
+// live line on a terminal, else a line every --progress-interval s; none with --quiet).
 #include <cstdio>
 #include <iostream>
 
@@ -22,6 +21,7 @@ void register_simulate(CLI::App& root) {
     int threads = -1;
     int neighbor_check_every = 1;
     bool json = false;
+    ProgressFlags progress;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand("simulate", "Run a scene with minimal_dem and write its trajectory (H5MD)");
@@ -42,6 +42,7 @@ void register_simulate(CLI::App& root) {
                   "check the Verlet list every K steps instead of every step (faster, unsafe for fast grains: "
                   "the skin guard reports it)");
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
+  add_progress_options(cmd, opt->progress);
   cmd->callback([opt] {
     run::SimulateOptions o;
     o.scene = opt->scene;
@@ -54,15 +55,16 @@ void register_simulate(CLI::App& root) {
     o.command_line = command_line();
     std::string why;
     if (!o.IsValid(&why)) throw UsageError("simulate: " + why);
-    const bool terminal = isatty(2);
-    o.notice = [terminal](const std::string& m) {
-      if (terminal) std::fputs("\r\033[K", stderr);  // clear the progress line
-      std::fprintf(stderr, "rodflow simulate: %s\n", m.c_str());
-    };
-    if (terminal)
-      o.progress = [](const run::SimulateProgress& p) {
-        std::fprintf(stderr, "\r[%s] t = %.3f / %.3f  %.3g steps/s  ETA %.0f s  max overlap %.2e   ", p.stage.c_str(),
-                     p.time, p.end_time, p.steps_per_second, p.eta_seconds, p.max_overlap);
+    auto meter = std::make_shared<ProgressMeter>(opt->progress.options());
+    o.notice = [meter](const std::string& m) { meter->notice("rodflow simulate: " + m); };
+    if (meter->mode() != ProgressMode::kQuiet)
+      o.progress = [meter](const run::SimulateProgress& p) {
+        meter->update([&] {
+          char line[256];
+          std::snprintf(line, sizeof line, "[%s] t = %.3f / %.3f  %.3g steps/s  ETA %.0f s  max overlap %.2e",
+                        p.stage.c_str(), p.time, p.end_time, p.steps_per_second, p.eta_seconds, p.max_overlap);
+          return (meter->mode() == ProgressMode::kLines ? "rodflow simulate: " : "") + std::string(line);
+        });
       };
     require_input_file(o.scene);
     prepare_output_directory(o.output, notice_line);
@@ -70,11 +72,11 @@ void register_simulate(CLI::App& root) {
       try {
         return run::simulate(o);
       } catch (...) {
-        if (terminal) std::fputs("\n", stderr);  // the error line must start a clean line
+        meter->finish();  // the error line must start a clean line
         throw;
       }
     }();
-    if (terminal) std::fputs("\n", stderr);
+    meter->finish();
     if (opt->json)
       std::cout << run::to_json(s).dump(2) << "\n";
     else

@@ -235,7 +235,27 @@ DemSpeedResult run_dem_speed(const DemSpeedOptions& o) {
   }
   result.load_after = load_average();
   result.wall_seconds = total.seconds();
+  if (!o.cache.empty()) {
+    write_dem_speed(o.cache, cached_speed(result));
+    result.cached_to = o.cache;
+  }
   return result;
+}
+
+DemSpeed cached_speed(const DemSpeedResult& result) {
+  DemSpeed best;
+  best.host = host_name();
+  best.date = utc_timestamp();
+  best.threads = 0;
+  for (const SpeedRow& r : result.rows) {
+    if (r.engine != "minimal_dem") continue;
+    if (r.workers > best.threads || (r.workers == best.threads && r.rate() > best.rate)) {
+      best.threads = r.workers;
+      best.rate = r.rate();
+      best.clumps = r.clumps;
+    }
+  }
+  return best;
 }
 
 }  // namespace rodflow::bench

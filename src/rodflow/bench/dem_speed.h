@@ -14,9 +14,11 @@
 // round (noise only ever slows a run down) and every round's s/step.
 #pragma once
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
+#include "rodflow/common/speed_cache.h"
 #include "rodflow/scene/scene.h"
 
 namespace rodflow::bench {
@@ -32,6 +34,9 @@ struct DemSpeedOptions {
   std::vector<int> ranks = {1};  // LIGGGHTS MPI ranks, 1 or 2
   bool keep = false;             // keep the LIGGGHTS run folder
   int repeat = 1;
+  // Where the fastest minimal_dem rate at the most threads is cached for `rodflow reproduce
+  // --dry-run` (common/speed_cache.h); empty: not cached.
+  std::filesystem::path cache;
   bool IsValid(std::string* why) const;  // the message names the field
 };
 
@@ -58,6 +63,7 @@ struct DemSpeedResult {
   std::string load_before, load_after;
   int cores = 0;
   double wall_seconds = 0;
+  std::filesystem::path cached_to;  // the speed cache written (empty: none)
   // The best LIGGGHTS rate at a clump count (0: none).
   double liggghts_rate(int clumps) const;
   // The cost of the first row with the same engine and workers (the first clump count's).
@@ -73,6 +79,10 @@ void add_round(std::vector<SpeedRow>& rows, SpeedRow r);
 // "500,1000" -> {500, 1000}; a UsageError naming `option` otherwise.
 std::vector<int> parse_int_list(const std::string& text, const std::string& option);
 
+// Runs the rows; then, with o.cache set, writes the speed cache (cached_speed) there.
 DemSpeedResult run_dem_speed(const DemSpeedOptions& o);
+
+// The minimal_dem row to cache: the fastest rate among the rows with the most threads.
+DemSpeed cached_speed(const DemSpeedResult& result);
 
 }  // namespace rodflow::bench

@@ -89,6 +89,54 @@ class Reader {
     return out;
   }
 
+  // [resources]: cpus = N, time = "...", over `into` (the defaults').
+  Resources resources(const toml::node& n, const std::string& where, Resources into) const {
+    for (const auto& [k, v] : table(n, where)) {
+      const std::string key(k.str());
+      const std::string at = where + "." + key;
+      if (key == "cpus") {
+        const auto* i = v.as_integer();
+        if (!i || i->get() < 1 || i->get() > kMaxCpus)
+          fail(at, "expected a whole number of cpus in 1.." + std::to_string(kMaxCpus));
+        into.cpus = static_cast<int>(i->get());
+      } else if (key == "time") {
+        const auto* t = v.as_string();
+        const bool ok = t && !t->get().empty() && std::all_of(t->get().begin(), t->get().end(), [](char c) {
+          return (c >= '0' && c <= '9') || c == ':' || c == '-';
+        });
+        if (!ok) fail(at, "expected a time limit as sbatch --time takes it (\"90\", \"2:00:00\", \"1-12:00:00\")");
+        into.time = t->get();
+      } else {
+        fail(at, "unknown key (cpus, time)");
+      }
+    }
+    return into;
+  }
+
+  // [executor.slurm]: partition, account, sbatch = [...].
+  SlurmSettings slurm(const toml::node& n, const std::string& where) const {
+    SlurmSettings s;
+    for (const auto& [k, v] : table(n, where)) {
+      const std::string key(k.str());
+      const std::string at = where + "." + key;
+      if (key == "partition" || key == "account") {
+        if (!v.is_string() || v.as_string()->get().empty()) fail(at, "expected a non-empty string");
+        (key == "partition" ? s.partition : s.account) = v.as_string()->get();
+      } else if (key == "sbatch") {
+        const toml::array* a = v.as_array();
+        if (!a) fail(at, "expected an array of sbatch arguments (strings)");
+        for (const auto& e : *a) {
+          if (!e.is_string() || e.as_string()->get().rfind("--", 0) != 0)
+            fail(at, "expected sbatch options as strings starting with -- (\"--qos=long\")");
+          s.sbatch.push_back(e.as_string()->get());
+        }
+      } else {
+        fail(at, "unknown key (partition, account, sbatch)");
+      }
+    }
+    return s;
+  }
+
   // replicas = N: an integer in [1, kMaxReplicas].
   int replicas(const toml::node& v, const std::string& where) const {
     const auto* i = v.as_integer();
@@ -179,12 +227,18 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
         else if (d == "analysis") default_analysis = r.options(dv, "defaults.analysis", kAnalysisKeys, "rodflow analyze");
         else if (d == "fit") m.fit = r.options(dv, "defaults.fit", kFitKeys, "rodflow fit");
         else if (d == "replicas") default_replicas = r.replicas(dv, "defaults.replicas");
-        else r.fail("defaults." + d, "unknown key (scene, analysis, fit, replicas)");
+        else if (d == "resources") m.resources = r.resources(dv, "defaults.resources", {});
+        else r.fail("defaults." + d, "unknown key (scene, analysis, fit, replicas, resources)");
       }
     } else if (key == "case") {
       // read below, after the defaults
+    } else if (key == "executor") {
+      for (const auto& [ek, ev] : r.table(v, key)) {
+        if (ek.str() != "slurm") r.fail("executor." + std::string(ek.str()), "unknown executor table (slurm)");
+        m.slurm = r.slurm(ev, "executor.slurm");
+      }
     } else {
-      r.fail(key, "unknown key (campaign, title, defaults, case)");
+      r.fail(key, "unknown key (campaign, title, defaults, case, executor)");
     }
   }
   if (m.name.empty()) r.fail("campaign", "missing (the campaign's name)");
@@ -202,7 +256,9 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
     std::string where = "case[" + std::to_string(i + 1) + "]";
     Case c;
     c.analysis = default_analysis;
-    const toml::node *scene_node = nullptr, *import_node = nullptr, *analysis_node = nullptr;
+    c.resources = m.resources;
+    const toml::node *scene_node = nullptr, *import_node = nullptr, *analysis_node = nullptr,
+                     *resources_node = nullptr;
     bool has_preset = false, has_dumps = false;
     std::optional<int> replicas;
     for (const auto& [k, v] : ct) {
@@ -242,8 +298,10 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
         import_node = &v;
       } else if (key == "analysis") {
         analysis_node = &v;
+      } else if (key == "resources") {
+        resources_node = &v;
       } else {
-        r.fail(at, "unknown key (name, preset, scene, dumps, import, analysis, fit, replicas)");
+        r.fail(at, "unknown key (name, preset, scene, dumps, import, analysis, fit, replicas, resources)");
       }
     }
     if (c.name.empty()) r.fail(where, "missing name");
@@ -268,12 +326,25 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
       if (scene_node) r.fail(where + ".scene", "only for minimal_dem cases (preset)");
       if (import_node) c.import = r.options(*import_node, where + ".import", kImportKeys, "rodflow import liggghts");
     }
+    if (resources_node) c.resources = r.resources(*resources_node, where + ".resources", c.resources);
     if (analysis_node) merge(c.analysis, r.options(*analysis_node, where + ".analysis", kAnalysisKeys, "rodflow analyze"));
     m.cases.push_back(std::move(c));
   }
   if (std::none_of(m.cases.begin(), m.cases.end(), [](const Case& c) { return c.in_fit; }))
     r.fail("case", "every case has fit = false: nothing to fit");
   return m;
+}
+
+std::string to_string(Engine engine) {
+  switch (engine) {
+    case Engine::kMinimalDem: return "minimal_dem";
+  }
+  return "minimal_dem";
+}
+
+Engine engine_from_string(const std::string& text) {
+  if (text == "minimal_dem") return Engine::kMinimalDem;
+  throw UsageError("engine '" + text + "': expected minimal_dem");
 }
 
 std::string realisation_name(const Case& c, int replica) {

@@ -9,12 +9,15 @@
 //            replicas = N (optional, simulated cases: N independent realisations, seeds seed .. seed + N - 1)
 //            [case.analysis] ...
 //   [defaults] replicas = N    the replicas of every simulated case that does not set its own
+//   [defaults.resources] / [case.resources]  cpus = N, time = "H:MM:SS"  (a batch job's resources)
+//   [executor.slurm] partition = "...", account = "...", sbatch = ["--qos=...", ...]
 // Scene keys are those of `rodflow scene --set` (docs/scene-file.md); analysis, import and fit keys are
 // the long options of `rodflow analyze`, `rodflow import liggghts` and `rodflow fit` without the
 // leading dashes (`-` or `_`). Unknown keys and wrong types are DataErrors naming the file and key.
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +26,27 @@ namespace rodflow::campaign {
 
 // key = value text pairs, in key order within a table (defaults first, then the case) (value as `--set` / a command-line option takes it).
 using Options = std::vector<std::pair<std::string, std::string>>;
+
+// The engine that produces a simulated case's trajectory (one value today; LIGGGHTS through
+// `rodflow deck` is the next: issue 14 item 2).
+enum class Engine { kMinimalDem };
+std::string to_string(Engine engine);              // minimal_dem
+Engine engine_from_string(const std::string& text);  // throws UsageError
+
+// What a case's batch job asks for (--executor slurm): cpus per task and the time limit, as
+// sbatch --cpus-per-task and --time take them. Unset: the defaults' value, else the scheduler's.
+struct Resources {
+  std::optional<int> cpus;    // 1..kMaxCpus; also the simulation's --threads
+  std::optional<std::string> time;  // sbatch --time: "minutes", "H:MM:SS", "D-HH:MM:SS", ...
+};
+inline constexpr int kMaxCpus = 1024;
+
+// [executor.slurm]: where the batch jobs go; the command line's --partition, --account and
+// --sbatch-arg add to (partition, account: replace) these.
+struct SlurmSettings {
+  std::string partition, account;  // empty: the cluster's default
+  std::vector<std::string> sbatch;  // further sbatch arguments, each one word ("--qos=long")
+};
 
 struct Case {
   std::string name;                         // file stem of the work files: [A-Za-z0-9_.-]+
@@ -34,6 +58,8 @@ struct Case {
   Options import;                           // `rodflow import liggghts` options
   Options analysis;                         // defaults.analysis then case.analysis
   int replicas = 1;                         // realisations (simulated cases; a dump is one)
+  Engine engine = Engine::kMinimalDem;      // simulated cases
+  Resources resources;                      // defaults.resources then case.resources
 };
 
 // The most replicas a case may ask for: each one is a full simulation, so 100 replicas cost 100
@@ -47,6 +73,8 @@ struct Manifest {
   std::string name;    // campaign
   std::string title;
   Options fit;         // defaults.fit
+  Resources resources;  // defaults.resources (the fit and report job's too)
+  SlurmSettings slurm;  // executor.slurm
   std::vector<Case> cases;
 };
 

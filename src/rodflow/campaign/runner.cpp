@@ -10,7 +10,9 @@
 #include <mutex>
 #include <thread>
 
+#include "rodflow/campaign/cost_estimate.h"
 #include "rodflow/campaign/job_pool.h"
+#include "rodflow/campaign/realisation_commands.h"
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/child_process.h"
 #include "rodflow/common/clock.h"
@@ -22,7 +24,6 @@ namespace rodflow::campaign {
 namespace {
 
 namespace fs = std::filesystem;
-using Args = std::vector<std::string>;
 
 nlohmann::json read_json_file(const fs::path& p, const std::string& what) {
   try {
@@ -42,50 +43,62 @@ void run_self(const Args& args, const fs::path& out_file, const std::string& wha
   process::run_checked(argv, what, o);
 }
 
-void append(Args& to, const Args& more) { to.insert(to.end(), more.begin(), more.end()); }
+// The progress options of a simulate or import child.
+Args child_progress_args(const RunnerOptions& o) {
+  if (o.child_progress == ProgressMode::kQuiet) return {"--quiet"};
+  char interval[32];
+  std::snprintf(interval, sizeof interval, "%g", o.progress_interval);
+  return {"--progress-interval", interval};
+}
 
-// The trajectory of one simulated case: simulated now, or reused.
-void produce_simulated(const CasePlan& p, bool simulate, const Args& thread_args, const fs::path& work,
-                       const std::string& what, CaseRun& run) {
-  const fs::path log = work / (p.name + ".simulate.json");
-  if (!simulate) {
+void run_self(const SelfCommand& cmd, const std::string& what) { run_self(cmd.args, cmd.stdout_file, what); }
+
+// What an earlier run that wrote this realisation's trajectory cost, from its JSON summary.
+void read_earlier_run(const CasePlan& p, CaseRun& run) {
+  try {  // what the run that made it cost, when its `rodflow simulate --json` output is there
+    const nlohmann::json j = nlohmann::json::parse(read_input_file(produce_log(p)));
+    run.earlier_seconds = j.value("wall_seconds", 0.0);
+    run.rate = j.value("grain_sphere_steps_per_second", 0.0);
+  } catch (const std::exception&) {
+    run.earlier_seconds = 0;
+  }
+}
+
+// The trajectory of one realisation: simulated now, reused, or imported.
+void produce(const CasePlan& p, bool run_producer, const Args& extra, const std::string& what, CaseRun& run) {
+  if (p.spec->simulated && !run_producer) {
     run.source = Source::kReused;
-    try {  // what the run that made it cost, when its `rodflow simulate --json` output is there
-      const nlohmann::json j = nlohmann::json::parse(read_input_file(log));
-      run.earlier_seconds = j.value("wall_seconds", 0.0);
-      run.rate = j.value("grain_sphere_steps_per_second", 0.0);
-    } catch (const std::exception&) {
-      run.earlier_seconds = 0;
-    }
+    read_earlier_run(p, run);
     return;
   }
   const Stopwatch sw;
-  Args args{"simulate", p.scene_file.string(), "-o", p.trajectory.string(), "--json"};
-  append(args, thread_args);
-  run_self(args, log, what);
+  const SelfCommand cmd = produce_command(p, extra);
+  run_self(cmd, what);
   run.produce_seconds = sw.seconds();
-  run.source = Source::kSimulated;
-  run.rate = read_json_file(log, "rodflow simulate --json").value("grain_sphere_steps_per_second", 0.0);
+  run.source = p.spec->simulated ? Source::kSimulated : Source::kImported;
+  if (p.spec->simulated)
+    run.rate = read_json_file(cmd.stdout_file, "rodflow simulate --json").value("grain_sphere_steps_per_second", 0.0);
 }
 
-void import_dumps(const CasePlan& p, const fs::path& work, const std::string& what, CaseRun& run) {
-  const Case& c = *p.spec;
-  const Stopwatch sw;
-  Args args{"import", "liggghts"};
-  for (const auto& d : c.dumps) args.push_back(d.string());
-  append(args, {"-o", p.trajectory.string(), "--json"});
-  append(args, to_arguments(c.import));
-  run_self(args, work / (p.name + ".import.json"), what);
-  run.produce_seconds = sw.seconds();
-  run.source = Source::kImported;
-}
-
-// `rodflow analyze` of a realisation into `out`: its identity, then the case's options.
-Args analyze_args(const CasePlan& p, const fs::path& out, const Args& options) {
-  Args a{"analyze", p.trajectory.string(), "-o", out.string(), "--json", "--group", p.group, "--replica",
-         std::to_string(p.replica)};
-  append(a, options);
-  return a;
+// --report-only: what the realisation's jobs left in the work directory. Throws DataError naming
+// the first file missing.
+void read_finished(const CasePlan& p, const std::string& what, CaseRun& run) {
+  for (const fs::path& f : {p.trajectory, p.analysis, analyze_log(p)})
+    if (!fs::is_regular_file(f))
+      throw DataError(what + ": not done (no " + f.string() + "): run it first (rodflow reproduce --status)");
+  if (p.spec->simulated) {
+    const auto r = check_trajectory(p);
+    if (r.state != Reuse::kReusable) throw DataError(what + ": " + p.trajectory.string() + ": " + r.reason);
+    run.source = Source::kSimulated;
+    const nlohmann::json j = read_json_file(produce_log(p), "rodflow simulate --json");
+    run.produce_seconds = j.value("wall_seconds", 0.0);
+    run.rate = j.value("grain_sphere_steps_per_second", 0.0);
+  } else {
+    run.source = Source::kImported;
+    run.produce_seconds = read_json_file(produce_log(p), "rodflow import --json").value("seconds", 0.0);
+  }
+  run.analysis = read_json_file(analyze_log(p), "rodflow analyze --json");
+  run.analyze_seconds = run.analysis.value("seconds", 0.0);
 }
 
 // The analysis options of a case with --derivative replaced by method.
@@ -125,8 +138,9 @@ Args derivative_fits(const CampaignPlan& plan, const std::vector<CaseRun>& runs,
     const auto out_of = [&](const CasePlan& p) { return plan.work / (p.name + "." + method + ".analysis.h5"); };
     run_jobs(in_fit.size(), jobs, [&](std::size_t i) {
       const CasePlan& p = *in_fit[i];
-      run_self(analyze_args(p, out_of(p), with_derivative(p.spec->analysis, method)),
-               plan.work / (p.name + "." + method + ".analyze.json"), p.name + ": analyze --derivative " + method);
+      run_self(analyze_command(p, out_of(p), with_derivative(p.spec->analysis, method),
+                               plan.work / (p.name + "." + method + ".analyze.json")),
+               p.name + ": analyze --derivative " + method);
     });
     Args args{"fit"};
     for (const CasePlan* p : in_fit) args.push_back(out_of(*p).string());
@@ -148,9 +162,13 @@ bool RunnerOptions::IsValid(std::string* why) const {
     return false;
   };
   if (campaign.empty()) return fail("campaign: a name or a manifest file is needed");
-  if (!(rate > 0) || !std::isfinite(rate)) return fail("rate must be positive (--rate)");
+  if (rate && (!(*rate > 0) || !std::isfinite(*rate))) return fail("rate must be positive (--rate)");
   if (threads && *threads < 0) return fail("threads must be >= 0");
   if (jobs < 1 || jobs > kMaxJobs) return fail("jobs must be in 1.." + std::to_string(kMaxJobs) + " (--jobs)");
+  if (!(status_period >= 0) || !std::isfinite(status_period)) return fail("status_period must be >= 0 seconds");
+  if (child_progress == ProgressMode::kLive) return fail("child_progress must be lines or quiet (children share stderr)");
+  if (!(progress_interval > 0) || !std::isfinite(progress_interval))
+    return fail("progress_interval must be a positive number of seconds (--progress-interval)");
   return true;
 }
 
@@ -184,19 +202,40 @@ void plan_campaign(const RunnerOptions& o, CampaignPlan& plan) {
     }
 }
 
+int cpus_of(const CasePlan& p, const RunnerOptions& o, int cores) {
+  if (o.executor == Executor::kSlurm) return p.spec->resources.cpus.value_or(1);
+  return simulation_threads(o, cores).value_or(std::max(1, cores / std::max(1, o.jobs)));
+}
+
 DryRun dry_run(const CampaignPlan& plan, const RunnerOptions& o) {
   DryRun d;
+  d.cores = available_cores();
+  d.rate = estimate_rate(plan.realisations, o.rate, d.cores, o.speed_cache);
   for (const auto& p : plan.realisations) {
     std::string state = "import";
+    DryRunCase dc;
+    dc.cpus = cpus_of(p, o, d.cores);
     if (p.spec->simulated) {
       const auto r = check_trajectory(p);
       state = o.resimulate || r.state != Reuse::kReusable ? "simulate" : "reuse";
       if (r.state == Reuse::kForeign) state = "blocked: " + p.trajectory.string() + " " + r.reason;
-      if (state == "simulate") d.pending_cost += p.cost;
+      if (state == "simulate") {
+        d.pending_cost += p.cost;
+        dc.seconds = estimated_seconds(d.rate, p.cost, dc.cpus);
+      }
     }
-    d.cases.push_back({state});
+    dc.action = state;
+    d.cases.push_back(dc);
   }
   return d;
+}
+
+std::string to_string(Executor e) { return e == Executor::kSlurm ? "slurm" : "local"; }
+
+Executor executor_from_string(const std::string& text) {
+  if (text == "local") return Executor::kLocal;
+  if (text == "slurm") return Executor::kSlurm;
+  throw UsageError("--executor " + text + ": expected local or slurm");
 }
 
 std::size_t CampaignSummary::count(Source source) const {
@@ -218,7 +257,7 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
   // Remaining simulation cost, for the ETA; analyses are small next to it.
   double remaining = 0;
   std::vector<bool> to_simulate(n, false);
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && !o.report_only; ++i) {
     const auto& p = all[i];
     if (!p.spec->simulated) continue;
     const auto r = check_trajectory(p);
@@ -229,11 +268,14 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
     if (to_simulate[i]) remaining += p.cost;
     if (r.state == Reuse::kStale) say("rodflow reproduce: " + p.trajectory.string() + " will be re-simulated: " + r.reason);
   }
-  // Before a run is measured, o.rate is the machine's; after, the measured rate of one job times
-  // the jobs running together.
+  // Before a run is measured, the machine's estimated rate (cost_estimate.h) on all its cores;
+  // after, the measured rate of one job times the jobs running together.
+  const int cores = available_cores();
+  const RateEstimate expected = estimate_rate(all, o.rate, cores, o.speed_cache);
   double measured_cost = 0, measured_seconds = 0;
   auto eta = [&] {
-    const double rate = measured_seconds > 0 ? measured_cost / measured_seconds * o.jobs : o.rate;
+    const double rate =
+        measured_seconds > 0 ? measured_cost / measured_seconds * o.jobs : expected.per_core() * cores;
     return hms(remaining / rate);
   };
   auto progress = [&](std::size_t i, const std::string& stage) {
@@ -245,12 +287,42 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
     }
     say(line);
   };
-  const std::optional<int> threads = simulation_threads(o, available_cores());
-  const Args thread_args = threads ? Args{"--threads", std::to_string(*threads)} : Args{};
+  const std::optional<int> threads = simulation_threads(o, cores);
+  Args simulate_args = threads ? Args{"--threads", std::to_string(*threads)} : Args{};
+  const Args progress_args = child_progress_args(o);
+  append(simulate_args, progress_args);
 
   CampaignSummary s;
   s.runs.resize(n);
-  run_jobs(n, o.jobs, [&](std::size_t i) {
+  std::size_t done = 0, running = 0;  // realisations; under lock
+  std::optional<Ticker> ticker;
+  if (o.status && o.status_period > 0)
+    ticker.emplace(o.status_period, [&] {
+      std::string line;
+      {
+        const std::lock_guard<std::mutex> hold(lock);
+        line = "[reproduce] " + std::to_string(done) + " done, " + std::to_string(running) + " running, " +
+               std::to_string(n - done - running) + " left  elapsed " + hms(clock.seconds()) + "  ETA " + eta();
+        o.status(line);
+      }
+    });
+  if (o.report_only)
+    for (std::size_t i = 0; i < n; ++i)
+      read_finished(all[i], m.path.string() + ": case '" + all[i].name + "'", s.runs[i]);
+  run_jobs(o.report_only ? 0 : n, o.jobs, [&](std::size_t i) {
+    {
+      const std::lock_guard<std::mutex> hold(lock);
+      ++running;
+    }
+    struct Finished {  // counted done whether it succeeds or throws (a failure ends the campaign)
+      std::mutex& lock;
+      std::size_t &done, &running;
+      ~Finished() {
+        const std::lock_guard<std::mutex> hold(lock);
+        --running;
+        ++done;
+      }
+    } finished{lock, done, running};
     const CasePlan& p = all[i];
     const Case& c = *p.spec;
     CaseRun& run = s.runs[i];
@@ -265,7 +337,7 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
                       c.preset.c_str(), p.aspect_ratio, static_cast<long long>(p.seed), static_cast<long long>(p.bodies),
                       static_cast<long long>(p.steps), p.cost);
       progress(i, to_simulate[i] ? std::string(stage) : "reuse " + p.trajectory.string() + " (complete, same scene sha256)");
-      produce_simulated(p, to_simulate[i], thread_args, work, what, run);
+      produce(p, to_simulate[i], simulate_args, what, run);
       if (to_simulate[i]) {
         const std::lock_guard<std::mutex> hold(lock);
         measured_cost += p.cost;
@@ -274,16 +346,17 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
       }
     } else {
       progress(i, "import " + std::to_string(c.dumps.size()) + " dump file(s)");
-      import_dumps(p, work, what, run);
+      produce(p, true, progress_args, what, run);
     }
     progress(i, "analyze");
     const Stopwatch sw;
-    const fs::path log = work / (p.name + ".analyze.json");
-    run_self(analyze_args(p, p.analysis, to_arguments(c.analysis)), log, what);
+    const SelfCommand analyze = analyze_command(p);
+    run_self(analyze, what);
     run.analyze_seconds = sw.seconds();
-    run.analysis = read_json_file(log, "rodflow analyze --json");
+    run.analysis = read_json_file(analyze.stdout_file, "rodflow analyze --json");
   });
 
+  ticker.reset();
   // Fit over the realisations with fit = true, report over all.
   say("[reproduce] fit and report  elapsed " + hms(clock.seconds()));
   const Stopwatch fit_clock;

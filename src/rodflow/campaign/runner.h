@@ -25,10 +25,17 @@
 #include <nlohmann/json.hpp>
 
 #include "rodflow/campaign/campaign_report.h"
+#include "rodflow/campaign/cost_estimate.h"
 #include "rodflow/campaign/manifest.h"
 #include "rodflow/campaign/plan.h"
+#include "rodflow/common/progress.h"
 
 namespace rodflow::campaign {
+
+// Where the realisations run: child processes of this one (--jobs at once), or one batch job each.
+enum class Executor { kLocal, kSlurm };
+std::string to_string(Executor executor);              // local | slurm
+Executor executor_from_string(const std::string& text);  // throws UsageError
 
 struct RunnerOptions {
   std::string campaign = "quick";                // quick | paper | FILE.toml
@@ -37,11 +44,30 @@ struct RunnerOptions {
   std::optional<int> threads;                    // of each simulation; unset: the scene's (jobs = 1)
                                                  // or cores / jobs (jobs > 1)
   int jobs = 1;                                  // realisations simulated/analysed at once
-  double rate = 4e6;  // grain-sphere steps per second before any run is measured (dense CS beds, 2 cores)
+  // Grain-sphere steps per second of one simulation on every core, assumed before a run is
+  // measured; unset: estimated (cost_estimate.h: the work directory's earlier runs, the bench dem
+  // cache, else kDefaultRate).
+  std::optional<double> rate;
+  std::filesystem::path speed_cache;  // the bench dem cache (common/speed_cache.h); empty: none
   bool resimulate = false;
+  // Only fit and report: every realisation's trajectory and analysis are in the work directory
+  // (as the Slurm executor's jobs leave them); nothing is simulated, imported or analysed but
+  // the other derivative methods' analyses.
+  bool report_only = false;
+  Executor executor = Executor::kLocal;
+  SlurmSettings slurm;  // added to the manifest's [executor.slurm] (partition, account: replace)
   std::string command_line;  // for the report
   // Progress lines ("[reproduce i/N] case: stage  elapsed  ETA", notices), one at a time.
   std::function<void(const std::string&)> progress;
+  // The campaign's state ("[reproduce] D done, R running, L left  elapsed  ETA"), every
+  // status_period seconds of wall clock while realisations run (0: never), one at a time with
+  // the progress lines.
+  std::function<void(const std::string&)> status;
+  double status_period = 0;
+  // The progress display of the simulate and import children: kLines (a line every
+  // progress_interval s, their stderr being the campaign's) or kQuiet (--quiet).
+  ProgressMode child_progress = ProgressMode::kLines;
+  double progress_interval = kDefaultProgressInterval;
 
   // Messages name the field.
   bool IsValid(std::string* why) const;
@@ -71,13 +97,18 @@ struct CampaignPlan {
 // Throws UsageError for invalid options or an unknown campaign, DataError for a bad manifest.
 void plan_campaign(const RunnerOptions& options, CampaignPlan& plan);
 
-// `--dry-run`: what would run (simulate / reuse / import / blocked) and the estimated cost.
+// `--dry-run`: what would run (simulate / reuse / import / blocked) and the estimated cost at
+// the expected rate (cost_estimate.h).
 struct DryRunCase {
   std::string action;  // simulate | reuse | import | "blocked: PATH REASON"
+  int cpus = 1;        // the cores it gets: its resources' cpus (slurm), or the local threads
+  double seconds = 0;  // its estimated wall time when simulated (0 otherwise)
 };
 struct DryRun {
   std::vector<DryRunCase> cases;  // as plan.realisations
   double pending_cost = 0;        // grain-sphere steps still to simulate
+  RateEstimate rate;
+  int cores = 1;                  // of this machine (the local executor's)
 };
 DryRun dry_run(const CampaignPlan& plan, const RunnerOptions& options);
 void print_dry_run(const CampaignPlan& plan, const DryRun& dry, const RunnerOptions& options, std::ostream& os);

@@ -1,5 +1,6 @@
 // What `rodflow reproduce` prints: the dry run and the campaign summary, as text or JSON
 // (runner.h).
+#include <algorithm>
 #include <cstdio>
 #include <ostream>
 
@@ -19,23 +20,45 @@ std::string format(const char* f, auto... v) {
 
 void print_dry_run(const CampaignPlan& plan, const DryRun& dry, const RunnerOptions& o, std::ostream& os) {
   const Manifest& m = plan.manifest;
+  const RateEstimate& rate = dry.rate;
   os << format("campaign %s (%s): %zu cases, %zu realisations, manifest %s (sha256 %.12s)\n", m.name.c_str(),
                m.title.c_str(), m.cases.size(), plan.realisations.size(), plan.manifest_path.c_str(), m.sha256.c_str());
+  os << format("rate: %.3g grain-sphere steps/s per core (%.3g at %d thread(s); source %s: %s); a run on c cores "
+               "is assumed c times as fast\n",
+               rate.per_core(), rate.rate, rate.threads, to_string(rate.source).c_str(), rate.detail.c_str());
+  double slurm_longest = 0, slurm_core_hours = 0;
+  std::size_t to_run = 0;
   for (std::size_t i = 0; i < plan.realisations.size(); ++i) {
     const CasePlan& p = plan.realisations[i];
     const Case& c = *p.spec;
-    const std::string& state = dry.cases[i].action;
-    if (c.simulated)
-      os << format("  %2zu %-22s %-4s R = %-4g seed = %-4lld N_p = %-5lld steps = %-9lld %.3g sphere-steps  ~%s  %s%s\n",
-                   i + 1, p.name.c_str(), c.preset.c_str(), p.aspect_ratio, static_cast<long long>(p.seed),
-                   static_cast<long long>(p.bodies), static_cast<long long>(p.steps), p.cost,
-                   hms(p.cost / o.rate).c_str(), state.c_str(), c.in_fit ? "" : " (not in the fit)");
-    else
+    const DryRunCase& d = dry.cases[i];
+    if (c.simulated) {
+      const bool runs = d.action == "simulate";
+      os << format("  %2zu %-22s %-4s %s R = %-4g seed = %-4lld N_p = %-5lld steps = %-9lld %.3g sphere-steps  "
+                   "%.3g core-h  ~%s on %d core(s)  %s%s\n",
+                   i + 1, p.name.c_str(), c.preset.c_str(), to_string(c.engine).c_str(), p.aspect_ratio,
+                   static_cast<long long>(p.seed), static_cast<long long>(p.bodies), static_cast<long long>(p.steps),
+                   p.cost, core_hours(rate, p.cost), hms(estimated_seconds(rate, p.cost, d.cpus)).c_str(), d.cpus,
+                   d.action.c_str(), c.in_fit ? "" : " (not in the fit)");
+      if (runs) {
+        ++to_run;
+        slurm_core_hours += core_hours(rate, p.cost);
+        slurm_longest = std::max(slurm_longest, estimated_seconds(rate, p.cost, c.resources.cpus.value_or(1)));
+      }
+    } else {
       os << format("  %2zu %-22s dump %zu file(s), %.3g MB  %s%s\n", i + 1, p.name.c_str(), c.dumps.size(),
-                   p.dump_bytes / 1e6, state.c_str(), c.in_fit ? "" : " (not in the fit)");
+                   p.dump_bytes / 1e6, d.action.c_str(), c.in_fit ? "" : " (not in the fit)");
+    }
   }
-  os << format("total %.4g grain-sphere steps (%.4g to simulate): about %s at %.3g grain-sphere steps/s -> %s\n",
-               plan.total_cost, dry.pending_cost, hms(dry.pending_cost / o.rate).c_str(), o.rate, plan.output.c_str());
+  os << format("total %.4g grain-sphere steps (%.4g to simulate in %zu realisation(s)): %.4g core-hours\n",
+               plan.total_cost, dry.pending_cost, to_run, core_hours(rate, dry.pending_cost));
+  os << format("  executor local (--jobs %d, %d core(s)): about %s wall\n", o.jobs, dry.cores,
+               hms(estimated_seconds(rate, dry.pending_cost, dry.cores)).c_str());
+  os << format("  executor slurm (cpus per case from [resources], default 1): %zu job(s), %.4g core-hours, the "
+               "longest %s, then the fit and report job\n",
+               to_run, slurm_core_hours, hms(slurm_longest).c_str());
+  os << format("  engine minimal_dem: %.4g core-hours -> %s\n", core_hours(rate, dry.pending_cost),
+               plan.output.c_str());
 }
 
 nlohmann::ordered_json to_json(const CampaignPlan& plan, const DryRun& dry, const RunnerOptions& o) {
@@ -51,6 +74,7 @@ nlohmann::ordered_json to_json(const CampaignPlan& plan, const DryRun& dry, cons
     e["in_fit"] = c.in_fit;
     e["action"] = dry.cases[i].action;
     if (c.simulated) {
+      e["engine"] = to_string(c.engine);
       e["seed"] = p.seed;
       e["aspect_ratio"] = p.aspect_ratio;
       e["bodies"] = p.bodies;
@@ -58,7 +82,9 @@ nlohmann::ordered_json to_json(const CampaignPlan& plan, const DryRun& dry, cons
       e["steps"] = p.steps;
       e["frames"] = p.frames;
       e["grain_sphere_steps"] = p.cost;
-      e["estimated_seconds"] = p.cost / o.rate;
+      e["cpus"] = dry.cases[i].cpus;
+      e["core_hours"] = core_hours(dry.rate, p.cost);
+      e["estimated_seconds"] = estimated_seconds(dry.rate, p.cost, dry.cases[i].cpus);
     } else {
       e["dump_bytes"] = p.dump_bytes;
     }
@@ -71,8 +97,14 @@ nlohmann::ordered_json to_json(const CampaignPlan& plan, const DryRun& dry, cons
   j["cases"] = jc;  // one entry per realisation
   j["grain_sphere_steps"] = plan.total_cost;
   j["pending_grain_sphere_steps"] = dry.pending_cost;
-  j["rate"] = o.rate;
-  j["estimated_seconds"] = dry.pending_cost / o.rate;
+  j["rate"] = {{"source", to_string(dry.rate.source)},
+               {"detail", dry.rate.detail},
+               {"grain_sphere_steps_per_second", dry.rate.rate},
+               {"threads", dry.rate.threads},
+               {"per_core", dry.rate.per_core()}};
+  j["executor"] = to_string(o.executor);
+  j["core_hours"] = core_hours(dry.rate, dry.pending_cost);
+  j["estimated_seconds"] = estimated_seconds(dry.rate, dry.pending_cost, dry.cores);  // local, every core
   return j;
 }
 

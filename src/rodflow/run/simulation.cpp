@@ -252,6 +252,7 @@ SimulateSummary run_scene(const SimulateOptions& o, TrajectoryOutput& out) {
   sum.skin_guard_events = guard.events;
   sum.skin_guard_worst_displacement = guard.worst_displacement;
   sum.wall_seconds = clock.seconds();
+  sum.threads = omp_get_max_threads();
   sum.grain_sphere_steps_per_second =
       static_cast<double>(sys.grain_spheres()) * (total - start) / std::max(1e-9, run_clock.seconds());
   return sum;
@@ -321,6 +322,7 @@ nlohmann::ordered_json to_json(const SimulateSummary& s) {
   j["checkpoint_seconds"] = s.checkpoint_seconds;
   j["wall_seconds"] = s.wall_seconds;
   j["grain_sphere_steps_per_second"] = s.grain_sphere_steps_per_second;
+  j["threads"] = s.threads;
   return j;
 }
 

@@ -67,6 +67,7 @@ struct SimulateSummary {
   double checkpoint_seconds = 0;
   double wall_seconds = 0;
   double grain_sphere_steps_per_second = 0;
+  int threads = 1;  // OpenMP threads the run used (the rate is at this many)
 };
 
 // The name of the trajectory in progress of a checkpointed run to output.
