@@ -79,7 +79,7 @@ RateEstimate estimate_rate(const std::vector<CasePlan>& realisations, std::optio
                cached->date + " (" + cache.string() + ")";
     return r;
   }
-  r.detail = "the default (dense CS beds on 2 cores; run `rodflow bench dem` to measure this machine, or give --rate)";
+  r.detail = "dense CS beds on 2 cores; `rodflow bench dem` measures this machine, or give --rate";
   return r;
 }
 

@@ -13,6 +13,9 @@
 // The report directory is staged in <work>/report, copied into a temporary sibling of the output
 // with the Campaign section (campaign_report.h) added to report.md and campaign.csv, then renamed
 // into place as a whole (report/directory_output.h).
+// This is the local executor; the commands of a realisation are realisation_commands.h, shared
+// with the Slurm executor (slurm_executor.h), whose last job runs the fit and report here
+// (report_only). Progress: stage lines and, every status_period, the campaign's state.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -123,7 +126,8 @@ struct CampaignSummary {
   double simulated_cost = 0;
   std::size_t count(Source source) const;
 };
-// Throws DataError naming the manifest and case when a stage fails, UsageError for bad options.
+// Throws DataError naming the manifest and case when a stage fails (with report_only: when a
+// realisation is not done), UsageError for bad options. Runs locally whatever options.executor.
 CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& options);
 // The fit line, the case table (the report's cases.csv) and one summary line.
 void print_summary(const CampaignPlan& plan, const CampaignSummary& s, std::ostream& os);
