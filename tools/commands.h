@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "rodflow/common/progress.h"
+
 namespace rodflow::tools {
 
 void register_clump(CLI::App& root);
@@ -18,6 +20,7 @@ void register_deck(CLI::App& root);      // tools/deck.cpp
 void register_fit(CLI::App& root);       // tools/fit.cpp
 void register_report(CLI::App& root);    // tools/report.cpp
 void register_reproduce(CLI::App& root);  // tools/reproduce.cpp (campaigns)
+void register_export(CLI::App& root);     // tools/export.cpp (XDMF, GSD, LAMMPS dump)
 
 // Children of `rodflow bench` (tools/bench_<name>.cpp), registered in bench.cpp.
 void register_bench_import(CLI::App& bench);
@@ -30,6 +33,14 @@ void register_bench_coverage(CLI::App& bench);    // tools/bench_coverage.cpp
 
 // The command line as typed, for provenance.
 const std::string& command_line();
+
+// --progress-interval S and --quiet (tools/progress_options.cpp).
+struct ProgressFlags {
+  double interval = kDefaultProgressInterval;
+  bool quiet = false;
+  ProgressOptions options() const;  // the mode from --quiet and whether stderr is a terminal
+};
+void add_progress_options(CLI::App* cmd, ProgressFlags& flags);
 
 // Prints "rodflow: notice: MESSAGE" on stderr (one line).
 void notice_line(const std::string& message);

@@ -7,7 +7,6 @@
 #include "rodflow/version.h"
 
 namespace rodflow::tools {
-void register_export(CLI::App& root);  // tools/export.cpp (XDMF, GSD, LAMMPS dump)
 namespace {
 std::string g_command_line;
 }
