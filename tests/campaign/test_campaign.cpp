@@ -211,7 +211,7 @@ TEST(CampaignRunner, ThreadsPerSimulationShareTheCoresBetweenJobs) {
 }
 
 TEST(CampaignManifest, ShippedCampaignsParse) {
-  for (const char* name : {"quick", "paper"}) {
+  for (const char* name : {"quick", "standard", "paper"}) {
     const fs::path p = find_manifest(name, test::data_dir());
     const Manifest m = read_manifest(p, test::data_dir());
     EXPECT_EQ(m.name, name);
@@ -395,7 +395,8 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
 TEST(Reproduce, DryRunListsCasesAndCostAndUnknownCampaignIsAUsageError) {
   std::string out;
   EXPECT_EQ(test::run_rodflow("reproduce --campaign paper --dry-run", &out), 0) << out;
-  for (const char* c : {"cs_R1 ", "cs_R4", "cs_R2_mup1", "ss_V0.1", "ss_V10", "ssh_psi42", "ssh_psi52"})
+  for (const char* c : {"cs_R1.r1 ", "cs_R1.r3 ", "cs_R4", "cs_R2_mup1", "cs_R1_mup0.1", "cs_R2_Ly40", "ss_V0.1",
+                        "ss_V1_nogravity", "ss_V10", "ssh_psi42", "ssh_psi52"})
     EXPECT_NE(out.find(c), std::string::npos) << c << "\n" << out;
   EXPECT_NE(out.find("grain-sphere steps"), std::string::npos) << out;
   EXPECT_EQ(test::run_rodflow("reproduce --campaign no_such_campaign --dry-run", &out), 2) << out;
