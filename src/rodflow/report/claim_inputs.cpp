@@ -69,8 +69,11 @@ ClaimInputs claim_inputs(const std::vector<ReportCase>& cases, const std::vector
   // The per-flow refits use the main fit's slice selection and interval method.
   options.require_orientation_ok = fit.require_orientation_ok;
   options.keep_drifting = fit.keep_drifting;
-  if (!fit.ci_method.empty() && !fit::from_string(fit.ci_method, &options.interval))
+  // ci_method records the outcome: covariance (too few realisations) or fixed are not options.
+  fit::CiMethod method = fit::CiMethod::kJackknifeT;
+  if (!fit.ci_method.empty() && !fit::from_string(fit.ci_method, &method))
     throw DataError(fit.path.string() + ": unknown interval method '" + fit.ci_method + "'");
+  if (method == fit::CiMethod::kBootstrapT) options.interval = method;
   for (const auto& [flow, profiles] : by_flow) {
     if (elongated[flow] < 2) continue;  // one elongated realisation: no interval on b
     in.by_flow[flow] = exponent_fit(fit::CollapseFit(options).compute(profiles));
