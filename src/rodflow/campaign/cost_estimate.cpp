@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "rodflow/campaign/realisation_commands.h"
 #include "rodflow/common/input_file.h"
 #include "rodflow/common/speed_cache.h"
 
@@ -31,7 +32,7 @@ std::optional<RateEstimate> measured_in_work_directory(const std::vector<CasePla
   fs::path work;
   for (const CasePlan& p : realisations) {
     if (!p.spec->simulated) continue;
-    const fs::path log = p.trajectory.parent_path() / (p.name + ".simulate.json");
+    const fs::path log = produce_log(p);  // <name>.simulate.json (simulated realisations only)
     work = p.trajectory.parent_path();
     std::error_code ec;
     if (!fs::is_regular_file(log, ec)) continue;
