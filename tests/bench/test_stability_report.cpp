@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace rodflow::bench {
 namespace {
 
@@ -39,6 +41,8 @@ TEST(StabilityReport, CellsOfARefusedRow) {
   EXPECT_EQ(cells[3], "0.0001");  // the dt that was refused
   EXPECT_EQ(cells[5], "–");
   EXPECT_EQ(cells[8], "–");
+  r.verdict.dt = std::numeric_limits<double>::quiet_NaN();  // refused before a dt was chosen
+  EXPECT_EQ(stability_cells(r)[3], "–");
 }
 
 TEST(StabilityReport, LinesUnderTheTable) {

@@ -41,7 +41,8 @@ std::vector<std::string> stability_cells(const StabilityResult& r) {
   std::string verdict = r.verdict_text;
   for (char& c : verdict)
     if (c == '|' || c == '\n') c = ' ';
-  return {r.row.name, r.row.description, ran ? std::to_string(v.bodies) : "–", format_value(v.dt, 3),
+  return {r.row.name, r.row.description, ran ? std::to_string(v.bodies) : "–",
+          std::isfinite(v.dt) ? format_value(v.dt, 3) : "–",
           ran ? std::to_string(v.steps) : "–", ran ? (v.nan ? "yes" : "no") : "–", ran ? std::to_string(v.lost) : "–",
           cell(v.max_overlap), ledger, verdict, format_value(v.wall_seconds, 3)};
 }
