@@ -210,6 +210,15 @@ TEST(CampaignRunner, ThreadsPerSimulationShareTheCoresBetweenJobs) {
   EXPECT_GE(available_cores(), 1);
 }
 
+TEST(CampaignRunner, SeveralJobsStartTheCostliestSimulationsFirst) {
+  std::vector<CasePlan> all(5);
+  const double costs[] = {1e8, 5e8, 0, 3e8, 5e8};  // the third is an import
+  for (std::size_t i = 0; i < all.size(); ++i) all[i].cost = costs[i];
+  const std::vector<bool> to_simulate = {true, true, false, false, true};  // the fourth is reused
+  EXPECT_EQ(launch_order(all, to_simulate, 1), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(launch_order(all, to_simulate, 2), (std::vector<std::size_t>{1, 4, 0, 2, 3}));
+}
+
 TEST(CampaignManifest, ShippedCampaignsParse) {
   for (const char* name : {"quick", "standard", "paper"}) {
     const fs::path p = find_manifest(name, test::data_dir());

@@ -1,7 +1,8 @@
 // At most J jobs at a time (issue 14 item 1, local executor): `rodflow reproduce --jobs J` runs
 // the realisations of a campaign as J worker threads, each running one realisation's chain of
 // child processes (simulate, analyze: common/child_process.h, blocking) at a time, so that at
-// most J children run at once. No other scheduling: workers take the next job in plan order.
+// most J children run at once. Workers take jobs in index order; the runner maps indices to
+// realisations costliest first (longest processing time first).
 #pragma once
 #include <cstddef>
 #include <functional>

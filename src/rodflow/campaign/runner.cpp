@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 #include "rodflow/campaign/cost_estimate.h"
@@ -242,6 +243,15 @@ std::size_t CampaignSummary::count(Source source) const {
   return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [&](const CaseRun& r) { return r.source == source; }));
 }
 
+std::vector<std::size_t> launch_order(const std::vector<CasePlan>& realisations, const std::vector<bool>& to_simulate,
+                                      int jobs) {
+  std::vector<std::size_t> order(realisations.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  auto cost = [&](std::size_t i) { return to_simulate[i] ? realisations[i].cost : 0.0; };
+  if (jobs > 1) std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  return order;
+}
+
 CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
   const Stopwatch clock;
   const Manifest& m = plan.manifest;
@@ -309,7 +319,9 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
   if (o.report_only)
     for (std::size_t i = 0; i < n; ++i)
       read_finished(all[i], m.path.string() + ": case '" + all[i].name + "'", s.runs[i]);
-  run_jobs(o.report_only ? 0 : n, o.jobs, [&](std::size_t i) {
+  const std::vector<std::size_t> order = launch_order(all, to_simulate, o.jobs);
+  run_jobs(o.report_only ? 0 : n, o.jobs, [&](std::size_t j) {
+    const std::size_t i = order[j];
     {
       const std::lock_guard<std::mutex> hold(lock);
       ++running;
