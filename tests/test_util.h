@@ -60,4 +60,15 @@ inline int run_rodflow(const std::string& args, std::string* output = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// Why LIGGGHTS cannot run on 2 MPI ranks under mpirun here ("" when it can): liggghts or mpirun
+// not installed, or mpirun refusing 2 ranks (fewer than 2 cores: rodflow's campaigns do not
+// oversubscribe).
+inline std::string why_no_liggghts_on_two_ranks() {
+  if (std::system("command -v liggghts > /dev/null 2>&1") != 0) return "liggghts is not installed";
+  if (std::system("command -v mpirun > /dev/null 2>&1") != 0) return "mpirun is not installed (openmpi-bin)";
+  if (std::system("mpirun --allow-run-as-root -np 2 true > /dev/null 2>&1") != 0)
+    return "mpirun cannot start 2 ranks here (fewer than 2 cores?)";
+  return "";
+}
+
 }  // namespace rodflow::test

@@ -64,7 +64,10 @@ void register_import(CLI::App& root) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = import->add_subcommand("liggghts", "Import LIGGGHTS/LAMMPS `dump custom` text files (plain or .gz)");
-  cmd->add_option("dumps", opt->inputs, "dump files (one or many frames each; ordered by timestep)")->required();
+  cmd->add_option("dumps", opt->inputs,
+                  "dump files (one or many frames each; ordered by timestep), or a quoted pattern such as "
+                  "'run/dump.cs.*.txt' that rodflow expands")
+      ->required();
   cmd->add_option("-o,--output", opt->output, "output trajectory (.h5)")->required();
   cmd->add_option("--dt", opt->dt, "time step: time = step * dt (default: the scene's [run] dt, else time = step)");
   cmd->add_option("--scene", opt->scene, "scene TOML: [scene] aspect_ratio, spheres_per_clump and [run] dt are used");
@@ -78,7 +81,8 @@ void register_import(CLI::App& root) {
   add_progress_options(cmd, opt->progress);
   cmd->callback([opt] {
     io::ImportOptions o;
-    for (const auto& p : opt->inputs) o.inputs.emplace_back(p);
+    std::vector<std::filesystem::path> given(opt->inputs.begin(), opt->inputs.end());
+    o.inputs = io::expand_inputs(given);  // a quoted 'dump.*.txt' is expanded here
     o.output = opt->output;
     if (opt->dt != 0.0) o.dt = opt->dt;
     if (!opt->scene.empty()) (void)scene::load_file(opt->scene);  // validated exactly as simulate validates it

@@ -1,5 +1,5 @@
-// The machine a benchmark runs on (rodflow/bench/host.h): programs on PATH, the load average's
-// format, CPU seconds that only grow.
+// The machine a benchmark runs on (rodflow/bench/host.h): the load average's format, CPU seconds
+// that only grow.
 #include "rodflow/bench/host.h"
 
 #include <gtest/gtest.h>
@@ -8,13 +8,6 @@
 
 namespace rodflow::bench {
 namespace {
-
-TEST(Host, ProgramsOnPath) {
-  EXPECT_TRUE(on_path("sh"));
-  EXPECT_TRUE(on_path("/bin/sh"));
-  EXPECT_FALSE(on_path("rodflow-no-such-program"));
-  EXPECT_FALSE(on_path("/nonexistent/sh"));
-}
 
 TEST(Host, LoadAverageHasThreeValuesWithTwoDecimals) {
   EXPECT_TRUE(std::regex_match(load_average(), std::regex(R"(\d+\.\d\d \d+\.\d\d \d+\.\d\d)"))) << load_average();

@@ -60,6 +60,13 @@ TEST(ChildProcess, RunJsonParsesTheOutputAndRefusesText) {
   EXPECT_THROW(run_json({"echo", "progress {not json"}, "json"), DataError);
 }
 
+TEST(ChildProcess, ProgramsOnPath) {
+  EXPECT_TRUE(on_path("sh"));
+  EXPECT_TRUE(on_path("/bin/sh"));
+  EXPECT_FALSE(on_path("rodflow-no-such-program"));
+  EXPECT_FALSE(on_path("/nonexistent/sh"));
+}
+
 TEST(ChildProcess, SelfExecutableIsThisBinary) {
   EXPECT_TRUE(std::filesystem::exists(self_executable()));
   EXPECT_NE(self_executable().filename().string().find("test_child_process"), std::string::npos);

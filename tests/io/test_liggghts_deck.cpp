@@ -4,13 +4,15 @@
 // formula, independent of how the writer computed it), scenes leave out what they do not need,
 // and impossible requests are refused; a pressure-loaded top wall gets the load from aveforce in
 // place of its weight. With liggghts and mpirun installed, a tiny generated CS deck runs on 2 MPI
-// ranks and its dumps import and read back, and the gravity-free SS cell of gravity_free_shear.h
+// ranks (`rodflow deck --run`: the steps, ranks and dumps the deck says) and its dumps import and
+// read back, and the gravity-free SS cell of gravity_free_shear.h
 // runs through `rodflow deck` with its wall carrying the set load.
 #include "rodflow/io/liggghts_deck.h"
 
 #include <cmath>
 #include <fstream>
 #include <regex>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "rodflow/common/error.h"
@@ -177,12 +179,13 @@ TEST(LiggghtsDeck, CommandLineWritesTheFolder) {
   EXPECT_NE(out.find("missing.toml: No such file or directory"), std::string::npos) << out;
 }
 
-// The scale-out round trip (a few tens of seconds): LIGGGHTS on 2 MPI ranks runs a tiny deck,
-// rodflow imports its dumps. Soft stiffness (kn = 5e5) keeps the step count small; it changes
-// the physics, not the plumbing under test.
+// The scale-out round trip (a few tens of seconds): `rodflow deck --run` runs a tiny deck with
+// LIGGGHTS on 2 MPI ranks (mpirun, as the campaigns' LIGGGHTS cases), rodflow imports its dumps
+// (a quoted pattern). Soft stiffness (kn = 5e5) keeps the step count small; it changes the
+// physics, not the plumbing under test.
 TEST(LiggghtsDeck, RunsUnderMpiAndImports) {
-  if (std::system("command -v liggghts > /dev/null 2>&1 && command -v mpirun > /dev/null 2>&1") != 0)
-    GTEST_SKIP() << "liggghts or mpirun not installed: scale-out round trip not checked";
+  if (const std::string why = test::why_no_liggghts_on_two_ranks(); !why.empty())
+    GTEST_SKIP() << why << ": scale-out round trip not checked";
   test::TempDir dir;
   scene::Scene s = small_cs();
   s.lx = 12.0;  // 6 d per rank: room to insert away from the subdomain borders
@@ -191,23 +194,37 @@ TEST(LiggghtsDeck, RunsUnderMpiAndImports) {
   s.settle_time = 6.0;
   s.run_time = 1.0;
   s.output_interval = 0.25;
-  const Deck d = make_liggghts_deck(s, {"rt", 2});
-  write_deck(d, dir.path());
-  std::string cmd = "cd '";
-  cmd.append(dir.path().string())
-      .append("' && mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -in in.rt -log log.rt > screen.rt 2>&1");
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << "liggghts failed: see " << (dir / "screen.rt");
-  std::ifstream screen(dir / "screen.rt");
+  std::ofstream(dir / "rt.toml") << scene::to_toml(s);
+  std::string out;
+  ASSERT_EQ(test::run_rodflow("deck '" + (dir / "rt.toml").string() + "' -o '" + (dir / "run").string() +
+                                  "' --ranks 2 --run --json --quiet",
+                              &out),
+            0)
+      << out;
+  const nlohmann::json j = nlohmann::json::parse(out.substr(out.find("{\n")), nullptr, false);
+  ASSERT_TRUE(j.is_object()) << out;
+  EXPECT_EQ(j["steps"], 35000);  // 30000 of deposition (the 8 insertion passes included), 5000 driven
+  EXPECT_EQ(j["dump_frames"], 5);  // steps 30000 .. 35000 every 1250
+  EXPECT_EQ(j["shear_start"], 6.0);
+  const nlohmann::json& run = j["liggghts"];
+  EXPECT_EQ(run["command"], "mpirun --allow-run-as-root -np 2 liggghts -in in.rt -log log.rt");
+  EXPECT_EQ(run["procs"], 2);
+  EXPECT_EQ(run["steps"], 35000);
+  EXPECT_EQ(run["dumps_written"], 5);
+  EXPECT_EQ(run["grain_spheres_inserted"], 180);
+  EXPECT_EQ(run["grain_sphere_steps"], 180.0 * 35000);
+  EXPECT_TRUE(test::near_relative(run["core_seconds"].get<double>(), 2 * run["wall_seconds"].get<double>(), test::kRoundOff));
+  std::ifstream screen(dir / "run" / "screen.rt.txt");
   const std::string text((std::istreambuf_iterator<char>(screen)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("rodflow: inserted 180 grain spheres (expected 180)"), std::string::npos) << text.substr(0, 2000);
-  std::string out;
-  std::string args = "import liggghts ";
-  args.append((dir / "dump.rt.*.txt").string()).append(" --dt 2e-4 -o ").append((dir / "rt.h5").string());
+  std::string args = "import liggghts '";
+  args.append((dir / "run" / "dump.rt.*.txt").string()).append("' --dt 2e-4 --scene '").append((dir / "rt.toml").string());
+  args.append("' -o '").append((dir / "rt.h5").string()).append("'");
   ASSERT_EQ(test::run_rodflow(args, &out), 0) << out;
   args = "inspect --json ";
   args.append((dir / "rt.h5").string());
   ASSERT_EQ(test::run_rodflow(args, &out), 0) << out;
-  EXPECT_NE(out.find("\"frames\": 5"), std::string::npos) << out;  // steps 30000 .. 35000 every 1250
+  EXPECT_NE(out.find("\"frames\": 5"), std::string::npos) << out;
   EXPECT_NE(out.find("\"bodies\": 60"), std::string::npos) << out;
 }
 

@@ -1,6 +1,7 @@
 // The whole LIGGGHTS import (`rodflow import liggghts`): the shipped real dumps (CS, SS, val_a,
 // val_b) against an independent minimal parser written here; the same clumps from a dump with
-// no mol column, shuffled rows and one file per frame given out of order; scaled coordinates;
+// no mol column, shuffled rows and one file per frame given out of order (or as a quoted pattern
+// rodflow expands); scaled coordinates;
 // unknown ITEM blocks; repeated and going-back timesteps; a truncated last frame; and every bad
 // input -> exit 1, one line "FILE:LINE: what", no output file, an existing output untouched.
 #include "rodflow/io/liggghts_import.h"
@@ -316,6 +317,19 @@ TEST(LiggghtsImport, NoMolShuffledOneFilePerFrameGivesTheSameClumps) {
   EXPECT_EQ(ids.header.id, (std::vector<std::int64_t>(mol.header.id)));  // mol k = k-th clump by id
   expect_same_bodies(mol, ids, kBitIdentical);
   EXPECT_NEAR(ids.frames[2].time, 10.0, test::kRoundOff);
+  // The same files as a quoted pattern, which rodflow expands itself (no shell glob): the same bodies.
+  ASSERT_EQ(cli(quoted(dir / "dump.*.txt") + " --spheres-per-clump 3 -o " + quoted(dir / "pattern.h5") + " --dt 1e-3", &out),
+            0)
+      << out;
+  expect_same_bodies(read_back(dir / "pattern.h5"), ids, kBitIdentical);
+  EXPECT_EQ(match_files(dir / "dump.*.txt"),
+            (std::vector<fs::path>{dir / "dump.0.txt", dir / "dump.10000.txt", dir / "dump.5000.txt"}))
+      << "name order; the import orders them by timestep";
+  EXPECT_EQ(expand_inputs({dir / "all.txt.gz", dir / "dump.1*.txt"}),
+            (std::vector<fs::path>{dir / "all.txt.gz", dir / "dump.10000.txt"}));
+  EXPECT_EQ(cli(quoted(dir / "nothing.*.txt") + " -o " + quoted(dir / "none.h5") + " --dt 1e-3", &out), 1) << out;
+  EXPECT_NE(out.find((dir / "nothing.*.txt").string() + ": no file matches this pattern"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "none.h5"));
   // And both agree with the scene's truth (the last frame: unwrap x with the image).
   for (std::size_t k = 0; k < 40; ++k)
     for (int a = 0; a < 3; ++a) {

@@ -14,7 +14,6 @@
 
 #include "rodflow/analysis/block_average.h"
 #include "rodflow/bench/crosscheck_runs.h"
-#include "rodflow/bench/engine_run.h"
 #include "rodflow/bench/work_directory.h"
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/child_process.h"
@@ -22,6 +21,7 @@
 #include "rodflow/common/error.h"
 #include "rodflow/io/liggghts_deck.h"
 #include "rodflow/io/liggghts_import.h"
+#include "rodflow/io/liggghts_run.h"
 #include "rodflow/report/directory_output.h"
 #include "rodflow/schema/h5md_file.h"
 #include "rodflow/version.h"
@@ -124,10 +124,7 @@ std::string read_notes(const std::string& path) {
 std::string import_realisation(const RealisationFiles& f, const io::Deck& deck, double dt,
                                const std::string& command_line, CrosscheckRun& run) {
   io::ImportOptions imp;
-  for (const auto& entry : fs::directory_iterator(f.liggghts_dir)) {
-    const std::string n = entry.path().filename().string();
-    if (n.rfind("dump.cs.", 0) == 0 && n.size() > 4 && n.substr(n.size() - 4) == ".txt") imp.inputs.push_back(entry.path());
-  }
+  imp.inputs = io::match_files(f.liggghts_dir / deck.dump_pattern);
   if (imp.inputs.empty())
     throw DataError(std::string(kWhat) + ": LIGGGHTS wrote no dump " + (f.liggghts_dir / deck.dump_pattern).string());
   imp.output = f.liggghts_trajectory;
@@ -180,7 +177,12 @@ CrosscheckOutcome run_crosscheck(const CrosscheckOptions& o, const std::string& 
   const Stopwatch total_clock;
   std::string why;
   if (!o.IsValid(&why)) throw UsageError(std::string(kWhat) + ": " + why);
-  if (!o.reuse) require_liggghts(o.liggghts, o.ranks, kWhat);
+  io::LaunchOptions launch;
+  launch.program = o.liggghts;
+  launch.ranks = o.ranks;
+  launch.launcher = io::default_launcher(o.ranks);
+  launch.oversubscribe = true;  // a benchmark may be asked for more ranks than free cores
+  if (!o.reuse) io::require_liggghts(launch, kWhat);
   const std::string notes = read_notes(o.notes);
 
   CrosscheckRun run;
@@ -212,7 +214,7 @@ CrosscheckOutcome run_crosscheck(const CrosscheckOptions& o, const std::string& 
     write_text_atomically(f.scene, scene::to_toml(s));
     decks.push_back(io::make_liggghts_deck(s, deck_options));
   }
-  const std::vector<std::string> lig_argv = liggghts_argv(o.liggghts, o.ranks, decks[0].main_input, "log.cs");
+  const std::vector<std::string> lig_argv = io::liggghts_argv(launch, decks[0].main_input, "log.cs");
   run.minimal_dem.command = "rodflow simulate " + files[0].scene.filename().string() + " --threads " + std::to_string(md_threads);
   run.liggghts.command = process::command_line(lig_argv);
 
@@ -239,10 +241,10 @@ CrosscheckOutcome run_crosscheck(const CrosscheckOptions& o, const std::string& 
     // empties the logs: only here, never on --reuse.)
     std::vector<EngineJob> jobs;
     for (const RealisationFiles& f : files)
-      jobs.push_back({f.liggghts, lig_argv, combined_log(f.liggghts_dir / "screen.txt", f.liggghts_dir),
+      jobs.push_back({f.liggghts, lig_argv, io::combined_log(f.liggghts_dir / "screen.txt", f.liggghts_dir),
                       f.liggghts_dir / "screen.txt"});
     for (const RealisationFiles& f : files)
-      jobs.push_back({f.minimal_dem, minimal_dem_argv(f), combined_log(f.minimal_dem_log), f.minimal_dem_log});
+      jobs.push_back({f.minimal_dem, minimal_dem_argv(f), io::combined_log(f.minimal_dem_log), f.minimal_dem_log});
     seconds = run_jobs(jobs, run.workers, kWhat);
     write_engines_record(engines_file, seconds,
                          {{"replicas", n}, {"workers", run.workers}, {"minimal_dem_threads", md_threads}, {"ranks", o.ranks}});

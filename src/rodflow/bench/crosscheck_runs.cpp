@@ -9,7 +9,7 @@
 #include <regex>
 #include <thread>
 
-#include "rodflow/bench/engine_run.h"
+#include "rodflow/io/liggghts_run.h"
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/error.h"
 
@@ -111,10 +111,10 @@ double simulate_logged_seconds(const fs::path& log) {
 }
 
 double liggghts_logged_seconds(const fs::path& log) {
-  const std::vector<LoopTime> loops = loop_times(log);
+  const std::vector<io::LoopTime> loops = io::loop_times(log);
   if (loops.empty()) return NAN;
   double seconds = 0;
-  for (const LoopTime& l : loops) seconds += l.seconds;
+  for (const io::LoopTime& l : loops) seconds += l.seconds;
   return seconds;
 }
 

@@ -10,12 +10,11 @@
 #include <sstream>
 
 #include "minimal_dem/preparation.h"
-#include "rodflow/bench/engine_run.h"
+#include "rodflow/io/liggghts_run.h"
 #include "rodflow/bench/host.h"
 #include "rodflow/bench/work_directory.h"
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
-#include "rodflow/geometry/clump_template.h"
 #include "rodflow/io/liggghts_deck.h"
 
 namespace rodflow::bench {
@@ -90,9 +89,16 @@ SpeedRow time_minimal_dem(SettledBed& bed, int clumps, std::int64_t shear_steps,
 }
 
 // A LIGGGHTS row: the same scene through the deck writer, run in a temporary folder.
+io::LaunchOptions liggghts_launch(int ranks) {
+  io::LaunchOptions l;
+  l.ranks = ranks;
+  l.launcher = io::default_launcher(ranks);
+  l.oversubscribe = true;  // a benchmark may be asked for more ranks than free cores
+  return l;
+}
+
 SpeedRow time_liggghts(int clumps, double settle, std::int64_t shear_steps, int ranks, bool keep) {
   const std::string what = "bench dem --vs-liggghts";
-  require_liggghts("liggghts", ranks, what);
   const scene::Scene s = speed_scene(clumps, settle, shear_steps);
   io::DeckOptions options;
   options.name = "bench";
@@ -102,26 +108,26 @@ SpeedRow time_liggghts(int clumps, double settle, std::int64_t shear_steps, int 
   const WorkDirectory dir({}, "rodflow-bench-dem", keep);
   io::write_deck(deck, dir.path());
   const double cpu0 = children_cpu_seconds();
-  const process::ChildResult run = process::run(liggghts_argv("liggghts", ranks, deck.main_input, "log.bench"),
-                                                combined_log(dir.path() / "screen.bench.txt", dir.path()));
+  io::DeckRun run;
+  try {
+    run = io::run_deck(deck, dir.path(), liggghts_launch(ranks), what);
+  } catch (const DataError& e) {
+    throw DataError(std::string(e.what()) + (keep ? "" : " (removed; rerun with --keep to inspect)"));
+  }
   const double cpu = children_cpu_seconds() - cpu0;
-  const std::vector<LoopTime> loops = loop_times(dir.path() / "log.bench");
-  if (!run.ok() || loops.empty() || loops.back().steps != shear_steps)
-    throw DataError(what + ": LIGGGHTS run failed (exit status " + std::to_string(run.exit_code) + "; " +
-                    (loops.empty() ? "no 'Loop time' line"
-                                   : "last run had " + std::to_string(loops.back().steps) + " steps, expected " +
-                                         std::to_string(shear_steps)) +
-                    ") in " + (dir.path() / "log.bench").string() +
-                    (keep ? "" : " (removed; rerun with --keep to inspect)"));
+  const io::LoopTime& shear = run.loops.back();  // the driven stage: the last `run`
+  if (shear.steps != shear_steps)
+    throw DataError(what + ": the LIGGGHTS shear run had " + std::to_string(shear.steps) + " steps, expected " +
+                    std::to_string(shear_steps) + " (" + run.log.string() + ")");
   if (keep) std::cerr << "bench dem: LIGGGHTS run kept in " << dir.path().string() << "\n";
   SpeedRow r;
   r.engine = "liggghts";
   r.clumps = clumps;
-  r.workers = loops.back().procs;
-  r.grain_spheres = static_cast<double>(clumps) * geometry::make_clump_template(s.aspect_ratio, s.spheres_per_clump).spheres;
+  r.workers = shear.procs;
+  r.grain_spheres = static_cast<double>(deck.grain_spheres);
   r.settle_steps = std::llround(s.settle_time / s.dt);
-  r.shear_steps = loops.back().steps;
-  r.s_per_step = loops.back().seconds / static_cast<double>(loops.back().steps);
+  r.shear_steps = shear.steps;
+  r.s_per_step = shear.seconds / static_cast<double>(shear.steps);
   r.wall_seconds = run.wall_seconds;
   // CPU share of the whole run (settling included), applied to the shear loop: an estimate.
   r.cpu_share = run.wall_seconds > 0 ? cpu / run.wall_seconds : 0;
@@ -214,7 +220,7 @@ DemSpeedResult run_dem_speed(const DemSpeedOptions& o) {
   std::vector<int> threads;
   for (int t : o.threads) threads.push_back(t > 0 ? t : omp_get_num_procs());
   if (o.vs_liggghts)
-    for (int r : o.ranks) require_liggghts("liggghts", r, "bench dem --vs-liggghts");
+    for (int r : o.ranks) io::require_liggghts(liggghts_launch(r), "bench dem --vs-liggghts");
   DemSpeedResult result;
   result.options = o;
   result.cores = omp_get_num_procs();
@@ -248,6 +254,13 @@ DemSpeed cached_speed(const DemSpeedResult& result) {
   best.date = utc_timestamp();
   best.threads = 0;
   for (const SpeedRow& r : result.rows) {
+    if (r.engine == "liggghts") {
+      if (r.workers > best.liggghts_ranks || (r.workers == best.liggghts_ranks && r.rate() > best.liggghts_rate)) {
+        best.liggghts_ranks = r.workers;
+        best.liggghts_rate = r.rate();
+      }
+      continue;
+    }
     if (r.engine != "minimal_dem") continue;
     if (r.workers > best.threads || (r.workers == best.threads && r.rate() > best.rate)) {
       best.threads = r.workers;

@@ -82,7 +82,8 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& opti
 // Runs the rows; then, with o.cache set, writes the speed cache (cached_speed) there.
 DemSpeedResult run_dem_speed(const DemSpeedOptions& o);
 
-// The minimal_dem row to cache: the fastest rate among the rows with the most threads.
+// The minimal_dem row to cache: the fastest rate among the rows with the most threads (and, with
+// LIGGGHTS rows, the fastest of those with the most ranks).
 DemSpeed cached_speed(const DemSpeedResult& result);
 
 }  // namespace rodflow::bench

@@ -50,6 +50,9 @@ ChildResult run_checked(const std::vector<std::string>& argv, const std::string&
 nlohmann::json run_json(const std::vector<std::string>& argv, const std::string& what,
                         ChildOptions options = {});
 
+// A path (with '/') that is executable, or a name found executable in a directory of PATH.
+bool on_path(const std::string& program);
+
 // The command as a user would type it in a shell (for messages and provenance lines).
 std::string command_line(const std::vector<std::string>& argv);
 

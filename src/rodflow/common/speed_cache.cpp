@@ -34,6 +34,10 @@ void write_dem_speed(const fs::path& path, const DemSpeed& s) {
   j["grain_sphere_steps_per_second"] = s.rate;
   j["clumps"] = s.clumps;
   j["date"] = s.date;
+  if (s.liggghts_ranks > 0 && s.liggghts_rate > 0) {
+    j["liggghts_ranks"] = s.liggghts_ranks;
+    j["liggghts_grain_sphere_steps_per_second"] = s.liggghts_rate;
+  }
   fs::create_directories(path.parent_path());
   write_text_atomically(path, j.dump(2) + "\n");
 }
@@ -49,6 +53,12 @@ std::optional<DemSpeed> read_dem_speed(const fs::path& path) {
     s.rate = j.value("grain_sphere_steps_per_second", 0.0);
     s.clumps = j.value("clumps", 0);
     s.date = j.value("date", "");
+    s.liggghts_ranks = j.value("liggghts_ranks", 0);
+    s.liggghts_rate = j.value("liggghts_grain_sphere_steps_per_second", 0.0);
+    if (!(s.liggghts_rate > 0) || s.liggghts_ranks < 1) {  // no LIGGGHTS row (or a bad one): none
+      s.liggghts_ranks = 0;
+      s.liggghts_rate = 0;
+    }
     if (!(s.rate > 0) || s.threads < 1) return std::nullopt;
     return s;
   } catch (const std::exception&) {

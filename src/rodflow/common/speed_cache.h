@@ -2,8 +2,10 @@
 // the best minimal_dem rate (grain-sphere steps per second) of its largest thread count into
 // $XDG_CACHE_HOME/rodflow/dem_speed.json (default ~/.cache/rodflow/dem_speed.json), with the host
 // name, the threads and the date; `rodflow reproduce --dry-run` reads it to estimate a campaign's
-// cost (docs/campaign.md#cost-before-it-runs). JSON: {"host", "threads", "grain_sphere_steps_per_second",
-// "clumps", "date"}.
+// cost (docs/campaign.md#cost-before-it-runs). With --vs-liggghts it also caches the best LIGGGHTS
+// rate of its largest rank count, for the campaigns' LIGGGHTS cases. JSON: {"host", "threads",
+// "grain_sphere_steps_per_second", "clumps", "date"[, "liggghts_ranks",
+// "liggghts_grain_sphere_steps_per_second"]}.
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -17,6 +19,8 @@ struct DemSpeed {
   double rate = 0;  // grain-sphere steps per second of one run at `threads` threads
   int clumps = 0;   // of the benchmark scene
   std::string date;  // UTC, ISO 8601
+  int liggghts_ranks = 0;      // 0: no LIGGGHTS row was run
+  double liggghts_rate = 0;    // grain-sphere steps per second of LIGGGHTS on liggghts_ranks ranks
 };
 
 // $XDG_CACHE_HOME/rodflow/dem_speed.json, else $HOME/.cache/rodflow/dem_speed.json; empty when

@@ -113,6 +113,7 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
   const double psi = s.psi_deg * geometry::kPi / 180.0, psi_prep = s.psi_prep_deg * geometry::kPi / 180.0;
 
   Deck deck;
+  deck.name = opt.name;
   deck.main_input = "in." + opt.name;
   deck.dump_pattern = "dump." + opt.name + ".*.txt";
   std::ostringstream in;
@@ -192,13 +193,13 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
   }
   // With several MPI ranks LIGGGHTS refuses insertions too close to a subdomain border; the
   // region is topped up every `refill` steps until it holds N_p grains, then the fix is removed.
-  in << "thermo_style    custom step time atoms ke\nthermo_modify   norm no lost error\nthermo          " << refill << "\n"
+  in << "thermo_style    custom step time atoms ke\nthermo_modify   norm no lost error flush yes\nthermo          " << refill << "\n"
      << "run             " << kRefills * refill << "\nunfix ins\n";
   if (clumps) in << "group grains type 1\ncompute kems all ke/multisphere\nvariable gke equal c_kems\n";
   else in << "variable gke equal ke(grains)\n";
   in << "variable zmaxg equal bound(grains,zmax)\nvariable ngrains equal count(grains)\n"
      << "print \"rodflow: inserted ${ngrains} grain spheres (expected " << np * tmpl.spheres << ")\"\n"
-     << "thermo_style    custom step time atoms v_gke v_zmaxg\nthermo_modify   norm no lost error\nthermo          " << std::max(1LL, settle / 50 + 1) << "\n"
+     << "thermo_style    custom step time atoms v_gke v_zmaxg\nthermo_modify   norm no lost error flush yes\nthermo          " << std::max(1LL, settle / 50 + 1) << "\n"
      << "# ---- stage 1: deposition under gravity for settle_time = " << num(s.settle_time) << " (insertion included)\n"
      << "run             " << std::max(0LL, settle - kRefills * refill) << "\n";
 
@@ -247,7 +248,7 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
   in << "variable vxg equal vcm(grains,x)\n"
      << "thermo_style    custom step time atoms v_gke v_vxg" << (top_wall ? " v_ztopw v_vztop" : "")
      << (s.pressure_loaded() ? " v_ftop" : "") << "\n"
-     << "thermo_modify   norm no lost error\n"
+     << "thermo_modify   norm no lost error flush yes\n"
      << "thermo          " << every << "\n";
   if (opt.dumps) {
     in << "dump dmp all custom " << every << " " << deck.dump_pattern << " id type " << (clumps ? "mol " : "")
@@ -265,6 +266,12 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
     bottom << "create_atoms 2 single " << num(lattice.x[i]) << " " << num(lattice.y[i]) << " 0.0 units box\n";
 
   deck.run_command = "mpirun -np " + std::to_string(opt.ranks) + " liggghts -in " + deck.main_input;
+  deck.driven_start = std::max(settle, kRefills * refill) + (s.kind == scene::Kind::kSsh ? prep : 0);
+  deck.steps = deck.driven_start + run;
+  deck.dump_every = every;
+  deck.grain_spheres = static_cast<std::int64_t>(np) * tmpl.spheres;
+  deck.dt = dt;
+  deck.dumps = opt.dumps;
   const double shear_start = s.settle_time + (s.kind == scene::Kind::kSsh ? s.prep_time : 0.0);
   std::ostringstream readme;
   readme << "# LIGGGHTS deck for scene '" << opt.name << "'\n\nWritten by rodflow " << kVersion << ". Run it here with\n\n"
@@ -281,6 +288,12 @@ Deck make_liggghts_deck(const scene::Scene& input, const DeckOptions& opt) {
   deck.files.push_back({"scene.toml", scene::to_toml(s)});
   deck.files.push_back({"README.md", readme.str()});
   return deck;
+}
+
+std::int64_t Deck::dump_frames() const {
+  if (!dumps || dump_every < 1) return 0;
+  const std::int64_t first = (driven_start + dump_every - 1) / dump_every, last = steps / dump_every;
+  return std::max<std::int64_t>(0, last - first + 1);
 }
 
 void write_deck(const Deck& deck, const std::filesystem::path& dir) {

@@ -36,6 +36,7 @@
 // Custom (verification) scenes are refused: they have explicit bodies that LIGGGHTS inserts
 // differently.
 #pragma once
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -53,9 +54,23 @@ struct DeckOptions {
 
 struct Deck {
   std::vector<std::pair<std::string, std::string>> files;  // file name -> content
+  std::string name;         // DeckOptions::name
   std::string run_command;  // run from the deck's folder
   std::string main_input;   // in.<name>
   std::string dump_pattern; // dump.<name>.*.txt
+  // What the deck runs, as LIGGGHTS counts steps (the sum of its `run` commands): insertion
+  // (kRefills passes) and deposition together max(settle_time, the insertion passes), the SSH
+  // preliminary flow, then the driven stage; the driven stage dumps at the steps that are
+  // multiples of dump_every (LIGGGHTS writes a dump on those steps only, the first run step included).
+  std::int64_t steps = 0;
+  std::int64_t driven_start = 0;  // the step at which the driven stage starts
+  std::int64_t dump_every = 0;    // steps between dumps (output_interval / dt)
+  std::int64_t grain_spheres = 0;  // N_p x spheres per clump
+  double dt = 0;
+  bool dumps = true;
+  double shear_start() const { return static_cast<double>(driven_start) * dt; }  // its time
+  // The dumps a complete run writes (0 without dumps).
+  std::int64_t dump_frames() const;
 };
 
 // Throws UsageError for scenes LIGGGHTS cannot run as written (custom scenes, the contact-point

@@ -1,5 +1,7 @@
 #include "rodflow/io/liggghts_import.h"
 
+#include <fnmatch.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -277,6 +279,35 @@ bool ImportOptions::IsValid(std::string* why) const {
   if (inputs.empty()) return no("no dump files given");
   if (dt && !(*dt > 0.0 && std::isfinite(*dt))) return no("--dt must be a positive number");
   return clumps.IsValid(why);
+}
+
+std::vector<fs::path> match_files(const fs::path& pattern) {
+  std::vector<fs::path> out;
+  const fs::path dir = pattern.has_parent_path() ? pattern.parent_path() : fs::path(".");
+  const std::string name = pattern.filename().string();
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string n = it->path().filename().string();
+    if (fnmatch(name.c_str(), n.c_str(), FNM_PERIOD) == 0 && it->is_regular_file(ec))
+      out.push_back(pattern.has_parent_path() ? it->path() : fs::path(n));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<fs::path> expand_inputs(const std::vector<fs::path>& inputs) {
+  std::vector<fs::path> out;
+  for (const fs::path& p : inputs) {
+    std::error_code ec;
+    if (fs::exists(p, ec) || p.filename().string().find_first_of("*?[") == std::string::npos) {
+      out.push_back(p);
+      continue;
+    }
+    const std::vector<fs::path> matched = match_files(p);
+    if (matched.empty()) throw DataError(p.string() + ": no file matches this pattern");
+    out.insert(out.end(), matched.begin(), matched.end());
+  }
+  return out;
 }
 
 std::vector<fs::path> order_by_first_timestep(const std::vector<fs::path>& inputs) {

@@ -1,7 +1,8 @@
 // The LIGGGHTS/LAMMPS dump import (`rodflow import liggghts`): dump files -> one rodflow
 // trajectory (docs/trajectory-schema.md), streamed frame by frame (the whole dump is never in memory).
 //
-// - Several files at once, each with one or many frames. Files are taken in the order of their
+// - Several files at once, each with one or many frames (or a quoted wildcard pattern that rodflow
+//   expands itself, expand_inputs). Files are taken in the order of their
 //   first timestep (so `dump.*.txt` sets come in numeric order whatever the shell's sort), ties
 //   in command-line order. A repeated timestep keeps the later frame, with a warning; when the
 //   timestep goes back (a restarted run appending to its dump, overlapping files), the later
@@ -70,6 +71,16 @@ struct ImportSummary {
 
 // Runs the import. Throws DataError "FILE:LINE: ..." for bad input, UsageError for bad options.
 ImportSummary import_liggghts(const ImportOptions& options);
+
+// The files of pattern's folder whose names match its last component (shell wildcards *, ? and
+// [...], fnmatch(3)), in name order; none when the folder cannot be read.
+std::vector<std::filesystem::path> match_files(const std::filesystem::path& pattern);
+
+// The command line's dump inputs: an existing file is kept; a name that is not a file and holds a
+// wildcard in its last component (`run/dump.cs.*.txt`, quoted so that the shell leaves it alone)
+// is replaced by the files it matches (match_files). Throws DataError naming a pattern that
+// matches nothing.
+std::vector<std::filesystem::path> expand_inputs(const std::vector<std::filesystem::path>& inputs);
 
 // The inputs in import order: by first timestep, ties in the given order.
 std::vector<std::filesystem::path> order_by_first_timestep(const std::vector<std::filesystem::path>& inputs);
