@@ -40,7 +40,7 @@ rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report rodflow_io
 rodflow_module(run DEPS rodflow_common rodflow_schema rodflow_scene minimal_dem)
 # export: trajectories for viewers and other codes (XDMF for ParaView, GSD, LAMMPS dump; docs/export.md).
 rodflow_module(export DEPS rodflow_common rodflow_schema rodflow_analysis nlohmann_json::nlohmann_json)
-rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_report tomlplusplus::tomlplusplus)
+rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io rodflow_report tomlplusplus::tomlplusplus)
 
 add_library(rodflow_core INTERFACE)
 target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_physics rodflow_schema rodflow_scene rodflow_io rodflow_stats

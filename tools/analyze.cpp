@@ -43,7 +43,9 @@ void register_analyze(CLI::App& root) {
   cmd->add_option("--bulk", opt->a.bulk, "sidewall margin of the bulk filter, d (ignored without sidewalls)")->capture_default_str();
   cmd->add_option("--shear-start", opt->shear_start,
                   "time the drive started (default: the trajectory's scene, else --scene's settle_time, else the first frame)");
-  cmd->add_option("--scene", opt->scene, "scene TOML supplying keys the trajectory lacks (settle_time, aspect_ratio, ly, v_tilde)");
+  cmd->add_option("--scene", opt->scene,
+                  "scene TOML supplying keys the trajectory lacks (settle_time, aspect_ratio, ly, v_tilde, mu_p, mu_w, "
+                  "m_tilde, psi_deg, seed, kind)");
   cmd->add_option("--window-start", opt->window, "start of the averaging window: a time, or auto")->capture_default_str();
   cmd->add_option("--window-strain", opt->a.auto_window_strain, "auto window: global strain to reach first")->capture_default_str();
   cmd->add_option("--strain-kinematic", opt->a.strain_kinematic, "local strain for kinematic_ok (0 accepts all)")->capture_default_str();

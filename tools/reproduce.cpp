@@ -41,11 +41,14 @@ void register_reproduce(CLI::App& root) {
   cmd->add_option("--jobs", opt->runner.jobs, "realisations simulated and analysed at once (fit and report after all)")
       ->capture_default_str();
   cmd->add_option("--rate", opt->rate,
-                  "grain-sphere steps/s of one simulation on every core, for the ETA and --dry-run (default: measured "
-                  "by earlier runs in --work, else by `rodflow bench dem`, else 4e6)");
+                  "grain-sphere steps/s of one minimal_dem simulation on every core, for the ETA and --dry-run "
+                  "(default: measured by earlier runs in --work, else by `rodflow bench dem`, else 4e6)");
   cmd->add_option("--partition", opt->runner.slurm.partition, "slurm: sbatch --partition (over [executor.slurm])");
   cmd->add_option("--account", opt->runner.slurm.account, "slurm: sbatch --account (over [executor.slurm])");
   cmd->add_option("--sbatch-arg", opt->runner.slurm.sbatch, "slurm: a further sbatch option, e.g. --sbatch-arg=--qos=long")
+      ->allow_extra_args(false);
+  cmd->add_option("--srun-arg", opt->runner.slurm.srun,
+                  "slurm: a further srun option of the LIGGGHTS cases, e.g. --srun-arg=--mpi=pmix")
       ->allow_extra_args(false);
   cmd->add_flag("--dry-run", opt->dry_run, "list the cases, what would run and the estimated cost; run nothing");
   cmd->add_flag("--status", opt->status, "print each realisation's state (work directory, squeue, sacct); run nothing");

@@ -1,21 +1,28 @@
 // Campaign manifests (src/rodflow/campaign/) and `rodflow reproduce` end to end on a tiny
 // campaign: two tiny minimal_dem cases of different R (one with two replicas) and the shipped
-// LIGGGHTS CS dump, run with --jobs 1 and again with --jobs 2 (the same numbers).
+// LIGGGHTS CS dump, run with --jobs 1 and again with --jobs 2 (the same numbers); and a tiny
+// campaign with a LIGGGHTS case on 2 MPI ranks (mpirun), its engine and cost in the case table.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <tuple>
 
+#include "rodflow/campaign/campaign_csv.h"
 #include "rodflow/campaign/manifest.h"
 #include "rodflow/campaign/plan.h"
+#include "rodflow/campaign/realisation_commands.h"
 #include "rodflow/campaign/runner.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
 #include "rodflow/geometry/clump_template.h"
+#include "rodflow/io/liggghts_deck.h"
 #include "rodflow/schema/h5md_file.h"
+#include "rodflow/scene/scene.h"
 #include "test_util.h"
 
 namespace rodflow::campaign {
@@ -120,6 +127,16 @@ TEST(CampaignManifest, ErrorsNameTheFileAndTheKey) {
       {minimal_manifest("replicas = 2\n[[case]]\nname = \"a.r2\"\npreset = \"cs\"\n"), "the name a.r2 is used twice"},
       {minimal_manifest("[[case]]\nname = \"a.r1\"\npreset = \"cs\"\n[[case]]\nname = \"a\"\npreset = \"cs\"\n"),
        "two cases have this name"},
+      {minimal_manifest("engine = \"lammps\"\n"), "case[1].engine: engine 'lammps': expected minimal_dem or liggghts"},
+      {minimal_manifest("engine = 2\n"), "case[1].engine: expected \"minimal_dem\" or \"liggghts\""},
+      {minimal_manifest("ranks = 2\n"), "case 'a'.ranks: MPI ranks are for engine = \"liggghts\" cases"},
+      {minimal_manifest("engine = \"liggghts\"\nranks = 0\n"), "case[1].ranks: expected a whole number of MPI ranks"},
+      {minimal_manifest("engine = \"liggghts\"\nresources = { cpus = 4 }\n"),
+       "case 'a'.resources.cpus: a LIGGGHTS case's cores are its ranks"},
+      {"campaign = \"t\"\n[[case]]\nname = \"d\"\ndumps = [\"" + std::string(kDump) + "\"]\nengine = \"liggghts\"\n",
+       "case 'd'.engine: only for simulated cases"},
+      {"campaign = \"t\"\n[defaults]\nengine = \"liggghts\"\nranks = 5000\n[[case]]\nname = \"a\"\npreset = \"cs\"\n",
+       "defaults.ranks: expected a whole number"},
   };
   for (const Bad& b : bad) {
     const std::string e = error_of(dir, b.text);
@@ -191,6 +208,74 @@ TEST(CampaignPlan, ReplicasExpandIntoNamedRealisationsWithConsecutiveSeeds) {
   write(p, minimal_manifest("replicas = 2\nscene = { seed = 9223372036854775807 }\n"));
   const Manifest big = read_manifest(p, test::data_dir());
   EXPECT_THROW(plan_case(big, big.cases[0], dir.path(), 1), DataError);
+}
+
+// A LIGGGHTS case: its engine and ranks (its own, else the defaults'), the deck `rodflow deck`
+// writes for each replica from its scene file (the seed + k - 1 of the scene in the deck's
+// insertion seeds too), its cost in the deck's steps, and the same commands for both executors
+// but for the launcher.
+TEST(CampaignPlan, LiggghtsCaseRunsTheDeckOfEachReplicasSceneAndImportsItsDumps) {
+  TempDir dir;
+  const fs::path p = dir / "m.toml";
+  write(p, "campaign = \"t\"\n[defaults]\nranks = 3\n"
+           "[[case]]\nname = \"m\"\npreset = \"cs\"\n"
+           "[[case]]\nname = \"l\"\npreset = \"cs\"\nengine = \"liggghts\"\nreplicas = 2\n"
+           "scene = { aspect_ratio = 2.0, lx = 12.0, n_particles = 60, dt = 2e-4, kn = 5e5, settle_time = 6.0, "
+           "run_time = 1.0, output_interval = 0.25, seed = 5 }\n"
+           "[[case]]\nname = \"two\"\npreset = \"cs\"\nengine = \"liggghts\"\nranks = 2\n");
+  const Manifest m = read_manifest(p, test::data_dir());
+  EXPECT_EQ(m.cases[0].engine, Engine::kMinimalDem);
+  EXPECT_EQ(m.cases[1].engine, Engine::kLiggghts);
+  EXPECT_EQ(m.cases[1].ranks, 3);  // the defaults'
+  EXPECT_EQ(m.cases[2].ranks, 2);  // its own
+  const std::vector<CasePlan> l = plan_realisations(m, m.cases[1], dir / "w");
+  ASSERT_EQ(l.size(), 2u);
+  std::vector<std::string> insertion;
+  for (const CasePlan& r : l) {
+    EXPECT_TRUE(r.liggghts());
+    EXPECT_EQ(r.deck_dir, dir / "w" / (r.name + ".liggghts"));
+    EXPECT_EQ(r.dump_pattern, "dump." + r.name + ".*.txt");
+    const io::Deck deck = io::make_liggghts_deck(scene::from_toml(r.scene_toml, "scene"), {r.name, 3});
+    EXPECT_EQ(r.steps, 35000);  // 6 / 2e-4 of deposition (insertion included), 1 / 2e-4 driven
+    EXPECT_EQ(r.steps, deck.steps);
+    EXPECT_EQ(r.frames, 5);
+    EXPECT_EQ(r.shear_start, 6.0);
+    EXPECT_DOUBLE_EQ(r.cost, 35000.0 * 60 * r.spheres_per_body);
+    const std::string& in = deck.files.front().second;
+    insertion.push_back(in.substr(in.find("insert/pack seed "), 30));
+  }
+  EXPECT_EQ(l[0].seed, 5);
+  EXPECT_EQ(l[1].seed, 6);
+  EXPECT_NE(insertion[0], insertion[1]) << "each replica's deck has its own insertion seed";
+
+  ProduceOptions local;
+  local.progress = {"--quiet"};
+  const std::vector<SelfCommand> cmds = produce_commands(l[1], local);
+  ASSERT_EQ(cmds.size(), 2u);
+  const fs::path w = dir / "w";
+  EXPECT_EQ(cmds[0].args, (Args{"deck", (w / "l.r2.scene.toml").string(), "-o", (w / "l.r2.liggghts").string(), "--name",
+                                "l.r2", "--ranks", "3", "--run", "--launcher", "mpirun", "--json", "--quiet"}));
+  EXPECT_EQ(cmds[0].stdout_file, w / "l.r2.liggghts.json");
+  EXPECT_EQ(cmds[1].args, (Args{"import", "liggghts", (w / "l.r2.liggghts" / "dump.l.r2.*.txt").string(), "-o",
+                                (w / "l.r2.h5").string(), "--json", "--dt", "2e-04", "--scene",
+                                (w / "l.r2.scene.toml").string(), "--quiet"}));
+  EXPECT_EQ(cmds[1].stdout_file, w / "l.r2.import.json");
+  ProduceOptions slurm = local;
+  slurm.launcher = io::Launcher::kSrun;
+  slurm.launcher_args = {"--mpi=pmix"};
+  slurm.threads = 1;
+  slurm.checkpoint = true;  // minimal_dem's: LIGGGHTS runs again from the start
+  const std::vector<SelfCommand> batch = produce_commands(l[1], slurm);
+  Args expected = cmds[0].args;
+  expected[10] = "srun";
+  expected.insert(expected.begin() + 11, "--launcher-arg=--mpi=pmix");
+  EXPECT_EQ(batch[0].args, expected);
+  EXPECT_EQ(batch[1].args, cmds[1].args);
+  const SelfCommand analyze = analyze_command(l[1]);
+  EXPECT_EQ(Args(analyze.args.begin() + 9, analyze.args.begin() + 13),
+            (Args{"--scene", (w / "l.r2.scene.toml").string(), "--shear-start", "6"}));
+  EXPECT_EQ(produce_log(l[1]), w / "l.r2.liggghts.json");
+  EXPECT_FALSE(read_engine_record(l[1]).has_value());
 }
 
 TEST(CampaignRunner, ThreadsPerSimulationShareTheCoresBetweenJobs) {
@@ -327,8 +412,8 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
   for (const char* f : {"b_by_definition.csv", "relations.csv", "inputs.csv", "tables.tex", "campaign.csv"})
     EXPECT_TRUE(fs::is_regular_file(report / f)) << f;
   const std::string campaign_csv = read(report / "campaign.csv");
-  EXPECT_NE(campaign_csv.find("R2.r2,R2,2,2,cs,1,simulated,2,"), std::string::npos) << campaign_csv;
-  EXPECT_NE(campaign_csv.find("lig,lig,1,,dump,1,imported,"), std::string::npos) << campaign_csv;
+  EXPECT_NE(campaign_csv.find("R2.r2,R2,2,2,cs,minimal_dem,1,simulated,2,"), std::string::npos) << campaign_csv;
+  EXPECT_NE(campaign_csv.find("lig,lig,1,,dump,,1,imported,"), std::string::npos) << campaign_csv;
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     EXPECT_GT(first["figures_rendered"].get<int>(), 0);
     bool png = false;
@@ -390,6 +475,142 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
   EXPECT_NE(out.find("R1.h5"), std::string::npos) << out;
   EXPECT_EQ(read(dir / "work" / "R1.h5"), "user data");
   EXPECT_EQ(read(report / "report.md"), before) << "the report is left as it was";
+}
+
+// The tiny campaign (its R = 2 case and the shipped dump, which carries the fit of these short
+// runs) and a LIGGGHTS case on 2 MPI ranks (mpirun), the scene of test_liggghts_deck.cpp's
+// round trip: 60 R = 2 clumps in 12 x 5 d, soft (kn = 5e5, dt = 2e-4), 6 time units of deposition
+// and 1 of shear (35000 steps, seconds).
+std::string liggghts_manifest() {
+  return "campaign = \"lig\"\ntitle = \"Tiny campaign with LIGGGHTS\"\n"
+         "[defaults.scene]\nlx = 4.5\nly = 5.0\nsettle_time = 0.3\nrun_time = 0.3\noutput_interval = 0.05\n"
+         "initial_alignment = \"aligned\"\n"
+         "[defaults.analysis]\nstrain_kinematic = 0\nstrain_orientation = 0\nmin_bodies = 1\n"
+         "[defaults.fit]\nbootstrap = 40\nkeep_drifting = true\n"
+         "[[case]]\nname = \"R2\"\npreset = \"cs\"\nreplicas = 2\nscene = { aspect_ratio = 2.0 }\n"
+         "[[case]]\nname = \"lmp\"\npreset = \"cs\"\nengine = \"liggghts\"\nranks = 2\n"
+         "scene = { aspect_ratio = 2.0, lx = 12.0, n_particles = 60, kn = 5e5, dt = 2e-4, settle_time = 6.0, "
+         "run_time = 1.0, output_interval = 0.25, initial_alignment = \"random\" }\n"
+         "[[case]]\nname = \"lig\"\ndumps = [\"" + std::string(kDump) + "\"]\nimport = { dt = 2e-5 }\n"
+         "analysis = { shear_start = 7.0 }\n";
+}
+
+// The row of campaign.csv for a realisation, as column -> cell (campaign_csv.h's reader).
+std::map<std::string, std::string> campaign_row(const fs::path& csv, const std::string& name) {
+  const CsvTable t = parse_csv(read(csv), csv.string());
+  std::map<std::string, std::string> row;
+  for (const auto& r : t.rows)
+    if (r.front() == name)
+      for (std::size_t k = 0; k < t.header.size(); ++k) row[t.header[k]] = r[k];
+  return row;
+}
+
+TEST(Reproduce, LiggghtsCaseRunsOnTwoRanksUnderMpirunImportsAndReportsItsEngineAndCost) {
+  if (const std::string why = test::why_no_liggghts_on_two_ranks(); !why.empty())
+    GTEST_SKIP() << why << ": the LIGGGHTS case of a campaign is not checked";
+  TempDir dir;
+  write(dir / "tiny.toml", liggghts_manifest());
+  std::string out;
+  // Before it runs: the LIGGGHTS case listed with its engine and ranks, at the stated default rate.
+  ASSERT_EQ(test::run_rodflow("reproduce --campaign '" + (dir / "tiny.toml").string() + "' --work '" +
+                                  (dir / "work").string() + "' --dry-run",
+                              &out),
+            0)
+      << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex("lmp +cs +liggghts/2 +R = 2 "))) << out;
+  EXPECT_NE(out.find("on 2 core(s)  simulate"), std::string::npos) << out;
+  EXPECT_NE(out.find("liggghts rate: 3.3e+06 grain-sphere steps/s per rank (3.3e+06 at 1 rank(s); source default"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(out.find("engine liggghts: 6.3e+06 grain-sphere steps"), std::string::npos) << out;
+
+  const nlohmann::json first = run_campaign(dir, &out);
+  ASSERT_TRUE(first.is_object()) << out;
+  EXPECT_EQ(first["simulated"], 3) << out;
+  EXPECT_NE(out.find("[reproduce 3/4] lmp: liggghts on 2 rank(s) (cs, R = 2, seed 1, 60 bodies, 35000 steps"),
+            std::string::npos)
+      << out;
+  const fs::path work = dir / "work";
+  // LIGGGHTS ran the deck `rodflow deck` wrote, on 2 ranks, all its steps; its dumps were imported.
+  const nlohmann::json run = nlohmann::json::parse(read(work / "lmp.liggghts.json"));
+  EXPECT_EQ(run["liggghts"]["command"], "mpirun --allow-run-as-root -np 2 liggghts -in in.lmp -log log.lmp");
+  EXPECT_EQ(run["liggghts"]["procs"], 2);
+  EXPECT_EQ(run["liggghts"]["steps"], 35000);
+  EXPECT_EQ(run["liggghts"]["dumps_written"], 5);
+  EXPECT_TRUE(fs::is_regular_file(work / "lmp.liggghts" / "in.lmp"));
+  const nlohmann::json imported = nlohmann::json::parse(read(work / "lmp.import.json"));
+  EXPECT_EQ(imported["frames"], 5);
+  EXPECT_EQ(imported["bodies"], 60);
+  const nlohmann::json analysis = nlohmann::json::parse(read(work / "lmp.analyze.json"));
+  EXPECT_EQ(analysis["group"], "lmp");
+  // The case table knows its case from the scene file (analyze --scene): seed, mu_p, M~.
+  EXPECT_TRUE(std::regex_search(read(dir / "report_work" / "cases.csv"), std::regex("\nlmp,lmp,1,1,cs,2,0.3,0.3,5,1.2,1,")))
+      << read(dir / "report_work" / "cases.csv");
+  const schema::TrajectoryReader traj(work / "lmp.h5");
+  EXPECT_EQ(traj.header().provenance.source, "liggghts import");
+  EXPECT_EQ(traj.header().scene.toml, read(work / "lmp.scene.toml")) << "the scene it ran, for its reuse";
+
+  // The case table: the engine and the cost of each realisation.
+  const fs::path report = dir / "report_work";
+  const auto lmp = campaign_row(report / "campaign.csv", "lmp");
+  EXPECT_EQ(lmp.at("engine"), "liggghts");
+  EXPECT_EQ(lmp.at("source"), "simulated");
+  EXPECT_EQ(lmp.at("cores"), "2");
+  EXPECT_EQ(lmp.at("steps"), "35000");
+  EXPECT_EQ(lmp.at("grain_sphere_steps"), "6.3e+06");  // 35000 steps x 180 grain spheres
+  const double wall = std::stod(lmp.at("produce_seconds"));
+  EXPECT_NEAR(wall, run["liggghts"]["wall_seconds"].get<double>(), 5e-4) << "printed with 3 decimals";
+  EXPECT_NEAR(std::stod(lmp.at("core_seconds")), 2 * wall, 2e-3) << "wall x 2 ranks, each printed with 3 decimals";
+  EXPECT_GT(std::stod(lmp.at("import_seconds")), 0.0);
+  const auto r2 = campaign_row(report / "campaign.csv", "R2.r1");
+  EXPECT_EQ(r2.at("engine"), "minimal_dem");
+  EXPECT_EQ(r2.at("import_seconds"), "");
+  EXPECT_NEAR(std::stod(r2.at("core_seconds")), std::stod(r2.at("produce_seconds")) * std::stoi(r2.at("cores")), 2e-3);
+  const std::string md = read(report / "report.md");
+  EXPECT_NE(md.find("| lmp | lmp | 1 | 1 | cs | liggghts | yes | simulated | 2 | 60 | 35000 | 6.3e+06 | 2 |"),
+            std::string::npos)
+      << md;
+  ASSERT_EQ(first["cases"].size(), 4u);
+  EXPECT_EQ(first["cases"][2]["engine"], "liggghts");
+  EXPECT_EQ(first["cases"][2]["cores"], 2);
+  EXPECT_TRUE(first["cases"][3]["engine"].is_null()) << "a shipped dump";
+
+  // Rerun: the imported trajectory records the same scene and holds every dump: reused. stdout
+  // has the cost table (engine, source, cores, steps, ...).
+  ASSERT_EQ(test::run_rodflow("reproduce --campaign '" + (dir / "tiny.toml").string() + "' --work '" + work.string() +
+                                  "' -o '" + report.string() + "' --quiet",
+                              &out),
+            0)
+      << out;
+  EXPECT_NE(out.find("4 realisations (0 simulated, 3 reused, 1 imported)"), std::string::npos) << out;
+  EXPECT_NE(out.find(first["fit_line"].get<std::string>()), std::string::npos) << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex("\n  lmp +liggghts +reused +2 +35000 +6.3e\\+06 +0.000 +0.000 +0.000\n")))
+      << out;
+  // The dry run now takes LIGGGHTS's rate from the run it measured.
+  ASSERT_EQ(test::run_rodflow("reproduce --campaign '" + (dir / "tiny.toml").string() + "' --work '" + work.string() +
+                                  "' --dry-run --json",
+                              &out),
+            0)
+      << out;
+  const nlohmann::json dry = nlohmann::json::parse(out.substr(out.find("{\n")), nullptr, false);
+  ASSERT_TRUE(dry.is_object()) << out;
+  EXPECT_EQ(dry["liggghts_rate"]["source"], "work_directory");
+  EXPECT_EQ(dry["cases"][2]["engine"], "liggghts");
+  EXPECT_EQ(dry["cases"][2]["ranks"], 2);
+  EXPECT_EQ(dry["cases"][2]["action"], "reuse");
+
+  // The case switched to minimal_dem: LIGGGHTS's trajectory of the same scene is re-simulated over.
+  std::string text = liggghts_manifest();
+  text.replace(text.find("engine = \"liggghts\"\nranks = 2\n"), std::string("engine = \"liggghts\"\nranks = 2\n").size(), "");
+  write(dir / "tiny.toml", text);
+  RunnerOptions o;
+  o.campaign = (dir / "tiny.toml").string();
+  o.work = work;
+  CampaignPlan plan;
+  plan_campaign(o, plan);
+  const ReuseCheck switched = check_trajectory(plan.realisations[2]);
+  EXPECT_EQ(switched.state, Reuse::kStale);
+  EXPECT_NE(switched.reason.find("made by LIGGGHTS from this scene"), std::string::npos) << switched.reason;
 }
 
 TEST(Reproduce, DryRunListsCasesAndCostAndUnknownCampaignIsAUsageError) {

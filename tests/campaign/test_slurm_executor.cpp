@@ -3,10 +3,12 @@
 // scripts/setup-deps.sh): a munge key (0400), a munged on its own socket, slurmctld and slurmd in
 // the foreground (-D) with a slurm.conf in a temporary directory on free loopback ports; every
 // daemon is stopped by its PID when the test ends, failed or not. The test submits a tiny
-// campaign (five realisations: four tiny simulations, one of them long, and a shipped dump), watches one run (--status: running with its progress line),
-// cancels it with scancel, reruns the submission (only that realisation is submitted again and
-// resumes from its checkpoint), waits for the fit and report job and checks that the report's
-// numbers equal those of the same campaign under --executor local.
+// campaign (six realisations: four tiny minimal_dem simulations, one of them long, a LIGGGHTS case
+// on 2 ranks run with srun in a job of 2 tasks, and a shipped dump), watches one run (--status: running with its
+// progress line), cancels it with scancel, reruns the submission (only that realisation is
+// submitted again and resumes from its checkpoint), waits for the fit and report job and checks
+// that the report's numbers equal those of the same campaign under --executor local (mpirun for
+// LIGGGHTS), and LIGGGHTS's trajectory too.
 // Also, without Slurm: the job scripts and the manifest's resources and [executor.slurm].
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -25,6 +27,7 @@
 #include "rodflow/campaign/runner.h"
 #include "rodflow/campaign/slurm_executor.h"
 #include "rodflow/common/error.h"
+#include "rodflow/schema/h5md_file.h"
 #include "test_util.h"
 
 namespace rodflow::campaign {
@@ -45,9 +48,11 @@ std::string tail(const fs::path& p, std::size_t n = 1500) {
   return t.size() > n ? t.substr(t.size() - n) : t;
 }
 
-// test_campaign's tiny campaign (tiny CS cells, seconds each, and the shipped LIGGGHTS CS dump)
-// and slow, a report row out of the fit that runs long enough to be cancelled after its first
-// checkpoints (every 10 output intervals = 0.5 time units).
+// test_campaign's tiny campaign (tiny CS cells, seconds each, and the shipped LIGGGHTS CS dump,
+// which carries the fit of such short runs), slow, a report row out of the fit that runs long
+// enough to be cancelled after its first checkpoints (every 10 output intervals = 0.5 time
+// units), and lmp, test_campaign's LIGGGHTS case on 2 ranks (srun --mpi=pmix: Debian's Open MPI
+// needs Slurm's PMIx plugin).
 std::string tiny_manifest() {
   return "campaign = \"tiny\"\ntitle = \"Tiny campaign\"\n"
          "[defaults.scene]\nlx = 4.5\nly = 5.0\nsettle_time = 0.3\nrun_time = 0.3\noutput_interval = 0.05\n"
@@ -59,13 +64,17 @@ std::string tiny_manifest() {
          "[[case]]\nname = \"b\"\npreset = \"cs\"\nreplicas = 2\nscene = { aspect_ratio = 2.0 }\n"
          "[[case]]\nname = \"slow\"\npreset = \"cs\"\nfit = false\nscene = { aspect_ratio = 2.0, run_time = 1.0 }\n"
          "resources = { time = \"10\" }\n"
+         "[[case]]\nname = \"lmp\"\npreset = \"cs\"\nengine = \"liggghts\"\nranks = 2\n"
+         "scene = { aspect_ratio = 2.0, lx = 12.0, n_particles = 60, kn = 5e5, dt = 2e-4, settle_time = 6.0, "
+         "run_time = 1.0, output_interval = 0.25, initial_alignment = \"random\" }\n"
          "[[case]]\nname = \"lig\"\ndumps = [\"liggghts/cs_clump_R2/dump.cs_clump.txt.gz\"]\nimport = { dt = 2e-5 }\n"
-         "analysis = { shear_start = 7.0 }\n";
+         "analysis = { shear_start = 7.0 }\n"
+         "[executor.slurm]\nsrun = [\"--mpi=pmix\"]\n";
 }
 
 TEST(SlurmJobs, ScriptsCarryTheManifestsResourcesAndRunTheLocalExecutorsCommands) {
   TempDir dir;
-  write(dir / "tiny.toml", tiny_manifest() + "[executor.slurm]\npartition = \"short\"\nsbatch = [\"--qos=low\"]\n");
+  write(dir / "tiny.toml", tiny_manifest() + "partition = \"short\"\nsbatch = [\"--qos=low\"]\n");
   RunnerOptions o;
   o.campaign = (dir / "tiny.toml").string();
   o.work = dir / "work";
@@ -74,7 +83,7 @@ TEST(SlurmJobs, ScriptsCarryTheManifestsResourcesAndRunTheLocalExecutorsCommands
   o.progress_interval = 5;
   CampaignPlan plan;
   plan_campaign(o, plan);
-  ASSERT_EQ(plan.realisations.size(), 5u);
+  ASSERT_EQ(plan.realisations.size(), 6u);
   const std::string slow = format_job_script(realisation_job(plan, plan.realisations[3], o, true));
   for (const char* line : {"#SBATCH --cpus-per-task=1\n", "#SBATCH --time=10\n", "#SBATCH --partition=short\n",
                            "#SBATCH --account=proj42\n", "#SBATCH --qos=low\n", "#SBATCH --open-mode=append\n",
@@ -94,11 +103,29 @@ TEST(SlurmJobs, ScriptsCarryTheManifestsResourcesAndRunTheLocalExecutorsCommands
   const std::string a = format_job_script(realisation_job(plan, plan.realisations[0], o, false));
   EXPECT_EQ(a.find("'simulate'"), std::string::npos) << a;
   EXPECT_NE(a.find("#SBATCH --time=0:30:00\n"), std::string::npos) << a;
+  // The LIGGGHTS case: 2 tasks of one cpu (not the defaults' cpus), LIGGGHTS under srun with the
+  // manifest's srun options, then the import of its dumps and the analysis, as the local executor.
+  const std::string lmp = format_job_script(realisation_job(plan, plan.realisations[4], o, true));
+  const fs::path w = dir / "work";
+  for (const std::string& line :
+       {std::string("#SBATCH --ntasks=2\n#SBATCH --cpus-per-task=1\n"),
+        "'deck' '" + (w / "lmp.scene.toml").string() + "' '-o' '" + (w / "lmp.liggghts").string() +
+            "' '--name' 'lmp' '--ranks' '2' '--run' '--launcher' 'srun' '--launcher-arg=--mpi=pmix' '--json' "
+            "'--progress-interval' '5' > '" + (w / "lmp.liggghts.json").string() + "'\n",
+        "'import' 'liggghts' '" + (w / "lmp.liggghts" / "dump.lmp.*.txt").string() + "' '-o' '" + (w / "lmp.h5").string() +
+            "' '--json' '--dt' '2e-04' '--scene' '" + (w / "lmp.scene.toml").string() +
+            "' '--progress-interval' '5' > '" + (w / "lmp.import.json").string() + "'\n",
+        "'--group' 'lmp' '--replica' '1' '--scene' '" + (w / "lmp.scene.toml").string() + "' '--shear-start' '6'"})
+    EXPECT_NE(lmp.find(line), std::string::npos) << line << lmp;
+  for (std::size_t i = 0; i < plan.realisations.size(); ++i) {  // the commands of the local executor's kind
+    std::vector<SelfCommand> produce = realisation_job(plan, plan.realisations[i], o, true).commands;
+    EXPECT_EQ(produce.back().args, analyze_command(plan.realisations[i]).args) << plan.realisations[i].name;
+  }
   const std::string report = format_job_script(report_job(plan, o));
   EXPECT_NE(report.find("'reproduce' '--campaign' '" + (dir / "tiny.toml").string() + "'"), std::string::npos) << report;
   EXPECT_NE(report.find("'--report-only'"), std::string::npos) << report;
 
-  write(dir / "bad.toml", tiny_manifest() + "[executor.slurm]\nqueue = \"x\"\n");
+  write(dir / "bad.toml", tiny_manifest() + "queue = \"x\"\n");  // in [executor.slurm]
   o.campaign = (dir / "bad.toml").string();
   CampaignPlan bad;
   try {
@@ -256,11 +283,16 @@ nlohmann::json json_of(const std::string& out) {
 }
 
 TEST(SlurmExecutor, TinyCampaignThroughAPrivateSlurmResumesACancelledJobAndReportsAsTheLocalExecutor) {
-  for (const char* p : {"munged", "slurmctld", "slurmd", "sbatch", "squeue", "scancel"})
+  for (const char* p : {"munged", "slurmctld", "slurmd", "sbatch", "squeue", "scancel", "srun"})
     if (!on_path(p)) GTEST_SKIP() << p << " is not installed (scripts/setup-deps.sh installs slurm-wlm and munge)";
+  if (const std::string why = test::why_no_liggghts_on_two_ranks(); !why.empty())
+    GTEST_SKIP() << why << ": the campaign's LIGGGHTS case cannot run";
   TempDir dir;
   const PrivateSlurm slurm(dir.path() / "slurm");
   if (!slurm.ready()) GTEST_SKIP() << "a private Slurm cannot run here: " << slurm.why_not();
+  std::string probe;
+  if (shell("srun --mpi=pmix -n 2 true", &probe) != 0)
+    GTEST_SKIP() << "srun --mpi=pmix cannot start 2 tasks here (Debian: libpmix-dev, scripts/setup-deps.sh): " << probe;
   write(dir / "tiny.toml", tiny_manifest());
   const fs::path work = dir / "work";
   const std::string campaign = "reproduce --campaign '" + (dir / "tiny.toml").string() + "' --work '" + work.string() +
@@ -269,7 +301,7 @@ TEST(SlurmExecutor, TinyCampaignThroughAPrivateSlurmResumesACancelledJobAndRepor
   ASSERT_EQ(test::run_rodflow(campaign + " --executor slurm --progress-interval 0.5 --json", &out), 0) << out;
   nlohmann::json sub = json_of(out);
   ASSERT_TRUE(sub.is_object()) << out;
-  EXPECT_EQ(sub["submitted"].size(), 5u) << out;
+  EXPECT_EQ(sub["submitted"].size(), 6u) << out;
   EXPECT_TRUE(sub["report_job"].is_string()) << out;
 
   // slow runs: --status shows it running with its last progress line; cancelled after a checkpoint.
@@ -299,15 +331,19 @@ TEST(SlurmExecutor, TinyCampaignThroughAPrivateSlurmResumesACancelledJobAndRepor
 
   // The rerun submits what is missing or failed only: slow (the others are done).
   ASSERT_TRUE(PrivateSlurm::wait_for([&] {
-    for (const char* name : {"a", "b.r1", "b.r2", "lig"})
+    for (const char* name : {"a", "b.r1", "b.r2", "lmp", "lig"})
       if (state_of(name)["state"] != "done") return false;
     return true;
-  }, 240)) << state_of("a").dump() << state_of("b.r2").dump() << state_of("lig").dump() << tail(work / "lig.job.log");
+  }, 300)) << state_of("a").dump() << state_of("b.r2").dump() << state_of("lmp").dump() << tail(work / "lmp.job.log");
+  // LIGGGHTS ran as one MPI run of 2 ranks under srun, inside its job of 2 tasks.
+  const nlohmann::json lmp = nlohmann::json::parse(read(work / "lmp.liggghts.json"));
+  EXPECT_EQ(lmp["liggghts"]["command"], "srun --mpi=pmix -n 2 liggghts -in in.lmp -log log.lmp");
+  EXPECT_EQ(lmp["liggghts"]["procs"], 2);
   ASSERT_EQ(test::run_rodflow(campaign + " --executor slurm --progress-interval 0.5 --json", &out), 0) << out;
   sub = json_of(out);
   ASSERT_EQ(sub["submitted"].size(), 1u) << out;
   EXPECT_EQ(sub["submitted"][0]["name"], "slow");
-  EXPECT_EQ(sub["done"], 4);
+  EXPECT_EQ(sub["done"], 5);
   ASSERT_TRUE(PrivateSlurm::wait_for([&] {
     const auto s = state_of("report")["state"];
     return s == "done" || s == "failed";
@@ -329,6 +365,27 @@ TEST(SlurmExecutor, TinyCampaignThroughAPrivateSlurmResumesACancelledJobAndRepor
   EXPECT_EQ(fs_["b"], fl["b"]);
   for (const char* f : {"cases.csv", "case_spread.csv", "b_by_definition.csv", "b_by_derivative.csv", "relations.csv"})
     EXPECT_EQ(read(dir / "report_slurm" / f), read(dir / "report_local" / f)) << f;
+  // The LIGGGHTS case too, bit for bit: the same deck on the same 2-rank decomposition, srun or
+  // mpirun (a sum over two ranks is one addition, whichever rank adds).
+  const auto last_frame = [](const fs::path& p) {
+    const schema::TrajectoryReader r(p);
+    schema::Frame last;
+    r.for_each(r.frames() - 1, r.frames(), [&](const schema::Frame& f) { last = f; });
+    return last;
+  };
+  const schema::Frame batch = last_frame(work / "lmp.h5"), local = last_frame(dir / "work_local" / "lmp.h5");
+  EXPECT_EQ(batch.step, local.step);
+  EXPECT_EQ(batch.position, local.position);
+  EXPECT_EQ(batch.angular_velocity, local.angular_velocity);
+  const auto engine_of = [&](const fs::path& csv) {
+    std::istringstream rows(read(csv));
+    std::string line, found;
+    while (std::getline(rows, line))
+      if (line.rfind("lmp,", 0) == 0) found = line.substr(0, line.find(",simulated,"));
+    return found;
+  };
+  EXPECT_EQ(engine_of(dir / "report_slurm" / "campaign.csv"), "lmp,lmp,1,1,cs,liggghts,1");
+  EXPECT_EQ(engine_of(dir / "report_local" / "campaign.csv"), "lmp,lmp,1,1,cs,liggghts,1");
 }
 
 }  // namespace

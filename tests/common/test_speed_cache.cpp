@@ -1,5 +1,6 @@
-// The cached engine speed (src/rodflow/common/speed_cache.h): written and read back, its path
-// from XDG_CACHE_HOME or HOME, and a missing or damaged cache read as none.
+// The cached engine speed (src/rodflow/common/speed_cache.h): written and read back (LIGGGHTS's
+// rate when there is one), its path from XDG_CACHE_HOME or HOME, and a missing or damaged cache
+// read as none.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -23,6 +24,14 @@ TEST(SpeedCache, RoundTripsAndAMissingOrDamagedCacheIsNone) {
   EXPECT_EQ(back->rate, 5.5e6);
   EXPECT_EQ(back->clumps, 500);
   EXPECT_EQ(back->date, "2026-12-18T00:00:00Z");
+  EXPECT_EQ(back->liggghts_ranks, 0) << "no LIGGGHTS row";
+  // With a LIGGGHTS row (bench dem --vs-liggghts): its ranks and rate too.
+  DemSpeed both{"node7", 2, 5.5e6, 500, "2026-12-18T00:00:00Z", 2, 6.1e6};
+  write_dem_speed(path, both);
+  const auto lig = read_dem_speed(path);
+  ASSERT_TRUE(lig);
+  EXPECT_EQ(lig->liggghts_ranks, 2);
+  EXPECT_EQ(lig->liggghts_rate, 6.1e6);
   std::ofstream(path) << "{\"grain_sphere_steps_per_second\": 0}";
   EXPECT_FALSE(read_dem_speed(path)) << "no positive rate";
   std::ofstream(path) << "not json";

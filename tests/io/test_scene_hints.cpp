@@ -1,5 +1,8 @@
-// SceneHints: the three keys the importer reads from a scene file, and clear errors.
+// SceneHints: the three keys the importer reads from a scene file, and clear errors; the keys
+// `rodflow analyze --scene` supplies where a trajectory lacks them.
 #include "rodflow/io/scene_hints.h"
+
+#include <map>
 
 #include "io/dump_fixtures.h"
 #include "rodflow/common/error.h"
@@ -20,6 +23,23 @@ TEST(SceneHints, ReadsAspectRatioSpheresAndDt) {
   const auto t = read_scene_hints(dir / "t.toml");
   EXPECT_FALSE(t.dt.has_value());  // 0 means "the default" in a scene file
   EXPECT_FALSE(t.spheres_per_clump.has_value());
+}
+
+// `rodflow analyze --scene`: the keys an import lacks, never over the trajectory's own.
+TEST(SceneHints, SceneFileSuppliesTheKeysATrajectoryLacks) {
+  test::TempDir dir;
+  test::write_file(dir / "s.toml", "[scene]\nkind = \"ss\"\naspect_ratio = 2.0\nlx = 12.0\nly = 5.0\nv_tilde = 0.1\n"
+                                   "mu_p = 0.5\nmu_w = 0.2\nm_tilde = 2.4\npsi_deg = 0.0\n[run]\nsettle_time = 6.0\nseed = 7\n");
+  schema::SceneParameters p;
+  p.numbers["ly"] = 5.2;  // the trajectory's own value wins
+  p.strings["importer"] = "liggghts";
+  apply_scene_file(dir / "s.toml", p);
+  EXPECT_EQ(p.numbers.at("ly"), 5.2);
+  EXPECT_EQ(p.strings.at("kind"), "ss");
+  const std::map<std::string, double> expected = {{"shear_start", 6.0}, {"aspect_ratio", 2.0}, {"lx", 12.0},
+                                                  {"v_tilde", 0.1},     {"mu_p", 0.5},         {"mu_w", 0.2},
+                                                  {"m_tilde", 2.4},     {"psi_deg", 0.0},      {"seed", 7.0}};
+  for (const auto& [key, value] : expected) EXPECT_EQ(p.numbers.count(key) ? p.numbers.at(key) : -1.0, value) << key;
 }
 
 TEST(SceneHints, ErrorsNameFileAndLine) {

@@ -16,16 +16,21 @@ std::string fmt(const char* f, double v) {
 
 // The cells of one realisation shared by the Markdown table and the CSV ("" where they do not apply).
 struct CaseCells {
-  std::string seed, kind, R, bodies, steps, cost, rate;
+  std::string seed, kind, engine, R, bodies, steps, cost, cores, core_seconds, import_seconds, rate;
 };
 CaseCells cells(const CasePlan& p, const CaseRun& r) {
   const Case& c = *p.spec;
+  const bool now = r.source == Source::kSimulated;
   return {c.simulated ? std::to_string(p.seed) : "",
           c.simulated ? c.preset : "dump",
+          c.simulated ? to_string(c.engine) : "",
           c.simulated ? fmt("%g", p.aspect_ratio) : "",
           c.simulated ? std::to_string(p.bodies) : "",
           c.simulated ? std::to_string(p.steps) : "",
           c.simulated ? fmt("%.4g", p.cost) : "",
+          c.simulated && r.cores > 0 ? std::to_string(r.cores) : "",
+          now ? fmt("%.1f", r.core_seconds) : (c.simulated ? "0" : ""),
+          r.import_seconds > 0 || p.liggghts() || !c.simulated ? fmt("%.1f", r.import_seconds) : "",
           r.rate > 0 ? fmt("%.3g", r.rate) : ""};
 }
 
@@ -77,8 +82,9 @@ std::string campaign_section(const CampaignRecord& rec, const std::string& manif
   for (const auto& p : plans) sum_cost += p.cost;
   md << "- cost: " << fmt("%.4g", sum_cost) << " grain-sphere steps in the campaign, " << fmt("%.4g", simulated_cost(rec))
      << " simulated at this run\n\n";
-  md << "| realisation | case | replica | seed | kind | in fit | trajectory | R | N_p | steps | grain-sphere steps | "
-        "simulate/import s | analyze s | grain-sphere steps/s |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| realisation | case | replica | seed | kind | engine | in fit | trajectory | R | N_p | steps | grain-sphere "
+        "steps | cores | run s | core-s | import s | analyze s | grain-sphere steps/s |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < plans.size(); ++i) {
     const CasePlan& p = plans[i];
     const Case& c = *p.spec;
@@ -89,9 +95,10 @@ std::string campaign_section(const CampaignRecord& rec, const std::string& manif
             ? fmt("%.1f", r.produce_seconds)
             : (r.earlier_seconds > 0 ? "0 (reused; simulated in " + fmt("%.1f", r.earlier_seconds) + ")" : "0 (reused)");
     md << "| " << p.name << " | " << p.group << " | " << p.replica << " | " << x.seed << " | " << x.kind << " | "
-       << (c.in_fit ? "yes" : "no") << " | " << to_string(r.source)
-       << " | " << x.R << " | " << x.bodies << " | " << x.steps << " | " << x.cost << " | " << produce << " | "
-       << fmt("%.1f", r.analyze_seconds) << " | " << x.rate << " |\n";
+       << x.engine << " | " << (c.in_fit ? "yes" : "no") << " | " << to_string(r.source) << " | " << x.R << " | "
+       << x.bodies << " | " << x.steps << " | " << x.cost << " | " << x.cores << " | " << produce << " | "
+       << x.core_seconds << " | " << x.import_seconds << " | " << fmt("%.1f", r.analyze_seconds) << " | " << x.rate
+       << " |\n";
   }
   md << "\nThe manifest as run:\n\n```toml\n" << manifest_text << "```\n";
   return md.str();
@@ -99,17 +106,22 @@ std::string campaign_section(const CampaignRecord& rec, const std::string& manif
 
 CsvTable campaign_table(const CampaignRecord& rec) {
   CsvTable t;
-  t.header = {"case",  "group", "replica", "seed", "kind",  "in_fit", "source", "aspect_ratio", "bodies", "grain_spheres",
-              "steps", "grain_sphere_steps", "produce_seconds", "analyze_seconds", "grain_sphere_steps_per_second",
+  t.header = {"case",          "group",           "replica",         "seed",           "kind",
+              "engine",        "in_fit",          "source",          "aspect_ratio",   "bodies",
+              "grain_spheres", "steps",           "grain_sphere_steps", "cores",       "produce_seconds",
+              "core_seconds",  "import_seconds",  "analyze_seconds", "grain_sphere_steps_per_second",
               "earlier_simulate_seconds"};
   for (std::size_t i = 0; i < rec.plans->size(); ++i) {
     const CasePlan& p = (*rec.plans)[i];
     const CaseRun& r = (*rec.runs)[i];
     const CaseCells x = cells(p, r);
-    t.rows.push_back({p.name, p.group, std::to_string(p.replica), x.seed, x.kind, p.spec->in_fit ? "1" : "0",
+    const bool now = r.source == Source::kSimulated;
+    t.rows.push_back({p.name, p.group, std::to_string(p.replica), x.seed, x.kind, x.engine, p.spec->in_fit ? "1" : "0",
                       to_string(r.source), x.R, x.bodies,
-                      p.spec->simulated ? std::to_string(p.bodies * p.spheres_per_body) : "", x.steps, x.cost,
-                      fmt("%.3f", r.source == Source::kReused ? 0.0 : r.produce_seconds), fmt("%.3f", r.analyze_seconds),
+                      p.spec->simulated ? std::to_string(p.bodies * p.spheres_per_body) : "", x.steps, x.cost, x.cores,
+                      fmt("%.3f", r.source == Source::kReused ? 0.0 : r.produce_seconds),
+                      now ? fmt("%.3f", r.core_seconds) : (p.spec->simulated ? "0.000" : ""),
+                      x.import_seconds.empty() ? "" : fmt("%.3f", r.import_seconds), fmt("%.3f", r.analyze_seconds),
                       x.rate, r.earlier_seconds > 0 ? fmt("%.3f", r.earlier_seconds) : ""});
   }
   return t;

@@ -1,8 +1,8 @@
 // What `rodflow reproduce` adds to the report of a campaign (docs/campaign.md): the "Campaign"
 // section at the end of report.md (manifest path and SHA-256, work directory, command line, wall
-// times, jobs and threads; per realisation its case, replica, seed, trajectory source, R, N_p,
-// steps, cost in grain-sphere steps, wall seconds and measured rate; the manifest text) and
-// campaign.csv, the same table (campaign_csv.h).
+// times, jobs and threads; per realisation its case, replica, seed, kind, engine, trajectory source,
+// R, N_p, steps, cost in grain-sphere steps, cores, wall seconds, core-seconds, import and analyze
+// seconds and measured rate; the manifest text) and campaign.csv, the same table (campaign_csv.h).
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -23,7 +23,12 @@ std::string to_string(Source source);
 // What running one case took.
 struct CaseRun {
   Source source = Source::kImported;
+  // Wall seconds of the producer: `rodflow simulate` (minimal_dem), the LIGGGHTS run around its
+  // launcher (mpirun/srun), or `rodflow import` (a shipped dump); 0 when reused.
   double produce_seconds = 0, analyze_seconds = 0;
+  int cores = 0;               // simulated: threads (minimal_dem) or ranks (LIGGGHTS) of the run that made it
+  double core_seconds = 0;     // simulated now: produce_seconds x cores
+  double import_seconds = 0;   // `rodflow import liggghts`: LIGGGHTS dumps, or a shipped dump (= produce_seconds)
   double rate = 0;             // measured grain-sphere steps/s (simulated, or the earlier run of a reused one)
   double earlier_seconds = 0;  // reused: the wall time of the run that simulated it (0: unknown)
   nlohmann::json analysis;     // what `rodflow analyze --json` printed

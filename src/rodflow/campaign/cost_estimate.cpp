@@ -3,10 +3,8 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <nlohmann/json.hpp>
 
 #include "rodflow/campaign/realisation_commands.h"
-#include "rodflow/common/input_file.h"
 #include "rodflow/common/speed_cache.h"
 
 namespace rodflow::campaign {
@@ -25,54 +23,65 @@ std::string to_string(RateSource source) {
 
 namespace {
 
-// The cost-weighted rate per core of the simulations that wrote <name>.simulate.json here.
-std::optional<RateEstimate> measured_in_work_directory(const std::vector<CasePlan>& realisations) {
+// The cost-weighted rate per core of the runs of `engine` whose engine record (<name>.simulate.json,
+// <name>.liggghts.json) is here.
+std::optional<RateEstimate> measured_in_work_directory(const std::vector<CasePlan>& realisations, Engine engine) {
   double cost = 0, core_seconds = 0;
   int count = 0;
   fs::path work;
   for (const CasePlan& p : realisations) {
-    if (!p.spec->simulated) continue;
-    const fs::path log = produce_log(p);  // <name>.simulate.json (simulated realisations only)
+    if (!p.spec->simulated || p.engine() != engine) continue;
     work = p.trajectory.parent_path();
-    std::error_code ec;
-    if (!fs::is_regular_file(log, ec)) continue;
-    try {
-      const nlohmann::json j = nlohmann::json::parse(read_input_file(log));
-      const double rate = j.value("grain_sphere_steps_per_second", 0.0);
-      const int threads = j.value("threads", 0);
-      const double steps = j.value("steps_this_run", 0.0);
-      if (!(rate > 0) || threads < 1 || !(steps > 0)) continue;  // before threads were recorded: not used
-      const double run_cost = steps * static_cast<double>(p.bodies * p.spheres_per_body);
-      cost += run_cost;
-      core_seconds += run_cost / rate * threads;
-      ++count;
-    } catch (const std::exception&) {
-      continue;  // a run in progress or killed: its log is not JSON yet
-    }
+    const std::optional<EngineRecord> r = read_engine_record(p);
+    // Records without threads (made before they were recorded) or rate are not used.
+    if (!r || !(r->rate > 0) || r->cores < 1 || !(r->steps > 0)) continue;
+    const double run_cost = r->steps * static_cast<double>(p.bodies * p.spheres_per_body);
+    cost += run_cost;
+    core_seconds += run_cost / r->rate * r->cores;
+    ++count;
   }
   if (count == 0 || !(core_seconds > 0)) return std::nullopt;
   RateEstimate r;
+  r.engine = engine;
   r.source = RateSource::kWorkDirectory;
   r.threads = 1;
   r.rate = cost / core_seconds;
-  r.detail = "measured by " + std::to_string(count) + " earlier realisation(s) in " + work.string();
+  r.detail = "measured by " + std::to_string(count) + " earlier realisation(s) (" + to_string(engine) + ") in " +
+             work.string();
   return r;
 }
 
 }  // namespace
 
 RateEstimate estimate_rate(const std::vector<CasePlan>& realisations, std::optional<double> option, int cores,
-                           const fs::path& cache) {
+                           const fs::path& cache, Engine engine) {
   RateEstimate r;
-  if (option) {
+  r.engine = engine;
+  if (option && engine == Engine::kMinimalDem) {
     r.source = RateSource::kOption;
     r.rate = *option;
     r.threads = std::max(1, cores);
     r.detail = "--rate, on " + std::to_string(r.threads) + " core(s)";
     return r;
   }
-  if (auto measured = measured_in_work_directory(realisations)) return *measured;
-  if (auto cached = read_dem_speed(cache)) {
+  if (auto measured = measured_in_work_directory(realisations, engine)) return *measured;
+  const std::optional<DemSpeed> cached = read_dem_speed(cache);
+  if (engine == Engine::kLiggghts) {
+    if (cached && cached->liggghts_ranks > 0) {
+      r.source = RateSource::kBenchCache;
+      r.rate = cached->liggghts_rate;
+      r.threads = cached->liggghts_ranks;
+      r.detail = "rodflow bench dem --vs-liggghts on " + cached->host + " at " + std::to_string(r.threads) +
+                 " rank(s), " + cached->date + " (" + cache.string() + ")";
+      return r;
+    }
+    r.rate = kDefaultLiggghtsRate;
+    r.threads = kDefaultLiggghtsRanks;
+    r.detail = "LIGGGHTS 3.8 on the dense CS bed, 1 rank of the development machine; `rodflow bench dem "
+               "--vs-liggghts` measures this machine";
+    return r;
+  }
+  if (cached) {
     r.source = RateSource::kBenchCache;
     r.rate = cached->rate;
     r.threads = cached->threads;

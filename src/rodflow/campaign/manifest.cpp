@@ -122,19 +122,38 @@ class Reader {
       if (key == "partition" || key == "account") {
         if (!v.is_string() || v.as_string()->get().empty()) fail(at, "expected a non-empty string");
         (key == "partition" ? s.partition : s.account) = v.as_string()->get();
-      } else if (key == "sbatch") {
+      } else if (key == "sbatch" || key == "srun") {
         const toml::array* a = v.as_array();
-        if (!a) fail(at, "expected an array of sbatch arguments (strings)");
+        if (!a) fail(at, "expected an array of " + key + " arguments (strings)");
         for (const auto& e : *a) {
           if (!e.is_string() || e.as_string()->get().rfind("--", 0) != 0)
-            fail(at, "expected sbatch options as strings starting with -- (\"--qos=long\")");
-          s.sbatch.push_back(e.as_string()->get());
+            fail(at, "expected " + key + " options as strings starting with -- (\"" +
+                         (key == "sbatch" ? "--qos=long" : "--mpi=pmix") + "\")");
+          (key == "sbatch" ? s.sbatch : s.srun).push_back(e.as_string()->get());
         }
       } else {
-        fail(at, "unknown key (partition, account, sbatch)");
+        fail(at, "unknown key (partition, account, sbatch, srun)");
       }
     }
     return s;
+  }
+
+  // engine = "minimal_dem" | "liggghts".
+  Engine engine(const toml::node& v, const std::string& where) const {
+    if (!v.is_string()) fail(where, "expected \"minimal_dem\" or \"liggghts\"");
+    try {
+      return engine_from_string(v.as_string()->get());
+    } catch (const UsageError& e) {
+      fail(where, e.what());
+    }
+  }
+
+  // ranks = N: an integer in [1, kMaxRanks].
+  int ranks(const toml::node& v, const std::string& where) const {
+    const auto* i = v.as_integer();
+    if (!i || i->get() < 1 || i->get() > kMaxRanks)
+      fail(where, "expected a whole number of MPI ranks in 1.." + std::to_string(kMaxRanks));
+    return static_cast<int>(i->get());
   }
 
   // replicas = N: an integer in [1, kMaxReplicas].
@@ -212,6 +231,8 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
   Options default_scene, default_analysis;
   const toml::node* default_scene_node = nullptr;
   int default_replicas = 1;
+  Engine default_engine = Engine::kMinimalDem;
+  int default_ranks = 1;
   for (const auto& [k, v] : t) {
     const std::string key(k.str());
     if (key == "campaign") {
@@ -228,7 +249,9 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
         else if (d == "fit") m.fit = r.options(dv, "defaults.fit", kFitKeys, "rodflow fit");
         else if (d == "replicas") default_replicas = r.replicas(dv, "defaults.replicas");
         else if (d == "resources") m.resources = r.resources(dv, "defaults.resources", {});
-        else r.fail("defaults." + d, "unknown key (scene, analysis, fit, replicas, resources)");
+        else if (d == "engine") default_engine = r.engine(dv, "defaults.engine");
+        else if (d == "ranks") default_ranks = r.ranks(dv, "defaults.ranks");
+        else r.fail("defaults." + d, "unknown key (scene, analysis, fit, replicas, engine, ranks, resources)");
       }
     } else if (key == "case") {
       // read below, after the defaults
@@ -260,7 +283,8 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
     const toml::node *scene_node = nullptr, *import_node = nullptr, *analysis_node = nullptr,
                      *resources_node = nullptr;
     bool has_preset = false, has_dumps = false;
-    std::optional<int> replicas;
+    std::optional<int> replicas, ranks;
+    std::optional<Engine> engine;
     for (const auto& [k, v] : ct) {
       const std::string key(k.str());
       const std::string at = where + "." + key;
@@ -292,6 +316,10 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
         c.in_fit = v.as_boolean()->get();
       } else if (key == "replicas") {
         replicas = r.replicas(v, at);
+      } else if (key == "engine") {
+        engine = r.engine(v, at);
+      } else if (key == "ranks") {
+        ranks = r.ranks(v, at);
       } else if (key == "scene") {
         scene_node = &v;
       } else if (key == "import") {
@@ -301,7 +329,8 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
       } else if (key == "resources") {
         resources_node = &v;
       } else {
-        r.fail(at, "unknown key (name, preset, scene, dumps, import, analysis, fit, replicas, resources)");
+        r.fail(at, "unknown key (name, preset, scene, dumps, import, analysis, fit, replicas, engine, ranks, "
+                   "resources)");
       }
     }
     if (c.name.empty()) r.fail(where, "missing name");
@@ -313,6 +342,15 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
     if (!c.simulated && replicas && *replicas > 1)
       r.fail(where + ".replicas", "a shipped dump is one realisation: replicas must be 1 (replicas are simulated)");
     c.replicas = c.simulated ? replicas.value_or(default_replicas) : 1;
+    if (!c.simulated && (engine || ranks))
+      r.fail(where + (engine ? ".engine" : ".ranks"), "only for simulated cases (preset): a shipped dump has been run");
+    c.engine = engine.value_or(default_engine);
+    if (ranks && c.engine != Engine::kLiggghts)
+      r.fail(where + ".ranks", "MPI ranks are for engine = \"liggghts\" cases (minimal_dem takes resources.cpus threads)");
+    c.ranks = c.simulated && c.engine == Engine::kLiggghts ? ranks.value_or(default_ranks) : 1;
+    if (c.simulated && c.engine == Engine::kLiggghts && resources_node && resources_node->as_table() &&
+        resources_node->as_table()->contains("cpus"))
+      r.fail(where + ".resources.cpus", "a LIGGGHTS case's cores are its ranks (one cpu per rank): set ranks");
     // Realisation names (realisation_name) share one namespace with the case names.
     for (int k = 1; k <= c.replicas; ++k)
       if (!names.insert(realisation_name(c, k)).second)
@@ -338,13 +376,15 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
 std::string to_string(Engine engine) {
   switch (engine) {
     case Engine::kMinimalDem: return "minimal_dem";
+    case Engine::kLiggghts: return "liggghts";
   }
   return "minimal_dem";
 }
 
 Engine engine_from_string(const std::string& text) {
   if (text == "minimal_dem") return Engine::kMinimalDem;
-  throw UsageError("engine '" + text + "': expected minimal_dem");
+  if (text == "liggghts") return Engine::kLiggghts;
+  throw UsageError("engine '" + text + "': expected minimal_dem or liggghts");
 }
 
 std::string realisation_name(const Case& c, int replica) {

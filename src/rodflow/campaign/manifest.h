@@ -8,9 +8,12 @@
 //            fit = false (optional: the case is a row of the report but not in the fit of b)
 //            replicas = N (optional, simulated cases: N independent realisations, seeds seed .. seed + N - 1)
 //            [case.analysis] ...
+//            engine = "minimal_dem" | "liggghts", ranks = N (optional, simulated cases: LIGGGHTS on N
+//            MPI ranks through `rodflow deck --run`, its dumps imported; docs/campaign.md#engines)
 //   [defaults] replicas = N    the replicas of every simulated case that does not set its own
+//   [defaults] engine = "...", ranks = N   likewise (ranks: of the LIGGGHTS cases)
 //   [defaults.resources] / [case.resources]  cpus = N, time = "H:MM:SS"  (a batch job's resources)
-//   [executor.slurm] partition = "...", account = "...", sbatch = ["--qos=...", ...]
+//   [executor.slurm] partition = "...", account = "...", sbatch = ["--qos=...", ...], srun = ["--mpi=pmix"]
 // Scene keys are those of `rodflow scene --set` (docs/scene-file.md); analysis, import and fit keys are
 // the long options of `rodflow analyze`, `rodflow import liggghts` and `rodflow fit` without the
 // leading dashes (`-` or `_`). Unknown keys and wrong types are DataErrors naming the file and key.
@@ -27,25 +30,31 @@ namespace rodflow::campaign {
 // key = value text pairs, in key order within a table (defaults first, then the case) (value as `--set` / a command-line option takes it).
 using Options = std::vector<std::pair<std::string, std::string>>;
 
-// The engine that produces a simulated case's trajectory (one value today; LIGGGHTS through
-// `rodflow deck` is the next: issue 14 item 2).
-enum class Engine { kMinimalDem };
-std::string to_string(Engine engine);              // minimal_dem
+// The engine that produces a simulated case's trajectory: minimal_dem (`rodflow simulate`), or
+// LIGGGHTS on MPI ranks (the scene's deck written and run by `rodflow deck --run`, its dumps
+// brought back by `rodflow import liggghts`).
+enum class Engine { kMinimalDem, kLiggghts };
+std::string to_string(Engine engine);              // minimal_dem | liggghts
 Engine engine_from_string(const std::string& text);  // throws UsageError
+
+// The most MPI ranks a LIGGGHTS case may ask for.
+inline constexpr int kMaxRanks = 4096;
 
 // What a case's batch job asks for (--executor slurm): cpus per task and the time limit, as
 // sbatch --cpus-per-task and --time take them. Unset: the defaults' value, else the scheduler's.
 struct Resources {
-  std::optional<int> cpus;    // 1..kMaxCpus; also the simulation's --threads
+  std::optional<int> cpus;    // 1..kMaxCpus; also the simulation's --threads (minimal_dem cases;
+                              // a LIGGGHTS case's job asks for `ranks` tasks of one cpu each)
   std::optional<std::string> time;  // sbatch --time: "minutes", "H:MM:SS", "D-HH:MM:SS", ...
 };
 inline constexpr int kMaxCpus = 1024;
 
-// [executor.slurm]: where the batch jobs go; the command line's --partition, --account and
-// --sbatch-arg add to (partition, account: replace) these.
+// [executor.slurm]: where the batch jobs go; the command line's --partition, --account,
+// --sbatch-arg and --srun-arg add to (partition, account: replace) these.
 struct SlurmSettings {
   std::string partition, account;  // empty: the cluster's default
   std::vector<std::string> sbatch;  // further sbatch arguments, each one word ("--qos=long")
+  std::vector<std::string> srun;    // further srun arguments of the LIGGGHTS cases ("--mpi=pmix")
 };
 
 struct Case {
@@ -59,6 +68,7 @@ struct Case {
   Options analysis;                         // defaults.analysis then case.analysis
   int replicas = 1;                         // realisations (simulated cases; a dump is one)
   Engine engine = Engine::kMinimalDem;      // simulated cases
+  int ranks = 1;                            // LIGGGHTS cases: MPI ranks (1..kMaxRanks)
   Resources resources;                      // defaults.resources then case.resources
 };
 

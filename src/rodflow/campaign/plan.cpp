@@ -7,6 +7,7 @@
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
 #include "rodflow/geometry/clump_template.h"
+#include "rodflow/io/liggghts_deck.h"
 #include "rodflow/schema/h5md_file.h"
 #include "rodflow/scene/scene.h"
 
@@ -46,6 +47,28 @@ CasePlan plan_case(const Manifest& m, const Case& c, const fs::path& work_dir, i
   p.aspect_ratio = s.aspect_ratio;
   p.bodies = s.n_particles;
   p.spheres_per_body = geometry::make_clump_template(s.aspect_ratio, s.spheres_per_clump).spheres;
+  p.dt = s.dt;
+  if (c.engine == Engine::kLiggghts) {
+    // The deck `rodflow deck <name>.scene.toml --name <name> --ranks N` writes: from the scene
+    // file's text, as that command reads it.
+    io::Deck deck;
+    try {
+      io::DeckOptions o;
+      o.name = p.name;
+      o.ranks = c.ranks;
+      deck = io::make_liggghts_deck(scene::from_toml(p.scene_toml, p.scene_file.string()), o);
+    } catch (const Error& e) {
+      throw DataError(m.path.string() + ": case '" + c.name + "': engine liggghts: " + e.what());
+    }
+    p.deck_dir = work_dir / (p.name + ".liggghts");
+    p.dump_pattern = deck.dump_pattern;
+    p.steps = deck.steps;
+    p.frames = deck.dump_frames();
+    p.shear_start = deck.shear_start();
+    p.simulated_time = static_cast<double>(p.steps) * s.dt;
+    p.cost = static_cast<double>(p.steps) * static_cast<double>(deck.grain_spheres);
+    return p;
+  }
   // As minimal_dem's Run counts them (minimal_dem/preparation.cpp): each stage rounded to steps.
   auto steps = [&](double t) { return static_cast<std::int64_t>(std::llround(t / s.dt)); };
   if (s.kind == scene::Kind::kCustom) p.steps = steps(s.settle_time + s.run_time);
@@ -72,15 +95,31 @@ ReuseCheck check_trajectory(const CasePlan& plan) {
   if (!fs::exists(plan.trajectory, ec)) return r;
   try {
     const schema::TrajectoryReader reader(plan.trajectory);
-    const auto& prov = reader.header().provenance;
-    if (prov.source != "minimal_dem") {
+    const auto& header = reader.header();
+    const auto& prov = header.provenance;
+    // What made it: minimal_dem from a scene file (its first input), or a LIGGGHTS import that
+    // records the scene file's text.
+    const bool by_minimal_dem = prov.source == "minimal_dem";
+    const bool by_liggghts = prov.source == "liggghts import" && !header.scene.toml.empty();
+    const bool same_scene = by_minimal_dem ? !prov.inputs.empty() && prov.inputs.front().sha256 == plan.scene_sha256
+                                           : by_liggghts && sha256_hex(header.scene.toml) == plan.scene_sha256;
+    const bool own_engine = plan.liggghts() ? by_liggghts : by_minimal_dem;
+    const bool other_engine = plan.liggghts() ? by_minimal_dem : by_liggghts;
+    if (!own_engine && !(other_engine && same_scene)) {
       r.state = Reuse::kForeign;
-      r.reason = "its source is '" + prov.source + "', not minimal_dem";
+      r.reason = "its source is '" + prov.source + "', not " +
+                 (plan.liggghts() ? "a LIGGGHTS import with its scene (rodflow import liggghts --scene)" : "minimal_dem");
       return r;
     }
-    if (prov.inputs.empty() || prov.inputs.front().sha256 != plan.scene_sha256) {
+    if (!own_engine) {
       r.state = Reuse::kStale;
-      r.reason = "it was simulated from another scene (scene sha256 differs)";
+      r.reason = "it was made by " + std::string(by_minimal_dem ? "minimal_dem" : "LIGGGHTS") +
+                 " from this scene; the case's engine is now " + to_string(plan.engine());
+      return r;
+    }
+    if (!same_scene) {
+      r.state = Reuse::kStale;
+      r.reason = std::string("it was ") + (by_liggghts ? "run" : "simulated") + " from another scene (scene sha256 differs)";
       return r;
     }
     const auto frames = static_cast<std::int64_t>(reader.frames());

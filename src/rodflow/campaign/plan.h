@@ -7,6 +7,11 @@
 // existing trajectory can be reused: a rodflow minimal_dem trajectory whose provenance records the
 // SHA-256 of the same scene text and which holds every frame of the run (docs/trajectory-schema.md: a killed
 // run keeps its complete frames, so a short file is a run to redo).
+// A LIGGGHTS case (engine = "liggghts") has the same scene (seed + k - 1 for replica k, so its
+// deck's seeds follow), the deck `rodflow deck` writes for it on `ranks` ranks (io/liggghts_deck.h:
+// its steps, as LIGGGHTS counts them, give the cost, and its dumps the frames) in
+// <work>/<name>.liggghts/, and an imported trajectory that is reused when it records the same
+// scene text (`rodflow import liggghts --scene`) and holds every dump of the run.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -35,6 +40,14 @@ struct CasePlan {
   double cost = 0;                   // grain-sphere steps (0 for imports)
   std::uintmax_t dump_bytes = 0;     // imports: the dumps' size
   std::filesystem::path scene_file, trajectory, analysis;  // work files
+  // LIGGGHTS cases: the deck's folder, its dump pattern (dump.<name>.*.txt), the time step and the
+  // time its driven stage starts (the first dump; `rodflow analyze --shear-start`).
+  std::filesystem::path deck_dir;
+  std::string dump_pattern;
+  double dt = 0;
+  double shear_start = 0;
+  Engine engine() const { return spec->engine; }
+  bool liggghts() const { return spec->simulated && spec->engine == Engine::kLiggghts; }
 };
 
 // Realisation `replica` (1..c.replicas) of a case. Throws DataError naming the manifest and case
@@ -48,9 +61,10 @@ struct ReuseCheck {
   Reuse state = Reuse::kMissing;
   std::string reason;  // why it is stale or foreign
 };
-// kReusable: the trajectory matches the plan. kStale: a rodflow minimal_dem trajectory of another
-// scene, or incomplete: re-simulate over it. kForeign: not a minimal_dem trajectory (or unreadable):
-// not ours to overwrite.
+// kReusable: the trajectory matches the plan. kStale: re-simulate over it: a trajectory of the
+// case's engine (minimal_dem; LIGGGHTS: a `liggghts import` that records a scene) of another scene,
+// one of the other engine from the same scene text (the case changed engine), or an incomplete
+// one. kForeign: anything else (another source, unreadable): not ours to overwrite.
 ReuseCheck check_trajectory(const CasePlan& plan);
 
 }  // namespace rodflow::campaign

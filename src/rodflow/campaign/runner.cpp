@@ -43,7 +43,7 @@ void run_self(const Args& args, const fs::path& out_file, const std::string& wha
   process::run_checked(argv, what, o);
 }
 
-// The progress options of a simulate or import child.
+// The progress options of a simulate, deck --run or import child.
 Args child_progress_args(const RunnerOptions& o) {
   if (o.child_progress == ProgressMode::kQuiet) return {"--quiet"};
   char interval[32];
@@ -53,31 +53,57 @@ Args child_progress_args(const RunnerOptions& o) {
 
 void run_self(const SelfCommand& cmd, const std::string& what) { run_self(cmd.args, cmd.stdout_file, what); }
 
+// The engine's record of a simulated realisation's run into `run` (wall seconds, cores, rate);
+// false when there is none.
+bool take_engine_record(const CasePlan& p, CaseRun& run) {
+  const std::optional<EngineRecord> r = read_engine_record(p);
+  if (!r) return false;
+  run.cores = r->cores;
+  run.rate = r->rate;
+  run.produce_seconds = r->wall_seconds;
+  run.core_seconds = r->core_seconds();
+  return true;
+}
+
 // What an earlier run that wrote this realisation's trajectory cost, from its JSON summary.
 void read_earlier_run(const CasePlan& p, CaseRun& run) {
-  try {  // what the run that made it cost, when its `rodflow simulate --json` output is there
-    const nlohmann::json j = nlohmann::json::parse(read_input_file(produce_log(p)));
-    run.earlier_seconds = j.value("wall_seconds", 0.0);
-    run.rate = j.value("grain_sphere_steps_per_second", 0.0);
-  } catch (const std::exception&) {
-    run.earlier_seconds = 0;
+  CaseRun earlier;
+  if (take_engine_record(p, earlier)) {
+    run.earlier_seconds = earlier.produce_seconds;
+    run.rate = earlier.rate;
+    run.cores = earlier.cores;
   }
 }
 
-// The trajectory of one realisation: simulated now, reused, or imported.
-void produce(const CasePlan& p, bool run_producer, const Args& extra, const std::string& what, CaseRun& run) {
+// The trajectory of one realisation: simulated now (minimal_dem, or LIGGGHTS and the import of its
+// dumps), reused, or imported.
+void produce(const CasePlan& p, bool run_producer, const ProduceOptions& options, const std::string& what, CaseRun& run) {
   if (p.spec->simulated && !run_producer) {
     run.source = Source::kReused;
     read_earlier_run(p, run);
     return;
   }
-  const Stopwatch sw;
-  const SelfCommand cmd = produce_command(p, extra);
-  run_self(cmd, what);
-  run.produce_seconds = sw.seconds();
-  run.source = p.spec->simulated ? Source::kSimulated : Source::kImported;
-  if (p.spec->simulated)
-    run.rate = read_json_file(cmd.stdout_file, "rodflow simulate --json").value("grain_sphere_steps_per_second", 0.0);
+  std::vector<double> seconds;
+  for (const SelfCommand& cmd : produce_commands(p, options)) {
+    const Stopwatch sw;
+    run_self(cmd, what);
+    seconds.push_back(sw.seconds());
+  }
+  if (!p.spec->simulated) {
+    run.source = Source::kImported;
+    run.produce_seconds = seconds.front();
+    run.import_seconds = seconds.front();
+    return;
+  }
+  run.source = Source::kSimulated;
+  if (!take_engine_record(p, run))
+    throw DataError(what + ": " + produce_log(p).string() + ": not the JSON summary of its run");
+  if (p.liggghts()) {
+    run.import_seconds = seconds.back();  // the LIGGGHTS run itself is timed around its launcher
+  } else {
+    run.produce_seconds = seconds.front();  // as the campaign saw it: set-up and output included
+    run.core_seconds = run.produce_seconds * run.cores;
+  }
 }
 
 // --report-only: what the realisation's jobs left in the work directory. Throws DataError naming
@@ -90,12 +116,14 @@ void read_finished(const CasePlan& p, const std::string& what, CaseRun& run) {
     const auto r = check_trajectory(p);
     if (r.state != Reuse::kReusable) throw DataError(what + ": " + p.trajectory.string() + ": " + r.reason);
     run.source = Source::kSimulated;
-    const nlohmann::json j = read_json_file(produce_log(p), "rodflow simulate --json");
-    run.produce_seconds = j.value("wall_seconds", 0.0);
-    run.rate = j.value("grain_sphere_steps_per_second", 0.0);
+    if (!take_engine_record(p, run))
+      throw DataError(what + ": " + produce_log(p).string() + ": not the JSON summary of its run");
+    if (p.liggghts())
+      run.import_seconds = read_json_file(import_log(p), "rodflow import --json").value("seconds", 0.0);
   } else {
     run.source = Source::kImported;
-    run.produce_seconds = read_json_file(produce_log(p), "rodflow import --json").value("seconds", 0.0);
+    run.produce_seconds = read_json_file(import_log(p), "rodflow import --json").value("seconds", 0.0);
+    run.import_seconds = run.produce_seconds;
   }
   run.analysis = read_json_file(analyze_log(p), "rodflow analyze --json");
   run.analyze_seconds = run.analysis.value("seconds", 0.0);
@@ -203,6 +231,7 @@ void plan_campaign(const RunnerOptions& o, CampaignPlan& plan) {
 }
 
 int cpus_of(const CasePlan& p, const RunnerOptions& o, int cores) {
+  if (p.liggghts()) return p.spec->ranks;  // one core per rank, whichever executor
   if (o.executor == Executor::kSlurm) return p.spec->resources.cpus.value_or(1);
   return simulation_threads(o, cores).value_or(std::max(1, cores / std::max(1, o.jobs)));
 }
@@ -211,17 +240,21 @@ DryRun dry_run(const CampaignPlan& plan, const RunnerOptions& o) {
   DryRun d;
   d.cores = available_cores();
   d.rate = estimate_rate(plan.realisations, o.rate, d.cores, o.speed_cache);
+  d.liggghts_rate = estimate_rate(plan.realisations, o.rate, d.cores, o.speed_cache, Engine::kLiggghts);
   for (const auto& p : plan.realisations) {
     std::string state = "import";
     DryRunCase dc;
     dc.cpus = cpus_of(p, o, d.cores);
     if (p.spec->simulated) {
+      d.liggghts = d.liggghts || p.liggghts();
       const auto r = check_trajectory(p);
       state = o.resimulate || r.state != Reuse::kReusable ? "simulate" : "reuse";
       if (r.state == Reuse::kForeign) state = "blocked: " + p.trajectory.string() + " " + r.reason;
+      dc.core_hours = core_hours(d.rate_of(p), p.cost);
       if (state == "simulate") {
         d.pending_cost += p.cost;
-        dc.seconds = estimated_seconds(d.rate, p.cost, dc.cpus);
+        if (p.liggghts()) d.pending_liggghts_cost += p.cost;
+        dc.seconds = estimated_seconds(d.rate_of(p), p.cost, dc.cpus);
       }
     }
     dc.action = state;
@@ -288,9 +321,9 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
     say(line);
   };
   const std::optional<int> threads = simulation_threads(o, cores);
-  Args simulate_args = threads ? Args{"--threads", std::to_string(*threads)} : Args{};
-  const Args progress_args = child_progress_args(o);
-  append(simulate_args, progress_args);
+  ProduceOptions produce_options;  // the local executor's: threads; LIGGGHTS under mpirun (one rank alone)
+  produce_options.threads = threads;
+  produce_options.progress = child_progress_args(o);
 
   CampaignSummary s;
   s.runs.resize(n);
@@ -330,14 +363,15 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
     if (c.simulated) {
       if (!fs::exists(p.scene_file) || read_input_file(p.scene_file) != p.scene_toml)
         write_text_atomically(p.scene_file, p.scene_toml);
-      char stage[200];
+      char stage[240];
+      const std::string engine = p.liggghts() ? "liggghts on " + std::to_string(c.ranks) + " rank(s)" : "simulate";
       if (to_simulate[i])
         std::snprintf(stage, sizeof stage,
-                      "simulate (%s, R = %g, seed %lld, %lld bodies, %lld steps, %.3g grain-sphere steps)",
+                      "%s (%s, R = %g, seed %lld, %lld bodies, %lld steps, %.3g grain-sphere steps)", engine.c_str(),
                       c.preset.c_str(), p.aspect_ratio, static_cast<long long>(p.seed), static_cast<long long>(p.bodies),
                       static_cast<long long>(p.steps), p.cost);
       progress(i, to_simulate[i] ? std::string(stage) : "reuse " + p.trajectory.string() + " (complete, same scene sha256)");
-      produce(p, to_simulate[i], simulate_args, what, run);
+      produce(p, to_simulate[i], produce_options, what, run);
       if (to_simulate[i]) {
         const std::lock_guard<std::mutex> hold(lock);
         measured_cost += p.cost;
@@ -346,7 +380,7 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
       }
     } else {
       progress(i, "import " + std::to_string(c.dumps.size()) + " dump file(s)");
-      produce(p, true, progress_args, what, run);
+      produce(p, true, produce_options, what, run);
     }
     progress(i, "analyze");
     const Stopwatch sw;

@@ -104,14 +104,19 @@ void plan_campaign(const RunnerOptions& options, CampaignPlan& plan);
 // the expected rate (cost_estimate.h).
 struct DryRunCase {
   std::string action;  // simulate | reuse | import | "blocked: PATH REASON"
-  int cpus = 1;        // the cores it gets: its resources' cpus (slurm), or the local threads
+  int cpus = 1;        // the cores it gets: its resources' cpus (slurm), or the local threads; LIGGGHTS: its ranks
   double seconds = 0;  // its estimated wall time when simulated (0 otherwise)
+  double core_hours = 0;  // at its engine's rate
 };
 struct DryRun {
   std::vector<DryRunCase> cases;  // as plan.realisations
   double pending_cost = 0;        // grain-sphere steps still to simulate
-  RateEstimate rate;
+  double pending_liggghts_cost = 0;  // of which by LIGGGHTS
+  RateEstimate rate;              // minimal_dem's
+  RateEstimate liggghts_rate;     // LIGGGHTS's (used when a case has engine = "liggghts")
+  bool liggghts = false;          // some case has
   int cores = 1;                  // of this machine (the local executor's)
+  const RateEstimate& rate_of(const CasePlan& p) const { return p.liggghts() ? liggghts_rate : rate; }
 };
 DryRun dry_run(const CampaignPlan& plan, const RunnerOptions& options);
 void print_dry_run(const CampaignPlan& plan, const DryRun& dry, const RunnerOptions& options, std::ostream& os);

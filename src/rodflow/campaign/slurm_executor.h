@@ -4,11 +4,14 @@
 //     (realisation_commands.h: exactly what the local executor runs, on the same files), the
 //     simulation with --threads = its cpus and --checkpoint <name>.checkpoint.h5 --resume, so
 //     that a job killed (scancel, time limit, preemption) and submitted again continues from its
-//     checkpoint; its job id in <name>.job.id, its output appended to <name>.job.log;
+//     checkpoint; a LIGGGHTS case asks --ntasks = its ranks (one cpu each) and runs LIGGGHTS with
+//     `srun -n ranks` ([executor.slurm] srun: its further options), again from the start when
+//     submitted again; its job id in <name>.job.id, its output appended to <name>.job.log;
 //   - then a fit and report job (report.job.sh), --dependency=afterok on the realisations'
 //     jobs, which runs `rodflow reproduce --report-only` (every trajectory and analysis reused);
 //   - resources from the manifest ([defaults.resources], [case.resources]: cpus, time),
-//     placement from [executor.slurm] (partition, account, sbatch = [...]) and the command line.
+//     placement from [executor.slurm] (partition, account, sbatch = [...], srun = [...]) and the
+//     command line.
 // A realisation's state (campaign_state) comes from squeue (pending, running) and the work
 // directory (done: its analysis is there and its trajectory complete; failed: a job was
 // submitted and neither holds, with sacct's state where accounting answers and the log's last
@@ -50,7 +53,8 @@ std::filesystem::path job_file(const std::filesystem::path& work, const std::str
 struct JobScript {
   std::string name;       // --job-name
   std::filesystem::path log;
-  int cpus = 1;
+  int tasks = 1;  // --ntasks (a LIGGGHTS case: its ranks)
+  int cpus = 1;   // --cpus-per-task
   std::optional<std::string> time;
   SlurmSettings settings;
   std::filesystem::path directory;  // cd here first (the submitting directory: relative paths hold)

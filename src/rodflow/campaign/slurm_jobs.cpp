@@ -35,6 +35,7 @@ SlurmSettings settings_of(const CampaignPlan& plan, const RunnerOptions& o) {
   if (!o.slurm.partition.empty()) s.partition = o.slurm.partition;
   if (!o.slurm.account.empty()) s.account = o.slurm.account;
   append(s.sbatch, o.slurm.sbatch);
+  append(s.srun, o.slurm.srun);
   return s;
 }
 
@@ -75,7 +76,7 @@ std::string format_job_script(const JobScript& j) {
   os << "#SBATCH --job-name=" << j.name << "\n";
   os << "#SBATCH --output=" << fs::absolute(j.log).string() << "\n";
   os << "#SBATCH --open-mode=append\n";
-  os << "#SBATCH --ntasks=1\n";
+  os << "#SBATCH --ntasks=" << j.tasks << "\n";
   os << "#SBATCH --cpus-per-task=" << j.cpus << "\n";
   if (j.time) os << "#SBATCH --time=" << *j.time << "\n";
   if (!j.settings.partition.empty()) os << "#SBATCH --partition=" << j.settings.partition << "\n";
@@ -98,24 +99,24 @@ JobScript realisation_job(const CampaignPlan& plan, const CasePlan& p, const Run
   JobScript j;
   j.name = plan.manifest.name + "." + p.name;
   j.log = job_file(plan.work, p.name, "log");
-  j.cpus = p.spec->resources.cpus.value_or(1);
+  // A LIGGGHTS case: one task per rank, one cpu each (srun -n ranks); minimal_dem: one task of
+  // `cpus` threads.
+  j.tasks = p.liggghts() ? p.spec->ranks : 1;
+  j.cpus = p.liggghts() ? 1 : p.spec->resources.cpus.value_or(1);
   j.time = p.spec->resources.time;
   j.settings = settings_of(plan, o);
   j.directory = fs::current_path();
   j.rodflow = process::self_executable();
-  const Args progress = o.child_progress == ProgressMode::kQuiet
-                            ? Args{"--quiet"}
-                            : Args{"--progress-interval", interval_text(o.progress_interval)};
-  if (p.spec->simulated) {
-    if (simulate) {
-      Args extra{"--threads", std::to_string(j.cpus)};
-      append(extra, progress);
-      append(extra, {"--checkpoint", (plan.work / (p.name + ".checkpoint.h5")).string(), "--resume"});
-      j.commands.push_back(produce_command(p, extra));
-    }
-  } else {
-    j.commands.push_back(produce_command(p, progress));
-  }
+  ProduceOptions produce;
+  produce.progress = o.child_progress == ProgressMode::kQuiet
+                         ? Args{"--quiet"}
+                         : Args{"--progress-interval", interval_text(o.progress_interval)};
+  produce.threads = j.cpus;
+  produce.checkpoint = true;  // minimal_dem resumes; a LIGGGHTS run starts again
+  produce.launcher = io::Launcher::kSrun;
+  produce.launcher_args = j.settings.srun;
+  if (!p.spec->simulated || simulate)
+    for (const SelfCommand& c : produce_commands(p, produce)) j.commands.push_back(c);
   j.commands.push_back(analyze_command(p));
   return j;
 }

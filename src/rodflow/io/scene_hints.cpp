@@ -62,6 +62,11 @@ void apply_scene_file(const std::filesystem::path& path, schema::SceneParameters
   set("scene", "aspect_ratio", "aspect_ratio");
   set("scene", "ly", "ly");
   set("scene", "v_tilde", "v_tilde");
+  set("scene", "mu_p", "mu_p");
+  set("scene", "mu_w", "mu_w");
+  set("scene", "m_tilde", "m_tilde");
+  set("scene", "psi_deg", "psi_deg");
+  set("run", "seed", "seed");
   if (auto lx = t["scene"]["lx"].value<double>(); lx && *lx > 0 && !scene.numbers.count("lx")) scene.numbers["lx"] = *lx;
   if (!scene.strings.count("kind"))
     if (auto k = t["scene"]["kind"].value<std::string>()) scene.strings["kind"] = *k;

@@ -23,7 +23,8 @@ struct SceneHints {
 SceneHints read_scene_hints(const std::filesystem::path& path);
 
 // The scene keys `rodflow analyze --scene` takes where the trajectory has none: shear_start =
-// [run] settle_time (the drive starts after the deposition), aspect_ratio, ly, v_tilde, lx (when
+// [run] settle_time (the drive starts after the deposition), aspect_ratio, ly, v_tilde, mu_p,
+// mu_w, m_tilde, psi_deg, seed (the case table's columns and the series of the report), lx (when
 // > 0) and kind. The file is validated by scene::load_file before this is called.
 void apply_scene_file(const std::filesystem::path& path, schema::SceneParameters& scene);
 
