@@ -38,6 +38,9 @@ void register_inspect(CLI::App& root) {
     j["schema_version"] = std::to_string(reader.version().major) + "." + std::to_string(reader.version().minor);
     j["source"] = h.provenance.source;
     j["created"] = h.provenance.created;
+    j["author"] = h.author;
+    if (h.scale.known())
+      j["scale"] = {{"d_m", h.scale.length_m}, {"sqrt_d_over_g_s", h.scale.time_s}, {"m_kg", h.scale.mass_kg}};
     j["frames"] = frames;
     j["time_first"] = frames ? reader.times().front() : 0.0;
     j["time_last"] = frames ? reader.times().back() : 0.0;
@@ -92,8 +95,8 @@ void register_inspect(CLI::App& root) {
       std::cout << j.dump(2) << "\n";
       return;
     }
-    std::printf("%s: rodflow trajectory, schema %s, from %s\n", opt->path.c_str(),
-                j["schema_version"].get<std::string>().c_str(), h.provenance.source.c_str());
+    std::printf("%s: rodflow trajectory, schema %s, from %s, author %s\n", opt->path.c_str(),
+                j["schema_version"].get<std::string>().c_str(), h.provenance.source.c_str(), h.author.c_str());
     std::printf("frames %zu, t = %.6g .. %.6g (steps %lld .. %lld)\n", frames, j["time_first"].get<double>(),
                 j["time_last"].get<double>(), static_cast<long long>(j["step_first"].get<std::int64_t>()),
                 static_cast<long long>(j["step_last"].get<std::int64_t>()));
@@ -105,6 +108,11 @@ void register_inspect(CLI::App& root) {
     for (std::size_t w = 0; w < h.walls.size(); ++w)
       std::printf("wall %s (%s)%s\n", h.walls[w].name.c_str(), h.walls[w].kind.c_str(),
                   frames ? (", z at last frame " + std::to_string(last.walls[w].position[2])).c_str() : "");
+    if (h.scale.known()) {
+      std::printf("units: 1 d = %.10g m, 1 sqrt(d/g) = %.10g s", h.scale.length_m, h.scale.time_s);
+      if (h.scale.mass_kg > 0) std::printf(", 1 m = %.10g kg", h.scale.mass_kg);
+      std::printf("\n");
+    }
     for (const auto& n : h.provenance.notes) std::printf("note: %s\n", n.c_str());
     if (!opt->observables) return;
     for (std::size_t c = 0; c < columns.size(); ++c) std::printf("%s%s", c ? "," : "", columns[c].c_str());

@@ -21,6 +21,7 @@ void register_simulate(CLI::App& root) {
     int threads = -1;
     int neighbor_check_every = 1;
     bool json = false;
+    std::string author;
     ProgressFlags progress;
   };
   auto opt = std::make_shared<Options>();
@@ -41,6 +42,7 @@ void register_simulate(CLI::App& root) {
   cmd->add_option("--neighbor-check-every", opt->neighbor_check_every,
                   "check the Verlet list every K steps instead of every step (faster, unsafe for fast grains: "
                   "the skin guard reports it)");
+  cmd->add_option("--author", opt->author, "the trajectory's H5MD author (default: $USER)");
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
   add_progress_options(cmd, opt->progress);
   cmd->callback([opt] {
@@ -53,6 +55,7 @@ void register_simulate(CLI::App& root) {
     if (opt->threads >= 0) o.threads = opt->threads;
     o.neighbor_check_every = opt->neighbor_check_every;
     o.command_line = command_line();
+    o.author = opt->author;
     std::string why;
     if (!o.IsValid(&why)) throw UsageError("simulate: " + why);
     auto meter = std::make_shared<ProgressMeter>(opt->progress.options());

@@ -1,20 +1,28 @@
 // Trajectory schema: write -> read -> equal (every field, bit for bit), a writer killed after k
 // frames leaves k readable frames, restarts append after a kept prefix, and readers refuse files
-// that are not rodflow trajectories or carry an unknown major schema version.
-#include "rodflow/schema/h5md_file.h"
-
+// that are not rodflow trajectories or carry an unknown major schema version. The H5MD points of
+// schema 1.1 (scalar dimension, hard-linked step/time, units, author); files of schema 1.0 read
+// and appended to; H5MD files of other programs read when they carry what rodflow needs, and
+// refused naming what they lack. (tests/schema/test_h5md_readers.cpp checks the layout with h5py
+// and MDAnalysis.)
 #include <hdf5.h>
 #include <sys/mount.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "rodflow/common/error.h"
+#include "rodflow/schema/h5md_file.h"
+#include "rodflow/version.h"
 #include "test_util.h"
 
 namespace rodflow::schema {
@@ -41,6 +49,8 @@ TrajectoryHeader make_header(std::size_t n) {
   h.provenance.inputs.push_back({"a.txt", std::string(64, 'a'), 12});
   h.provenance.notes = {"note one", "note two"};
   h.provenance.created = "2026-12-14T00:00:00Z";
+  h.author = "Ada Lovelace";
+  h.scale = {0.002, 0.014278431229270643, 1.0471975511965976e-05};
   return h;
 }
 
@@ -114,6 +124,13 @@ TEST(H5mdFile, RoundTripIsExact) {
   EXPECT_EQ(g.provenance.notes, h.provenance.notes);
   EXPECT_EQ(g.provenance.inputs[0].sha256, h.provenance.inputs[0].sha256);
   EXPECT_EQ(g.provenance.inputs[0].bytes, 12u);
+  EXPECT_EQ(g.author, h.author);
+  EXPECT_FALSE(g.time_is_step);
+  // The SI sizes are written as "0.002 m" with 10 significant digits.
+  constexpr double kTenDigits = 1e-9;
+  EXPECT_NEAR(g.scale.length_m / h.scale.length_m, 1.0, kTenDigits);
+  EXPECT_NEAR(g.scale.time_s / h.scale.time_s, 1.0, kTenDigits);
+  EXPECT_NEAR(g.scale.mass_kg / h.scale.mass_kg, 1.0, kTenDigits);
   for (int k = 0; k < 5; ++k) expect_equal(r.read(k), make_frame(h, k));
   EXPECT_EQ(r.times()[3], 0.06);
   int visited = 0;
@@ -324,6 +341,347 @@ TEST(H5mdFile, FullDiskIsOneLineErrorAndExitDoesNotCrash) {
   EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   EXPECT_NE(message.find(path.string()), std::string::npos) << message;
   EXPECT_NE(message.find("No space left on device"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace rodflow::schema
+
+// ---- schema 1.1: the H5MD points, schema 1.0 files, other programs' files ------------------
+namespace rodflow::schema {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Read with the HDF5 C API directly, not through the codec under test.
+struct File {
+  hid_t id;
+  explicit File(const fs::path& p, unsigned mode = H5F_ACC_RDONLY) : id(H5Fopen(p.c_str(), mode, H5P_DEFAULT)) {}
+  ~File() { H5Fclose(id); }
+};
+
+// A fixed- or variable-length string attribute of obj (a path), or "<none>".
+std::string text(hid_t file, const std::string& obj, const char* name) {
+  if (H5Aexists_by_name(file, obj.c_str(), name, H5P_DEFAULT) <= 0) return "<none>";
+  hid_t a = H5Aopen_by_name(file, obj.c_str(), name, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t t = H5Aget_type(a);
+  std::string out;
+  if (H5Tis_variable_str(t) > 0) {
+    char* p = nullptr;
+    H5Aread(a, t, &p);
+    out = p ? p : "";
+    H5free_memory(p);
+  } else {
+    std::vector<char> buf(H5Tget_size(t) + 1, '\0');
+    H5Aread(a, t, buf.data());
+    out = buf.data();
+  }
+  H5Tclose(t);
+  H5Aclose(a);
+  return out;
+}
+
+haddr_t address(hid_t file, const std::string& path) {
+  H5O_info_t info;
+  return H5Oget_info_by_name(file, path.c_str(), &info, H5P_DEFAULT) < 0 ? HADDR_UNDEF : info.addr;
+}
+unsigned links(hid_t file, const std::string& path) {
+  H5O_info_t info;
+  return H5Oget_info_by_name(file, path.c_str(), &info, H5P_DEFAULT) < 0 ? 0 : info.rc;
+}
+
+fs::path write_file(const fs::path& path, const TrajectoryHeader& h, int frames) {
+  TrajectoryWriter w(path, h);
+  for (int k = 0; k < frames; ++k) w.append(make_frame(h, k));
+  return path;
+}
+
+// Every time-dependent element of a make_header file.
+std::vector<std::string> elements() {
+  return {"/particles/clumps/position",    "/particles/clumps/velocity",
+          "/particles/clumps/orientation", "/particles/clumps/angular_velocity",
+          "/particles/clumps/image",       "/particles/clumps/box/edges",
+          "/walls/bottom/position",        "/walls/bottom/velocity",
+          "/walls/bottom/force",           "/walls/side_lo/position",
+          "/walls/side_lo/velocity",       "/walls/side_lo/force",
+          "/observables/kinetic_energy",   "/observables/max_overlap"};
+}
+
+TEST(H5mdSchema11, ScalarDimensionAndOneHardLinkedStepAndTime) {
+  test::TempDir dir;
+  const auto h = make_header(3);
+  const auto path = write_file(dir / "l.h5", h, 4);
+  {
+    File f(path);
+    hid_t a = H5Aopen_by_name(f.id, "/particles/clumps/box", "dimension", H5P_DEFAULT, H5P_DEFAULT);
+    hid_t space = H5Aget_space(a);
+    EXPECT_EQ(H5Sget_simple_extent_type(space), H5S_SCALAR);
+    std::int32_t dim = 0;
+    H5Aread(a, H5T_NATIVE_INT32, &dim);
+    EXPECT_EQ(dim, 3);
+    H5Sclose(space);
+    H5Aclose(a);
+    const auto clock_step = address(f.id, "/particles/clumps/position/step");
+    const auto clock_time = address(f.id, "/particles/clumps/position/time");
+    ASSERT_NE(clock_step, HADDR_UNDEF);
+    for (const auto& e : elements()) {
+      EXPECT_EQ(address(f.id, e + "/step"), clock_step) << e;
+      EXPECT_EQ(address(f.id, e + "/time"), clock_time) << e;
+    }
+    // One dataset with a name per element: no copies left anywhere.
+    EXPECT_EQ(links(f.id, "/particles/clumps/position/step"), elements().size());
+    EXPECT_EQ(links(f.id, "/particles/clumps/position/time"), elements().size());
+  }
+  TrajectoryReader r(path);
+  EXPECT_EQ(r.version().minor, kSchemaMinor);
+  ASSERT_EQ(r.frames(), 4u);
+  for (int k = 0; k < 4; ++k) expect_equal(r.read(k), make_frame(h, k));
+}
+
+TEST(H5mdSchema11, UnitAttributesAsTheUnitsModuleWritesThem) {
+  test::TempDir dir;
+  const auto path = write_file(dir / "u.h5", make_header(2), 1);
+  File f(path);
+  const std::map<std::string, std::string> expected = {
+      {"/particles/clumps/position/value", "d"},
+      {"/particles/clumps/position/time", "tau"},
+      {"/particles/clumps/velocity/value", "d tau-1"},
+      {"/particles/clumps/angular_velocity/value", "tau-1"},
+      {"/particles/clumps/box/edges/value", "d"},
+      {"/particles/clumps/box/origin", "d"},
+      {"/particles/clumps/mass", "m"},
+      {"/particles/clumps/inertia", "m d+2"},
+      {"/templates/0/offsets", "d"},
+      {"/templates/0/radii", "d"},
+      {"/walls/bottom/position/value", "d"},
+      {"/walls/bottom/velocity/value", "d tau-1"},
+      {"/walls/bottom/force/value", "m d tau-2"},
+      {"/observables/kinetic_energy/value", "m d+2 tau-2"},
+      {"/observables/max_overlap/value", "d"},
+      // Dimensionless: no unit, as the units module asks units only of dimensionful data.
+      {"/particles/clumps/orientation/value", "<none>"},
+      {"/particles/clumps/image/value", "<none>"},
+      {"/particles/clumps/position/step", "<none>"},
+  };
+  for (const auto& [obj, unit] : expected) EXPECT_EQ(text(f.id, obj, "unit"), unit) << obj;
+  EXPECT_EQ(text(f.id, "/h5md/modules/units", "system"), "rodflow reduced");
+  EXPECT_EQ(text(f.id, "/h5md/modules/units", "tau"), "sqrt(d/g), g the gravitational acceleration");
+  EXPECT_EQ(text(f.id, "/h5md/modules/units", "d_si"), "0.002 m");
+  EXPECT_EQ(text(f.id, "/h5md/modules/units", "tau_si"), "0.01427843123 s");
+  EXPECT_EQ(text(f.id, "/h5md/modules/units", "m_si"), "1.047197551e-05 kg");
+}
+
+TEST(H5mdSchema11, TimeAsStepNumberHasNoUnitAndUnknownScaleNoSiSizes) {
+  test::TempDir dir;
+  auto h = make_header(2);
+  h.time_is_step = true;
+  h.scale = {};
+  const auto path = write_file(dir / "s.h5", h, 2);
+  {
+    File f(path);
+    EXPECT_EQ(text(f.id, "/particles/clumps/position/time", "unit"), "<none>");
+    EXPECT_EQ(text(f.id, "/h5md/modules/units", "d_si"), "<none>");
+    EXPECT_EQ(text(f.id, "/h5md/modules/units", "system"), "rodflow reduced");
+  }
+  TrajectoryReader r(path);
+  EXPECT_TRUE(r.header().time_is_step);
+  EXPECT_FALSE(r.header().scale.known());
+}
+
+TEST(H5mdSchema11, AuthorFromTheWriterElseTheEnvironment) {
+  test::TempDir dir;
+  auto h = make_header(2);
+  const char* saved = std::getenv("USER");
+  const std::string user = saved ? saved : "";
+  setenv("USER", "rodflow-test-author", 1);
+  h.author = "";
+  const auto from_env = write_file(dir / "e.h5", h, 1);
+  h.author = "Ada Lovelace";
+  const auto given = write_file(dir / "g.h5", h, 1);
+  if (saved)
+    setenv("USER", user.c_str(), 1);
+  else
+    unsetenv("USER");
+  File e(from_env), g(given);
+  EXPECT_EQ(text(e.id, "/h5md/author", "name"), "rodflow-test-author");
+  EXPECT_EQ(text(g.id, "/h5md/author", "name"), "Ada Lovelace");
+  EXPECT_EQ(text(g.id, "/h5md/creator", "name"), "rodflow");
+  EXPECT_EQ(text(g.id, "/h5md/creator", "version"), rodflow::kVersion);
+  EXPECT_EQ(TrajectoryReader(from_env).header().author, "rodflow-test-author");
+}
+
+// The fuzz seed is a two-frame import written by rodflow before schema 1.1: a one-element
+// dimension, a step/time copy per element, no units.
+fs::path schema_1_0_file() { return test::data_dir().parent_path() / "tests/fuzz/corpus/trajectory/val_b_2frames.h5"; }
+
+TEST(H5mdSchema11, ReadsSchema10FilesAndAppendsToThem) {
+  const fs::path old = schema_1_0_file();
+  {
+    File f(old);
+    hid_t a = H5Aopen_by_name(f.id, "/particles/clumps/box", "dimension", H5P_DEFAULT, H5P_DEFAULT);
+    hid_t space = H5Aget_space(a);
+    ASSERT_EQ(H5Sget_simple_extent_type(space), H5S_SIMPLE) << "the seed is no longer a schema 1.0 file";
+    H5Sclose(space);
+    H5Aclose(a);
+    ASSERT_NE(address(f.id, "/particles/clumps/velocity/step"), address(f.id, "/particles/clumps/position/step"));
+  }
+  const TrajectoryReader r(old);
+  EXPECT_EQ(r.version().major, 1);
+  EXPECT_EQ(r.version().minor, 0);
+  ASSERT_EQ(r.frames(), 2u);
+  EXPECT_FALSE(r.header().scale.known());
+  const Frame second = r.read(1);
+  // A restart appends to it: every element keeps writing its own step and time.
+  test::TempDir dir;
+  const fs::path copy = dir / "old.h5";
+  fs::copy_file(old, copy);
+  {
+    auto w = TrajectoryWriter::reopen(copy, 1);
+    Frame f = second;
+    f.step += 777;
+    f.time += 1.5;
+    w.append(f);
+  }
+  const TrajectoryReader again(copy);
+  ASSERT_EQ(again.frames(), 2u);
+  EXPECT_EQ(again.read(1).step, second.step + 777);
+  EXPECT_EQ(again.read(1).position, second.position);
+  File f(copy);
+  for (const char* e :
+       {"/particles/clumps/velocity/step", "/particles/clumps/box/edges/step", "/observables/kinetic_energy/step"}) {
+    hid_t set = H5Dopen2(f.id, e, H5P_DEFAULT);
+    ASSERT_GE(set, 0) << e;
+    std::vector<std::int64_t> steps(2);
+    H5Dread(set, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, steps.data());
+    H5Dclose(set);
+    EXPECT_EQ(steps[1], second.step + 777) << e;
+  }
+}
+
+// A rodflow file without everything that is rodflow's own: the module, walls, observables,
+// parameters; another creator.
+void strip_to_plain_h5md(const fs::path& path) {
+  File f(path, H5F_ACC_RDWR);
+  for (const char* p : {"/h5md/modules/rodflow", "/walls", "/observables", "/parameters"})
+    H5Ldelete(f.id, p, H5P_DEFAULT);
+  hid_t creator = H5Gopen2(f.id, "/h5md/creator", H5P_DEFAULT);
+  for (const auto& [name, value] : {std::pair{"name", "other code"}, std::pair{"version", "0.1"}}) {
+    H5Adelete(creator, name);
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, std::strlen(value) + 1);
+    hid_t s = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate2(creator, name, t, s, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, t, value);
+    H5Aclose(a);
+    H5Sclose(s);
+    H5Tclose(t);
+  }
+  H5Gclose(creator);
+}
+
+std::array<double, 3> axis_of(const double* q) {
+  const double w = q[0], x = q[1], y = q[2], z = q[3];
+  return {1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)};
+}
+
+TEST(H5mdForeign, ReadsAPlainH5mdFileThatCarriesPositionsOrientationsAndTheLayout) {
+  test::TempDir dir;
+  auto h = make_header(6);
+  const auto path = write_file(dir / "plain.h5", h, 3);
+  strip_to_plain_h5md(path);
+  {
+    const TrajectoryReader r(path);
+    EXPECT_EQ(r.version().major, 0);
+    ASSERT_EQ(r.frames(), 3u);
+    const auto& g = r.header();
+    EXPECT_EQ(g.id, h.id);
+    EXPECT_EQ(g.mass, h.mass);
+    EXPECT_EQ(g.templates[0].offsets, h.templates[0].offsets);
+    EXPECT_TRUE(g.walls.empty());
+    EXPECT_TRUE(g.observables.empty());
+    EXPECT_EQ(g.provenance.source, "h5md file");
+    EXPECT_EQ(g.provenance.code_version, "other code 0.1");
+    EXPECT_EQ(g.author, h.author);
+    for (int k = 0; k < 3; ++k) {
+      const Frame a = r.read(k), b = make_frame(h, k);
+      EXPECT_EQ(a.step, b.step);
+      EXPECT_EQ(a.time, b.time);
+      EXPECT_EQ(a.box_edges, b.box_edges);
+      EXPECT_EQ(a.position, b.position);
+      EXPECT_EQ(a.velocity, b.velocity);
+      EXPECT_EQ(a.orientation, b.orientation);
+      EXPECT_EQ(a.angular_velocity, b.angular_velocity);
+      EXPECT_EQ(a.image, b.image);
+    }
+  }
+  // Rod axes (T, N, 3) in place of quaternions (H5MD proposal 0104), and no velocities.
+  {
+    File f(path, H5F_ACC_RDWR);
+    H5Ldelete(f.id, "/particles/clumps/orientation", H5P_DEFAULT);
+    H5Ldelete(f.id, "/particles/clumps/velocity", H5P_DEFAULT);
+    hid_t g = H5Gcreate2(f.id, "/particles/clumps/orientation", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Lcreate_hard(f.id, "/particles/clumps/position/step", g, "step", H5P_DEFAULT, H5P_DEFAULT);
+    std::vector<double> axes;
+    for (int k = 0; k < 3; ++k) {
+      const Frame b = make_frame(h, k);
+      for (std::size_t i = 0; i < h.bodies(); ++i) {
+        const auto u = axis_of(&b.orientation[4 * i]);
+        const double norm = std::sqrt(
+            b.orientation[4 * i] * b.orientation[4 * i] + b.orientation[4 * i + 1] * b.orientation[4 * i + 1] +
+            b.orientation[4 * i + 2] * b.orientation[4 * i + 2] + b.orientation[4 * i + 3] * b.orientation[4 * i + 3]);
+        for (double c : u) axes.push_back(c / (norm * norm));  // make_frame's quaternions are not unit
+      }
+    }
+    const hsize_t dims[3] = {3, h.bodies(), 3};
+    hid_t space = H5Screate_simple(3, dims, nullptr);
+    hid_t set = H5Dcreate2(g, "value", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, axes.data());
+    H5Dclose(set);
+    H5Sclose(space);
+    H5Gclose(g);
+  }
+  const TrajectoryReader r(path);
+  const Frame a = r.read(2), b = make_frame(h, 2);
+  EXPECT_TRUE(std::all_of(a.velocity.begin(), a.velocity.end(), [](double v) { return v == 0.0; }));
+  const auto& notes = r.header().provenance.notes;
+  EXPECT_NE(std::find(notes.begin(), notes.end(), "velocity: not in the file, zero"), notes.end());
+  for (std::size_t i = 0; i < h.bodies(); ++i) {
+    const auto u = axis_of(&a.orientation[4 * i]), v = axis_of(&b.orientation[4 * i]);
+    const double nv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(u[c], v[c] / nv, test::kRoundOff) << "body " << i;
+  }
+}
+
+TEST(H5mdForeign, RefusalNamesTheFileTheCreatorAndEverythingMissing) {
+  test::TempDir dir;
+  const auto path = write_file(dir / "poor.h5", make_header(4), 2);
+  strip_to_plain_h5md(path);
+  {
+    File f(path, H5F_ACC_RDWR);
+    H5Ldelete(f.id, "/templates", H5P_DEFAULT);
+    H5Ldelete(f.id, "/particles/clumps/orientation", H5P_DEFAULT);
+    hid_t set = H5Dopen2(f.id, "/particles/clumps/position/value", H5P_DEFAULT);
+    H5Adelete(set, "unit");
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, 3);
+    hid_t s = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate2(set, "unit", t, s, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(a, t, "nm");
+    H5Aclose(a);
+    H5Sclose(s);
+    H5Tclose(t);
+    H5Dclose(set);
+  }
+  try {
+    TrajectoryReader r(path);
+    FAIL() << "expected a refusal";
+  } catch (const DataError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+    EXPECT_EQ(m.rfind(path.string() + ": an H5MD file written by other code 0.1", 0), 0u) << m;
+    EXPECT_NE(m.find("/templates (the bodies' sphere layout)"), std::string::npos) << m;
+    EXPECT_NE(m.find("/particles/clumps/orientation (body orientations"), std::string::npos) << m;
+    EXPECT_NE(m.find("/particles/clumps/position/value is in 'nm'"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

@@ -122,6 +122,24 @@ void hard_link(const std::string& file, hid_t loc, const std::string& target, co
         "cannot link " + link_name + " to " + target);
 }
 
+ObjectKind object_kind(hid_t loc, const std::string& name) {
+  if (!link_exists(loc, name)) return ObjectKind::kMissing;
+  H5O_info_t info;
+  if (H5Oget_info_by_name(loc, name.c_str(), &info, H5P_DEFAULT) < 0) return ObjectKind::kMissing;
+  if (info.type == H5O_TYPE_GROUP) return ObjectKind::kGroup;
+  if (info.type == H5O_TYPE_DATASET) return ObjectKind::kDataset;
+  return ObjectKind::kOther;
+}
+
+bool same_object(hid_t loc, const std::string& a, const std::string& b) {
+  if (!link_exists(loc, a) || !link_exists(loc, b)) return false;
+  H5O_info_t ia, ib;
+  if (H5Oget_info_by_name(loc, a.c_str(), &ia, H5P_DEFAULT) < 0 ||
+      H5Oget_info_by_name(loc, b.c_str(), &ib, H5P_DEFAULT) < 0)
+    return false;
+  return ia.fileno == ib.fileno && ia.addr == ib.addr;
+}
+
 // ------------------------------------------------------------------ attributes
 bool attribute_exists(hid_t obj, const std::string& name) { return H5Aexists(obj, name.c_str()) > 0; }
 

@@ -61,6 +61,12 @@ std::string object_name(hid_t obj);
 std::vector<std::string> child_groups(const std::string& file, hid_t loc, const std::string& name);
 // A second name (hard link) for the object at target.
 void hard_link(const std::string& file, hid_t loc, const std::string& target, const std::string& link_name);
+// What a name below loc is (kMissing when a component of the path does not exist).
+enum class ObjectKind { kMissing, kGroup, kDataset, kOther };
+ObjectKind object_kind(hid_t loc, const std::string& name);
+// True when the two names (relative to loc or absolute) lead to the same object (hard links);
+// false when either is missing.
+bool same_object(hid_t loc, const std::string& a, const std::string& b);
 
 // ------------------------------------------------------------------ attributes
 bool attribute_exists(hid_t obj, const std::string& name);

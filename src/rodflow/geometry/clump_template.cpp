@@ -132,4 +132,14 @@ ClumpTemplate make_clump_template(double R, int spheres, double diameter) {
   return t;
 }
 
+std::array<double, 4> quaternion_from_axis(const std::array<double, 3>& u) {
+  // q = (1 + e_x.u, e_x x u) normalised: the rotation by the angle between e_x and u about
+  // their common normal. For u = -e_x any perpendicular axis will do: pi about z.
+  const double w = 1.0 + u[0];
+  if (w < 1e-12) return {0.0, 0.0, 0.0, 1.0};
+  const double qy = -u[2], qz = u[1];
+  const double s = 1.0 / std::sqrt(w * w + qy * qy + qz * qz);
+  return {w * s, 0.0, qy * s, qz * s};
+}
+
 }  // namespace rodflow::geometry

@@ -58,4 +58,8 @@ int default_sphere_count(double aspect_ratio);
 // a count < 1 or above kMaxTemplateSpheres, a single sphere with R != 1, or a spacing >= d (spheres would not touch).
 ClumpTemplate make_clump_template(double aspect_ratio, int spheres = 0, double diameter = 1.0);
 
+// The minimal rotation taking the body x axis (1,0,0), the rod axis, to the unit vector u, as a
+// body-to-space quaternion (w, x, y, z); pi about z for u = -x.
+std::array<double, 4> quaternion_from_axis(const std::array<double, 3>& u);
+
 }  // namespace rodflow::geometry

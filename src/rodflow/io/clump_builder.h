@@ -115,6 +115,6 @@ class ClumpBuilder {
 };
 
 // The minimal rotation taking body x = (1,0,0) to the unit vector u, as (w, x, y, z).
-std::array<double, 4> quaternion_from_axis(const std::array<double, 3>& u);
+using geometry::quaternion_from_axis;
 
 }  // namespace rodflow::io

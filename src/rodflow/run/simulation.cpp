@@ -122,7 +122,7 @@ SimulateSummary run_scene(const SimulateOptions& o, TrajectoryOutput& out) {
   dem::Run run(s);
   dem::System& sys = run.system();
   sys.set_neighbor_check_every(o.neighbor_check_every);
-  const schema::TrajectoryHeader header = make_header(run, {o.scene.string(), text, o.command_line});
+  const schema::TrajectoryHeader header = make_header(run, {o.scene.string(), text, o.command_line, o.author});
   double e0 = total_energy(sys);
   schema::TrajectoryWriter* writer = nullptr;
   schema::Frame frame;

@@ -42,6 +42,7 @@ struct SimulateOptions {
   std::optional<int> threads;                 // unset: the scene's; 0: all cores
   int neighbor_check_every = 1;
   std::string command_line;  // for the trajectory's provenance
+  std::string author;        // the trajectory's H5MD author (empty: $USER, schema::author_from_environment())
   // Notices and warnings, one line each ("notice: ...", "warning: ...", "resuming from ...").
   std::function<void(const std::string&)> notice;
   // Called after every frame when set.

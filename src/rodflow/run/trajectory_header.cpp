@@ -150,6 +150,7 @@ schema::TrajectoryHeader make_header(const dem::Run& run, const HeaderSource& so
   h.provenance.inputs.push_back(
       {source.scene_path, sha256_hex(source.scene_toml), static_cast<std::uint64_t>(source.scene_toml.size())});
   h.provenance.command_line = source.command_line;
+  h.author = source.author;
   h.provenance.code_version = std::string("rodflow ") + kVersion;
   h.provenance.created = utc_timestamp();
   h.provenance.notes.push_back("effective mass: " + scene::to_string(s.effective_mass) +

@@ -38,6 +38,7 @@ struct HeaderSource {
   std::string scene_path;    // the scene file as the user named it
   std::string scene_toml;    // its text
   std::string command_line;  // the command as typed
+  std::string author = "";   // the H5MD author (empty: schema::author_from_environment())
 };
 
 // The header of the trajectory of a prepared (not yet advanced) run.

@@ -3,18 +3,21 @@
 // (time series), h5md_writer.cpp and h5md_reader.cpp.
 //
 // Layout:
-//   /h5md                         version [1,1]; author/, creator/ (rodflow, version)
+//   /h5md                         version [1,1]; author/ (name), creator/ (rodflow, version)
 //   /h5md/modules/rodflow         version [major, minor] of this schema; frames_committed
-//   /particles/clumps/box         dimension 3, boundary [3]; origin; edges/{step,time,value (T,3,3)}
+//   /h5md/modules/units           version [1,0], system "rodflow reduced", symbols (reduced_units.h)
+//   /particles/clumps/box         dimension 3 (scalar), boundary [3]; origin; edges/{step,time,value (T,3,3)}
 //   /particles/clumps/<element>   {step (T), time (T), value (T,N,k)} for position, velocity,
-//                                 orientation (w,x,y,z), angular_velocity, image (periodic only)
+//                                 orientation (w,x,y,z), angular_velocity, image (periodic only);
+//                                 every element's step and time are hard links to position's
 //   /particles/clumps/{id, species, mass, inertia}   time-independent
 //   /templates/<k>                attributes + offsets, radii
 //   /walls/<name>                 kind, description, geometry; {position, velocity, force}/{step,time,value}
 //   /observables/<name>           {step, time, value (T)}
 //   /parameters/scene             numbers and strings as attributes, toml text
 //   /parameters/provenance        source, inputs (path, sha256, bytes), command line, version, notes
-// Time-dependent values are chunked one frame per chunk, shuffled and gzip-compressed.
+// Time-dependent values are chunked one frame per chunk, shuffled and gzip-compressed. Every
+// dataset with a physical dimension has a `unit` attribute in the reduced units.
 //
 // Crash safety: each append writes every dataset of the frame, then bumps frames_committed and
 // flushes the file. A writer killed at any point leaves a file whose committed frames read back;
@@ -69,7 +72,10 @@ struct SchemaVersion {
 
 class TrajectoryReader {
  public:
-  // Opens and checks the file: H5MD root, rodflow module, schema major version.
+  // Opens and checks the file: H5MD root, rodflow module, schema major version (files of schema
+  // 1.0 read as well). An H5MD file without the rodflow module (another program's) is read
+  // through h5md_foreign.h when it carries what rodflow needs, else refused naming what is
+  // missing; its version() is 0.0.
   explicit TrajectoryReader(const std::filesystem::path& path);
   ~TrajectoryReader();
   TrajectoryReader(TrajectoryReader&&) noexcept;

@@ -11,6 +11,8 @@ inline constexpr const char* kAuthor = "author";
 inline constexpr const char* kCreator = "creator";
 inline constexpr const char* kModule = "/h5md/modules/rodflow";
 inline constexpr const char* kModuleBelowH5md = "modules/rodflow";
+inline constexpr const char* kUnitsModule = "/h5md/modules/units";
+inline constexpr const char* kUnitsModuleBelowH5md = "modules/units";
 inline constexpr const char* kClumps = "/particles/clumps";
 inline constexpr const char* kBox = "box";
 inline constexpr const char* kBoxEdges = "box/edges";
@@ -43,6 +45,9 @@ inline constexpr const char* kRadii = "radii";
 // Attributes.
 inline constexpr const char* kVersion = "version";  // /h5md [1,1]; the module [major, minor]
 inline constexpr const char* kName = "name";        // author, creator
+inline constexpr const char* kUnit = "unit";        // H5MD units module: on value, time and datasets
+inline constexpr const char* kSystem = "system";    // the units module's unit system
+inline constexpr const char* kSiSuffix = "_si";     // units module: <symbol>_si = "0.002 m"
 inline constexpr const char* kFramesCommitted = "frames_committed";
 inline constexpr const char* kDimension = "dimension";
 inline constexpr const char* kBoundary = "boundary";

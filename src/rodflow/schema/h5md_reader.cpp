@@ -1,13 +1,17 @@
 // TrajectoryReader (h5md_file.h): opens and checks a trajectory file, reads its header, the
-// committed frames' steps and times, and any frame on demand.
+// committed frames' steps and times, and any frame on demand; an H5MD file of another program
+// through h5md_foreign.h.
 #include <hdf5.h>
 
 #include <algorithm>
+#include <optional>
 
 #include "rodflow/common/error.h"
 #include "rodflow/common/hdf5_io.h"
 #include "rodflow/schema/h5md_file.h"
+#include "rodflow/schema/h5md_foreign.h"
 #include "rodflow/schema/h5md_header.h"
+#include "rodflow/schema/h5md_layout.h"
 #include "rodflow/schema/h5md_series.h"
 
 namespace rodflow::schema {
@@ -19,6 +23,7 @@ struct TrajectoryReader::Impl {
   TrajectoryHeader header;
   SchemaVersion version;
   h5md::Series series;
+  std::optional<h5md::ForeignSeries> foreign;  // an H5MD file of another program
   std::size_t frames = 0;
   std::vector<double> times;
   std::vector<std::int64_t> steps;
@@ -33,6 +38,15 @@ TrajectoryReader::TrajectoryReader(const std::filesystem::path& path) : impl_(st
   if (!std::filesystem::exists(path)) throw DataError(m.file + ": no such file");
   if (H5Fis_hdf5(path.c_str()) <= 0) throw DataError(m.file + ": not an HDF5 file");
   m.file_id = hdf5::check(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, m.file, "cannot open");
+  if (hdf5::link_exists(m.file_id.get(), h5md::kH5md) && !hdf5::link_exists(m.file_id.get(), h5md::kModule)) {
+    h5md::ForeignFile foreign = h5md::open_foreign(m.file, m.file_id.get());
+    m.header = std::move(foreign.header);
+    m.foreign = std::move(foreign.series);
+    m.frames = foreign.frames;
+    m.times = std::move(foreign.times);
+    m.steps = std::move(foreign.steps);
+    return;
+  }
   m.version = h5md::check_version(m.file, m.file_id.get());
   m.header = h5md::read_header(m.file, m.file_id.get());
   m.series = h5md::open_series(m.file, m.file_id.get(), m.header);
@@ -59,7 +73,10 @@ void TrajectoryReader::read(std::size_t i, Frame& f) const {
   f.resize(m.header);
   f.step = m.steps[i];
   f.time = m.times[i];
-  m.series.read(i, f, m.edges_buffer);
+  if (m.foreign)
+    m.foreign->read(i, f);
+  else
+    m.series.read(i, f, m.edges_buffer);
 }
 
 Frame TrajectoryReader::read(std::size_t i) const {

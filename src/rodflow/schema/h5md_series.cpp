@@ -2,32 +2,52 @@
 // created and opened in the layout of h5md_layout.h, written and read one frame at a time.
 #include "rodflow/schema/h5md_series.h"
 
+#include "rodflow/schema/h5md_header.h"
 #include "rodflow/schema/h5md_layout.h"
+#include "rodflow/schema/reduced_units.h"
 
 namespace rodflow::schema::h5md {
 
 using hdf5::Handle;
 
+namespace {
+const std::string kClock = std::string(kClumps) + "/" + kPosition;  // the element whose step/time all share
+}  // namespace
+
 TimeSeries TimeSeries::create(const std::string& file, hid_t group, hid_t type, std::vector<hsize_t> frame_dims,
-                              int gzip) {
+                              int gzip, const std::string& value_unit, const std::string& time_unit,
+                              const std::string& clock) {
   TimeSeries ts;
-  ts.step_ = hdf5::ExtendibleDataset::create(file, group, kStep, H5T_NATIVE_INT64, {}, 0);
-  ts.time_ = hdf5::ExtendibleDataset::create(file, group, kTime, H5T_NATIVE_DOUBLE, {}, 0);
+  if (clock.empty()) {
+    ts.step_ = hdf5::ExtendibleDataset::create(file, group, kStep, H5T_NATIVE_INT64, {}, 0);
+    ts.time_ = hdf5::ExtendibleDataset::create(file, group, kTime, H5T_NATIVE_DOUBLE, {}, 0);
+    write_dataset_unit(file, group, kTime, time_unit);
+  } else {
+    hdf5::hard_link(file, group, clock + "/" + kStep, kStep);
+    hdf5::hard_link(file, group, clock + "/" + kTime, kTime);
+    ts.own_clock_ = false;
+  }
   ts.value_ = hdf5::ExtendibleDataset::create(file, group, kValue, type, std::move(frame_dims), gzip);
+  write_dataset_unit(file, group, kValue, value_unit);
   return ts;
 }
 
-TimeSeries TimeSeries::open(const std::string& file, hid_t group, hid_t type) {
+TimeSeries TimeSeries::open(const std::string& file, hid_t group, hid_t type, const std::string& clock) {
   TimeSeries ts;
-  ts.step_ = hdf5::ExtendibleDataset::open(file, group, kStep, H5T_NATIVE_INT64);
-  ts.time_ = hdf5::ExtendibleDataset::open(file, group, kTime, H5T_NATIVE_DOUBLE);
+  ts.own_clock_ = clock.empty() || !hdf5::same_object(group, kStep, clock + "/" + kStep);
+  if (ts.own_clock_) {
+    ts.step_ = hdf5::ExtendibleDataset::open(file, group, kStep, H5T_NATIVE_INT64);
+    ts.time_ = hdf5::ExtendibleDataset::open(file, group, kTime, H5T_NATIVE_DOUBLE);
+  }
   ts.value_ = hdf5::ExtendibleDataset::open(file, group, kValue, type);
   return ts;
 }
 
 void TimeSeries::write(hsize_t index, std::int64_t step, double time, const void* data) {
-  step_.write_row(index, &step);
-  time_.write_row(index, &time);
+  if (own_clock_) {
+    step_.write_row(index, &step);
+    time_.write_row(index, &time);
+  }
   value_.write_row(index, data);
 }
 
@@ -66,29 +86,36 @@ void Series::read(hsize_t i, Frame& f, std::vector<double>& edges_buffer) const 
 Series create_series(const std::string& file, hid_t file_id, const TrajectoryHeader& h, int gzip) {
   Series s;
   const hsize_t n = h.bodies();
+  const std::string time_unit = h.time_is_step ? units::kNone : units::kTime;
   Handle clumps = hdf5::open_group(file, file_id, kClumps);
-  Handle edges = hdf5::create_group(file, clumps.get(), kBoxEdges);
-  s.edges = TimeSeries::create(file, edges.get(), H5T_NATIVE_DOUBLE, {3, 3}, 0);
-  auto element = [&](const char* name, hid_t type, hsize_t k) {
+  auto element = [&](const char* name, hid_t type, hsize_t k, const char* unit, const std::string& clock) {
     Handle g = hdf5::create_group(file, clumps.get(), name);
-    return TimeSeries::create(file, g.get(), type, {n, k}, gzip);
+    return TimeSeries::create(file, g.get(), type, {n, k}, gzip, unit, time_unit, clock);
   };
-  s.position = element(kPosition, H5T_NATIVE_DOUBLE, 3);
-  s.velocity = element(kVelocity, H5T_NATIVE_DOUBLE, 3);
-  s.orientation = element(kOrientation, H5T_NATIVE_DOUBLE, 4);
-  s.angular_velocity = element(kAngularVelocity, H5T_NATIVE_DOUBLE, 3);
-  if (h.any_periodic()) s.image = element(kImage, H5T_NATIVE_INT32, 3);
+  s.position = element(kPosition, H5T_NATIVE_DOUBLE, 3, units::kLength, "");
+  s.velocity = element(kVelocity, H5T_NATIVE_DOUBLE, 3, units::kVelocity, kClock);
+  s.orientation = element(kOrientation, H5T_NATIVE_DOUBLE, 4, units::kNone, kClock);
+  s.angular_velocity = element(kAngularVelocity, H5T_NATIVE_DOUBLE, 3, units::kAngularVelocity, kClock);
+  if (h.any_periodic()) s.image = element(kImage, H5T_NATIVE_INT32, 3, units::kNone, kClock);
+  {
+    Handle edges = hdf5::create_group(file, clumps.get(), kBoxEdges);
+    s.edges = TimeSeries::create(file, edges.get(), H5T_NATIVE_DOUBLE, {3, 3}, 0, units::kLength, time_unit, kClock);
+  }
   for (const auto& w : h.walls) {
     Handle g = hdf5::open_group(file, file_id, std::string(kWalls) + "/" + w.name);
     Handle p = hdf5::create_group(file, g.get(), kPosition), v = hdf5::create_group(file, g.get(), kVelocity),
            f = hdf5::create_group(file, g.get(), kForce);
-    s.wall_position.push_back(TimeSeries::create(file, p.get(), H5T_NATIVE_DOUBLE, {3}, 0));
-    s.wall_velocity.push_back(TimeSeries::create(file, v.get(), H5T_NATIVE_DOUBLE, {3}, 0));
-    s.wall_force.push_back(TimeSeries::create(file, f.get(), H5T_NATIVE_DOUBLE, {3}, 0));
+    s.wall_position.push_back(
+        TimeSeries::create(file, p.get(), H5T_NATIVE_DOUBLE, {3}, 0, units::kLength, time_unit, kClock));
+    s.wall_velocity.push_back(
+        TimeSeries::create(file, v.get(), H5T_NATIVE_DOUBLE, {3}, 0, units::kVelocity, time_unit, kClock));
+    s.wall_force.push_back(
+        TimeSeries::create(file, f.get(), H5T_NATIVE_DOUBLE, {3}, 0, units::kForce, time_unit, kClock));
   }
   for (const auto& name : h.observables) {
     Handle g = hdf5::create_group(file, file_id, std::string(kObservables) + "/" + name);
-    s.observables.push_back(TimeSeries::create(file, g.get(), H5T_NATIVE_DOUBLE, {}, 0));
+    s.observables.push_back(
+        TimeSeries::create(file, g.get(), H5T_NATIVE_DOUBLE, {}, 0, units::observable_unit(name), time_unit, kClock));
   }
   return s;
 }
@@ -97,16 +124,16 @@ Series open_series(const std::string& file, hid_t file_id, const TrajectoryHeade
   Series s;
   Handle clumps = hdf5::open_group(file, file_id, kClumps);
   Handle edges = hdf5::open_group(file, clumps.get(), kBoxEdges);
-  s.edges = TimeSeries::open(file, edges.get(), H5T_NATIVE_DOUBLE);
-  auto element = [&](const char* name, hid_t type) {
+  s.edges = TimeSeries::open(file, edges.get(), H5T_NATIVE_DOUBLE, kClock);
+  auto element = [&](const char* name, hid_t type, const std::string& clock) {
     Handle g = hdf5::open_group(file, clumps.get(), name);
-    return TimeSeries::open(file, g.get(), type);
+    return TimeSeries::open(file, g.get(), type, clock);
   };
-  s.position = element(kPosition, H5T_NATIVE_DOUBLE);
-  s.velocity = element(kVelocity, H5T_NATIVE_DOUBLE);
-  s.orientation = element(kOrientation, H5T_NATIVE_DOUBLE);
-  s.angular_velocity = element(kAngularVelocity, H5T_NATIVE_DOUBLE);
-  if (h.any_periodic()) s.image = element(kImage, H5T_NATIVE_INT32);
+  s.position = element(kPosition, H5T_NATIVE_DOUBLE, "");
+  s.velocity = element(kVelocity, H5T_NATIVE_DOUBLE, kClock);
+  s.orientation = element(kOrientation, H5T_NATIVE_DOUBLE, kClock);
+  s.angular_velocity = element(kAngularVelocity, H5T_NATIVE_DOUBLE, kClock);
+  if (h.any_periodic()) s.image = element(kImage, H5T_NATIVE_INT32, kClock);
   const std::size_t n = h.bodies();
   if (s.position.frame_values() != 3 * n || s.orientation.frame_values() != 4 * n)
     hdf5::fail(file, "per-body datasets disagree with the number of bodies (" + std::to_string(n) + ")");
@@ -114,13 +141,13 @@ Series open_series(const std::string& file, hid_t file_id, const TrajectoryHeade
     Handle g = hdf5::open_group(file, file_id, std::string(kWalls) + "/" + w.name);
     Handle p = hdf5::open_group(file, g.get(), kPosition), v = hdf5::open_group(file, g.get(), kVelocity),
            f = hdf5::open_group(file, g.get(), kForce);
-    s.wall_position.push_back(TimeSeries::open(file, p.get(), H5T_NATIVE_DOUBLE));
-    s.wall_velocity.push_back(TimeSeries::open(file, v.get(), H5T_NATIVE_DOUBLE));
-    s.wall_force.push_back(TimeSeries::open(file, f.get(), H5T_NATIVE_DOUBLE));
+    s.wall_position.push_back(TimeSeries::open(file, p.get(), H5T_NATIVE_DOUBLE, kClock));
+    s.wall_velocity.push_back(TimeSeries::open(file, v.get(), H5T_NATIVE_DOUBLE, kClock));
+    s.wall_force.push_back(TimeSeries::open(file, f.get(), H5T_NATIVE_DOUBLE, kClock));
   }
   for (const auto& name : h.observables) {
     Handle g = hdf5::open_group(file, file_id, std::string(kObservables) + "/" + name);
-    s.observables.push_back(TimeSeries::open(file, g.get(), H5T_NATIVE_DOUBLE));
+    s.observables.push_back(TimeSeries::open(file, g.get(), H5T_NATIVE_DOUBLE, kClock));
   }
   return s;
 }

@@ -1,6 +1,10 @@
 // The time series of a trajectory file (part of the codec in h5md_file.h): each H5MD element is a
 // group {step (T), time (T), value (T, ...)} growing one frame at a time; Series holds every open
 // element of one file (clump data, box edges, walls, observables) in the layout of h5md_layout.h.
+// Every element is sampled at every frame, so, as H5MD 1.1 asks for image and box/edges and
+// allows for the others, the step and time of every element are hard links to those of
+// /particles/clumps/position (the clock), written once per frame. Files of schema 1.0 have a
+// copy per element: an element opened on such a file keeps writing its own.
 #pragma once
 #include <hdf5.h>
 
@@ -17,9 +21,13 @@ namespace rodflow::schema::h5md {
 class TimeSeries {
  public:
   TimeSeries() = default;
-  // Creates the step/time/value datasets in group, values of per-frame shape frame_dims.
-  static TimeSeries create(const std::string& file, hid_t group, hid_t type, std::vector<hsize_t> frame_dims, int gzip);
-  static TimeSeries open(const std::string& file, hid_t group, hid_t type);
+  // Creates value (per-frame shape frame_dims, `unit` value_unit unless empty) in group, and
+  // step and time (`unit` time_unit) or, with a clock (the absolute path of another element),
+  // hard links to the clock's step and time.
+  static TimeSeries create(const std::string& file, hid_t group, hid_t type, std::vector<hsize_t> frame_dims, int gzip,
+                           const std::string& value_unit, const std::string& time_unit, const std::string& clock = "");
+  // Opens an element; its step and time are written only when they are its own, not the clock's.
+  static TimeSeries open(const std::string& file, hid_t group, hid_t type, const std::string& clock = "");
   std::size_t frame_values() const { return value_.row_values(); }
   hsize_t extent() const { return value_.rows(); }
   void write(hsize_t index, std::int64_t step, double time, const void* data);
@@ -29,6 +37,7 @@ class TimeSeries {
 
  private:
   hdf5::ExtendibleDataset step_, time_, value_;
+  bool own_clock_ = true;
 };
 
 // All open time series of one file.

@@ -1,10 +1,21 @@
 #include "rodflow/schema/trajectory.h"
 
+#include <pwd.h>
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdlib>
 
 #include "rodflow/common/error.h"
 
 namespace rodflow::schema {
+
+std::string author_from_environment() {
+  for (const char* name : {"USER", "LOGNAME"})
+    if (const char* v = std::getenv(name); v && *v) return v;
+  if (const passwd* pw = getpwuid(getuid()); pw && pw->pw_name && *pw->pw_name) return pw->pw_name;
+  return "unknown";
+}
 
 std::string to_string(Boundary b) { return b == Boundary::kPeriodic ? "periodic" : "none"; }
 

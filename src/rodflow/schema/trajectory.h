@@ -3,7 +3,8 @@
 // (bodies, templates, walls, scene, provenance); a Frame is one output time as a structure of
 // arrays. The HDF5 (H5MD 1.1 based) file layout is in docs/trajectory-schema.md and h5md_file.h.
 //
-// Units: the paper's reduced units (d, m, sqrt(d/g)). Quaternions are unit, scalar first
+// Units: the paper's reduced units (d, m, sqrt(d/g)); the file spells them as in
+// reduced_units.h. Quaternions are unit, scalar first
 // (w, x, y, z), and rotate body-frame vectors into the space frame. Angular velocity is in the
 // space frame. Body frame: the rod axis is body x (geometry/clump_template.h).
 #pragma once
@@ -18,8 +19,14 @@
 namespace rodflow::schema {
 
 // Schema version written to /h5md/modules/rodflow; readers refuse another major version.
+// 1.1: scalar box dimension, step/time hard-linked to position's, unit attributes and the H5MD
+// units module, the author from the environment or the writer's option.
 inline constexpr int kSchemaMajor = 1;
-inline constexpr int kSchemaMinor = 0;
+inline constexpr int kSchemaMinor = 1;
+
+// The author a writer records when none is given: $USER, else $LOGNAME, else the login name of
+// the process's user, else "unknown".
+std::string author_from_environment();
 
 enum class Boundary { kPeriodic, kNone };
 std::string to_string(Boundary b);
@@ -62,7 +69,19 @@ struct SceneParameters {
   std::string string(const std::string& key, const std::string& fallback) const;
 };
 
+// The physical size of the reduced units, when the writer knew it (an import of SI dumps):
+// 1 d = length_m metres, 1 sqrt(d/g) = time_s seconds, 1 m = mass_kg kilograms; 0 = unknown.
+struct PhysicalScale {
+  double length_m = 0.0;
+  double time_s = 0.0;
+  double mass_kg = 0.0;
+  bool known() const { return length_m > 0.0 || time_s > 0.0 || mass_kg > 0.0; }
+};
+
 struct TrajectoryHeader {
+  std::string author;  // H5MD /h5md/author name; empty: the writer takes author_from_environment()
+  PhysicalScale scale;
+  bool time_is_step = false;  // time = step number (an import without dt): time carries no unit
   std::array<Boundary, 3> boundary{Boundary::kNone, Boundary::kNone, Boundary::kNone};
   std::array<double, 3> origin{0.0, 0.0, 0.0};  // box lower corner
   // One entry per rigid body (clump or sphere).
