@@ -1,4 +1,5 @@
-// rodflow import liggghts: LIGGGHTS/LAMMPS dump files -> a rodflow trajectory (io/liggghts_import.h).
+// rodflow import liggghts: LIGGGHTS/LAMMPS dump files (reduced or SI units) -> a rodflow
+// trajectory (io/liggghts_import.h).
 // Prints a one-line summary (or JSON); warnings and progress go to stderr (a live line on a
 // terminal, else a line every --progress-interval s; none with --quiet); bad input exits 1.
 #include <algorithm>
@@ -39,6 +40,12 @@ nlohmann::ordered_json summary_json(const io::ImportSummary& s, const std::strin
   j["file_bytes"] = s.file_bytes;
   j["seconds"] = s.seconds;
   j["mb_per_s"] = s.megabytes_per_second();
+  j["units"] = io::to_string(s.units);
+  if (s.scale.known())
+    j["scale"] = {
+        {"d_m", s.scale.length_m},
+        {"sqrt_d_over_g_s", s.scale.time_s},
+        {"m_kg", s.scale.mass_kg > 0 ? nlohmann::ordered_json(s.scale.mass_kg) : nlohmann::ordered_json(nullptr)}};
   j["notes"] = s.notes;
   return j;
 }
@@ -58,6 +65,9 @@ void register_import(CLI::App& root) {
     std::vector<int> grain_types{1};
     std::vector<int> wall_types;
     double rigidity_tolerance = io::ClumpOptions{}.rigidity_tolerance;
+    std::string units = "reduced";
+    double diameter = 0.0, gravity = 0.0, density = 0.0;
+    std::string author;
     int gzip = 1;
     bool json = false;
     ProgressFlags progress;
@@ -66,7 +76,20 @@ void register_import(CLI::App& root) {
   CLI::App* cmd = import->add_subcommand("liggghts", "Import LIGGGHTS/LAMMPS `dump custom` text files (plain or .gz)");
   cmd->add_option("dumps", opt->inputs, "dump files (one or many frames each; ordered by timestep)")->required();
   cmd->add_option("-o,--output", opt->output, "output trajectory (.h5)")->required();
-  cmd->add_option("--dt", opt->dt, "time step: time = step * dt (default: the scene's [run] dt, else time = step)");
+  cmd->add_option("--dt", opt->dt,
+                  "time step: time = step * dt, in the dump's units (seconds with --units si; default: the scene's "
+                  "[run] dt, else time = step)");
+  cmd->add_option("--units", opt->units,
+                  "the dump's units: reduced (d = 1, as rodflow's; default) or si (LIGGGHTS `units si`: converted "
+                  "with --diameter and --gravity)");
+  CLI::Option* diameter = cmd->add_option("--diameter", opt->diameter,
+                                          "--units si: the grain sphere diameter d, m (rodflow's unit of length)");
+  CLI::Option* gravity =
+      cmd->add_option("--gravity", opt->gravity, "--units si: the gravitational acceleration g, m/s^2 (default 9.81)");
+  CLI::Option* density = cmd->add_option(
+      "--density", opt->density,
+      "--units si: the grain density, kg/m^3, for the unit of mass m (default: from the dump's mass column)");
+  cmd->add_option("--author", opt->author, "the trajectory's H5MD author (default: $USER)");
   cmd->add_option("--scene", opt->scene, "scene TOML: [scene] aspect_ratio, spheres_per_clump and [run] dt are used");
   cmd->add_option("--spheres-per-clump", opt->spheres_per_clump,
                   "without a mol column: N consecutive atom ids per clump (default: the scene's template, else 1)");
@@ -76,7 +99,7 @@ void register_import(CLI::App& root) {
   cmd->add_option("--gzip", opt->gzip, "HDF5 gzip level (0 = off)")->check(CLI::Range(0, 9));
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
   add_progress_options(cmd, opt->progress);
-  cmd->callback([opt] {
+  cmd->callback([opt, diameter, gravity, density] {
     io::ImportOptions o;
     for (const auto& p : opt->inputs) o.inputs.emplace_back(p);
     o.output = opt->output;
@@ -87,6 +110,11 @@ void register_import(CLI::App& root) {
     o.clumps.grain_types = opt->grain_types;
     o.clumps.wall_types = opt->wall_types;
     o.clumps.rigidity_tolerance = opt->rigidity_tolerance;
+    o.units = io::dump_units_from_string(opt->units);
+    if (*diameter) o.diameter = opt->diameter;
+    if (*gravity) o.gravity = opt->gravity;
+    if (*density) o.density = opt->density;
+    o.author = opt->author;
     o.write.gzip_level = opt->gzip;
     o.command_line = command_line();
     auto meter = std::make_shared<ProgressMeter>(opt->progress.options());

@@ -1,17 +1,23 @@
 // The whole LIGGGHTS import (`rodflow import liggghts`): the shipped real dumps (CS, SS, val_a,
 // val_b) against an independent minimal parser written here; the same clumps from a dump with
 // no mol column, shuffled rows and one file per frame given out of order; scaled coordinates;
-// unknown ITEM blocks; repeated and going-back timesteps; a truncated last frame; and every bad
-// input -> exit 1, one line "FILE:LINE: what", no output file, an existing output untouched.
-#include "rodflow/io/liggghts_import.h"
-
+// unknown ITEM blocks; repeated and going-back timesteps; a truncated last frame; every bad
+// input -> exit 1, one line "FILE:LINE: what", no output file, an existing output untouched; and
+// the CS dump scaled to SI units (d = 2 mm, g = 9.81 m/s^2) importing with --units si to the
+// same trajectory as the reduced one, an SI dump refused without the option.
 #include <zlib.h>
 
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "io/dump_fixtures.h"
 #include "rodflow/common/error.h"
+#include "rodflow/io/liggghts_import.h"
 #include "rodflow/schema/h5md_file.h"
 #include "test_util.h"
 
@@ -480,6 +486,217 @@ TEST(LiggghtsImport, BadInputExitsOneWithFileAndLineAndLeavesNoOutput) {
   EXPECT_FALSE(fs::exists(dir / "late.h5"));
   // A usage error is exit 2.
   EXPECT_EQ(cli(quoted(dir / "empty.txt") + " -o " + quoted(dir / "u.h5") + " --dt -1", &out), 2) << out;
+}
+
+// ---- SI dumps ----------------------------------------------------------------------------
+
+// The CS dump in SI units: each dimensional column of the first `frames` frames multiplied by its
+// unit (positions, box, radius by d; velocities by sqrt(g d); angular velocities by sqrt(g/d);
+// forces by m g; masses by m), written with 17 significant digits so that the text adds no
+// rounding of its own.
+struct Si {
+  double d = 0.002, g = 9.81, density = 2500.0;
+  double m() const { return density * 3.14159265358979323846 * d * d * d / 6.0; }
+  double t() const { return std::sqrt(d / g); }
+};
+
+void write_si_dump(const fs::path& reduced, const fs::path& out, const Si& si, int frames) {
+  gzFile in = gzopen(reduced.c_str(), "rb");
+  ASSERT_NE(in, nullptr);
+  std::ofstream o(out);
+  char buf[8192];
+  std::vector<double> factor;  // per ATOMS column
+  int frame = -1, bounds_left = 0;
+  char num[40];
+  auto put = [&](double v) {
+    std::snprintf(num, sizeof num, "%.17g", v);
+    o << num;
+  };
+  while (gzgets(in, buf, sizeof buf)) {
+    std::string line(buf);
+    if (line.rfind("ITEM: TIMESTEP", 0) == 0 && ++frame == frames) break;
+    if (bounds_left > 0) {
+      --bounds_left;
+      std::istringstream b(line);
+      double lo, hi;
+      b >> lo >> hi;
+      put(lo * si.d);
+      o << " ";
+      put(hi * si.d);
+      o << "\n";
+      continue;
+    }
+    if (line.rfind("ITEM: BOX BOUNDS", 0) == 0) bounds_left = 3;
+    if (line.rfind("ITEM: ATOMS", 0) == 0) {
+      std::istringstream h(line.substr(11));
+      factor.clear();
+      for (std::string c; h >> c;) {
+        double f = 1.0;
+        if (c == "x" || c == "y" || c == "z" || c == "radius") f = si.d;
+        if (c == "vx" || c == "vy" || c == "vz") f = std::sqrt(si.g * si.d);
+        if (c == "omegax" || c == "omegay" || c == "omegaz") f = std::sqrt(si.g / si.d);
+        if (c == "fx" || c == "fy" || c == "fz") f = si.m() * si.g;
+        if (c == "mass") f = si.m();
+        factor.push_back(f);
+      }
+      o << line;
+      continue;
+    }
+    if (line.rfind("ITEM:", 0) == 0 || factor.empty()) {
+      o << line;
+      continue;
+    }
+    // Rows follow the ATOMS line until the next ITEM; the two lines after TIMESTEP and NUMBER OF
+    // ATOMS are single integers (one field), rows have one field per column.
+    std::istringstream r(line);
+    std::vector<std::string> fields{std::istream_iterator<std::string>(r), {}};
+    if (fields.size() != factor.size()) {
+      o << line;
+      continue;
+    }
+    for (std::size_t c = 0; c < fields.size(); ++c) {
+      if (c) o << " ";
+      if (factor[c] == 1.0)
+        o << fields[c];
+      else
+        put(std::stod(fields[c]) * factor[c]);
+    }
+    o << "\n";
+  }
+  gzclose(in);
+}
+
+// Each SI value is multiplied by its unit once (a rounding of 2^-53 relative), printed exactly
+// and divided by it once more on import: values agree within a few 1e-16 relative; body axes and
+// centres are differences and means of positions of order 20 d over spacings of 0.5 d, which
+// multiplies that by ~40. 1e-12 is far above both and far below any real disagreement.
+constexpr double kSiRoundTrip = 1e-12;
+// LIGGGHTS's Monte Carlo clump mass, 2.37624 m for the R = 2 template's exact 2.375 m: a sphere
+// mass taken from the mass column is 5.2e-4 too large.
+constexpr double kMassColumnScale = 1e-3;
+constexpr int kSiFrames = 12;
+
+void expect_same(const std::vector<double>& a, const std::vector<double>& b, double tol, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_TRUE(test::near_relative(a[k], b[k], tol)) << what << " " << k;
+}
+void expect_same(const std::array<double, 3>& a, const std::array<double, 3>& b, double tol, const std::string& what) {
+  expect_same(std::vector<double>(a.begin(), a.end()), std::vector<double>(b.begin(), b.end()), tol, what);
+}
+
+TEST(LiggghtsImport, SiDumpImportsToTheSameTrajectoryAsTheReducedOne) {
+  test::TempDir dir;
+  const Si si;
+  write_si_dump(test::shipped("cs"), dir / "si.txt", si, kSiFrames);
+  std::string out;
+  ASSERT_EQ(cli(quoted(test::shipped("cs")) + " -o " + quoted(dir / "reduced.h5") + " --dt 2e-5", &out), 0) << out;
+  char dt[64];
+  std::snprintf(dt, sizeof dt, "%.17g", 2e-5 * si.t());  // the same time step in seconds
+  ASSERT_EQ(cli(quoted(dir / "si.txt") + " -o " + quoted(dir / "si.h5") +
+                    " --units si --diameter 0.002 --gravity 9.81 " + "--density 2500 --dt " + dt + " --json",
+                &out),
+            0)
+      << out;
+  const auto json = nlohmann::json::parse(out.substr(out.find('{')));
+  EXPECT_EQ(json["units"], "si");
+  EXPECT_EQ(json["scale"]["d_m"], 0.002);
+  const Imported r = read_back(dir / "reduced.h5"), s = read_back(dir / "si.h5");
+  ASSERT_EQ(s.frames.size(), static_cast<std::size_t>(kSiFrames));
+  EXPECT_EQ(s.header.templates[0].aspect_ratio, r.header.templates[0].aspect_ratio);
+  EXPECT_EQ(s.header.id, r.header.id);
+  EXPECT_EQ(s.header.mass, r.header.mass);
+  expect_same(s.header.origin, r.header.origin, kSiRoundTrip, "origin");
+  ASSERT_EQ(s.header.walls.size(), r.header.walls.size());
+  for (std::size_t w = 0; w < r.header.walls.size(); ++w)
+    expect_same(s.header.walls[w].geometry, r.header.walls[w].geometry, kSiRoundTrip, "wall geometry");
+  for (const char* key : {"lx", "ly", "dt"})
+    EXPECT_TRUE(test::near_relative(s.header.scene.numbers.at(key), r.header.scene.numbers.at(key), kSiRoundTrip))
+        << key;
+  for (int i = 0; i < kSiFrames; ++i) {
+    const auto &a = s.frames[i], &b = r.frames[i];
+    const std::string at = "frame " + std::to_string(i) + ": ";
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_TRUE(test::near_relative(a.time, b.time, kSiRoundTrip)) << at;
+    expect_same(a.box_edges, b.box_edges, kSiRoundTrip, at + "box");
+    expect_same(a.position, b.position, kSiRoundTrip, at + "position");
+    expect_same(a.velocity, b.velocity, kSiRoundTrip, at + "velocity");
+    expect_same(a.orientation, b.orientation, kSiRoundTrip, at + "orientation");
+    expect_same(a.angular_velocity, b.angular_velocity, kSiRoundTrip, at + "angular velocity");
+    EXPECT_EQ(a.image, b.image) << at;
+    for (std::size_t w = 0; w < b.walls.size(); ++w) {
+      expect_same(a.walls[w].position, b.walls[w].position, kSiRoundTrip, at + "wall position");
+      expect_same(a.walls[w].velocity, b.walls[w].velocity, kSiRoundTrip, at + "wall velocity");
+      expect_same(a.walls[w].force, b.walls[w].force, kSiRoundTrip, at + "wall force");
+    }
+    expect_same(a.observables, b.observables, kSiRoundTrip, at + "observables");
+  }
+  // The scale is in the file and in its provenance.
+  EXPECT_EQ(s.header.scale.length_m, 0.002);
+  EXPECT_TRUE(test::near_relative(s.header.scale.time_s, si.t(), 1e-9));  // written with 10 digits
+  EXPECT_TRUE(test::near_relative(s.header.scale.mass_kg / si.m(), 1.0, 1e-9));
+  EXPECT_FALSE(r.header.scale.known());
+  const auto& notes = s.header.provenance.notes;
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+    return n.rfind("units: an SI dump (--units si) converted to reduced units: 1 d = 0.002 m (--diameter), g = 9.81",
+                   0) == 0;
+  })) << ::testing::PrintToString(notes);
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+    return n.find("from --density 2500 kg/m^3") != std::string::npos;
+  })) << ::testing::PrintToString(notes);
+}
+
+TEST(LiggghtsImport, SiSphereMassFromTheMassColumnWithoutDensity) {
+  test::TempDir dir;
+  const Si si;
+  write_si_dump(test::shipped("cs"), dir / "si.txt", si, 3);
+  std::string out;
+  ASSERT_EQ(cli(quoted(test::shipped("cs")) + " -o " + quoted(dir / "reduced.h5") + " --dt 2e-5", &out), 0) << out;
+  ASSERT_EQ(cli(quoted(dir / "si.txt") + " -o " + quoted(dir / "si.h5") + " --units si --diameter 0.002", &out), 0)
+      << out;
+  const Imported r = read_back(dir / "reduced.h5"), s = read_back(dir / "si.h5");
+  EXPECT_TRUE(test::near_relative(s.header.scale.mass_kg / si.m(), 1.0, kMassColumnScale)) << s.header.scale.mass_kg;
+  std::size_t top = 0;
+  while (top < r.header.walls.size() && r.header.walls[top].name != "top") ++top;
+  ASSERT_LT(top, r.header.walls.size());
+  const auto& top_r = r.frames[2].walls[top].force;
+  const auto& top_s = s.frames[2].walls[top].force;
+  ASSERT_NE(top_r[2], 0.0);
+  EXPECT_NEAR(top_s[2] / top_r[2], 1.0, kMassColumnScale);
+  const auto& notes = s.header.provenance.notes;
+  EXPECT_TRUE(std::any_of(notes.begin(), notes.end(), [](const std::string& n) {
+    return n.find("from the dump's mass column") != std::string::npos;
+  })) << ::testing::PrintToString(notes);
+  EXPECT_TRUE(s.header.time_is_step);  // no --dt: time = step
+}
+
+TEST(LiggghtsImport, SiDumpIsRefusedWithoutTheOptionAndWithAnotherDiameter) {
+  test::TempDir dir;
+  write_si_dump(test::shipped("cs"), dir / "si.txt", Si{}, 2);
+  std::string out;
+  EXPECT_EQ(cli(quoted(dir / "si.txt") + " -o " + quoted(dir / "x.h5") + " --dt 1e-5", &out), 1) << out;
+  auto lines = lines_of(out);
+  ASSERT_EQ(lines.size(), 1u) << out;
+  EXPECT_EQ(lines[0].rfind("rodflow: " + (dir / "si.txt:").string(), 0), 0u) << out;
+  EXPECT_NE(lines[0].find(": grain sphere diameter 0.002 is far from 1: rodflow reads reduced units (d = 1"),
+            std::string::npos)
+      << out;
+  EXPECT_NE(lines[0].find("imports with --units si --diameter 0.002 [--gravity 9.81]"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "x.h5"));
+  EXPECT_EQ(
+      cli(quoted(dir / "si.txt") + " -o " + quoted(dir / "x.h5") + " --units si --diameter 0.003 --density 2500", &out),
+      1)
+      << out;
+  lines = lines_of(out);
+  ASSERT_EQ(lines.size(), 1u) << out;
+  EXPECT_NE(lines[0].find("grain sphere diameter 0.002 m is not --diameter 0.003 m"), std::string::npos) << out;
+  // Usage: --units si needs --diameter; the SI options need --units si.
+  EXPECT_EQ(cli(quoted(dir / "si.txt") + " -o " + quoted(dir / "x.h5") + " --units si", &out), 2) << out;
+  EXPECT_NE(out.find("--units si needs --diameter D"), std::string::npos) << out;
+  EXPECT_EQ(cli(quoted(dir / "si.txt") + " -o " + quoted(dir / "x.h5") + " --diameter 0.002", &out), 2) << out;
+  EXPECT_NE(out.find("give them with --units si"), std::string::npos) << out;
+  EXPECT_EQ(cli(quoted(dir / "si.txt") + " -o " + quoted(dir / "x.h5") + " --units cgs --diameter 0.2", &out), 2)
+      << out;
+  EXPECT_NE(out.find("--units must be reduced or si, not 'cgs'"), std::string::npos) << out;
 }
 
 }  // namespace

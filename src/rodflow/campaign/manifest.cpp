@@ -23,8 +23,9 @@ const std::set<std::string> kAnalysisKeys = {"slice",         "bulk",          "
                                              "window_strain", "strain_kinematic", "strain_orientation",
                                              "order_parameter", "derivative",   "theta_bins",       "transverse_bin",
                                              "min_bodies",    "min_blocks", "drift_threshold"};
-const std::set<std::string> kImportKeys = {"dt", "spheres_per_clump", "grain_types", "wall_types", "rigidity_tolerance",
-                                           "gzip"};
+const std::set<std::string> kImportKeys = {"dt",        "spheres_per_clump", "grain_types", "wall_types",
+                                           "rigidity_tolerance", "gzip", "units", "diameter",
+                                           "gravity",   "density",           "author"};
 const std::set<std::string> kFitKeys = {"order_parameter", "loss",      "loss_scale",       "residual",     "fixed_b",
                                         "ci_method",       "bootstrap", "seed",             "keep_drifting", "all_orientations"};
 const std::set<std::string> kFlagKeys = {"all_orientations", "keep_drifting"};

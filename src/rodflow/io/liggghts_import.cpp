@@ -34,16 +34,25 @@ class FrameSource {
  public:
   FrameSource(std::vector<fs::path> files, WarningSink warn) : files_(std::move(files)), warn_(std::move(warn)) {}
 
+  // The next frame, converted to reduced units when a scale is set (forces and masses only
+  // once the scale's mass is known).
   bool next(DumpFrame& frame) {
     for (;;) {
       if (!reader_) {
         if (index_ == files_.size()) return false;
         reader_ = std::make_unique<DumpReader>(files_[index_++], warn_);
       }
-      if (reader_->next(frame)) return true;
+      if (reader_->next(frame)) {
+        if (scale_) {
+          kinematics_to_reduced(frame, *scale_);
+          if (scale_->mass > 0) dynamics_to_reduced(frame, *scale_);
+        }
+        return true;
+      }
       close_current();
     }
   }
+  void set_scale(const SiScale& scale) { scale_ = scale; }
   std::uint64_t bytes() const { return bytes_done_ + (reader_ ? reader_->bytes() : 0); }
   std::size_t dropped() const { return dropped_ + (reader_ ? reader_->frames_dropped() : 0); }
 
@@ -60,6 +69,7 @@ class FrameSource {
   std::unique_ptr<DumpReader> reader_;
   std::uint64_t bytes_done_ = 0;
   std::size_t dropped_ = 0;
+  std::optional<SiScale> scale_;
 };
 
 std::vector<schema::InputFile> hash_inputs(const std::vector<fs::path>& inputs) {
@@ -72,17 +82,57 @@ std::vector<schema::InputFile> hash_inputs(const std::vector<fs::path>& inputs) 
   return out;
 }
 
-// The grain spheres must have d = 1: rodflow works in the paper's reduced units.
-void check_reduced_units(const DumpFrame& f, const ClumpOptions& options) {
+bool is_grain(const DumpFrame& f, std::size_t r, const ClumpOptions& options) {
+  return std::find(options.grain_types.begin(), options.grain_types.end(), f.type[r]) != options.grain_types.end() &&
+         !(f.has_mol && f.mol[r] == -1);
+}
+
+// The grain spheres must have d = 1 once in reduced units (the frame is converted already for
+// an SI dump). A dump far from it is most likely in SI units: the message says how to read it.
+void check_sphere_diameter(const DumpFrame& f, const ClumpOptions& clumps, const ImportOptions& options) {
   if (!f.has_radius) return;
   for (std::size_t r = 0; r < f.atoms(); ++r) {
-    const bool grain = std::find(options.grain_types.begin(), options.grain_types.end(), f.type[r]) !=
-                           options.grain_types.end() && !(f.has_mol && f.mol[r] == -1);
-    if (grain && std::abs(f.radius[r] - 0.5) > 1e-6)
-      throw DataError(f.where(r) + ": grain sphere radius " + fmt(f.radius[r]) +
-                      ": rodflow needs reduced units with sphere diameter d = 1 (radius 0.5); unit conversion is "
-                      "not implemented");
+    if (!is_grain(f, r, clumps) || std::abs(f.radius[r] - 0.5) <= 1e-6) continue;
+    if (options.units == DumpUnits::kSi)
+      throw DataError(f.where(r) + ": grain sphere diameter " + fmt(2 * f.radius[r] * *options.diameter) +
+                      " m is not --diameter " + fmt(*options.diameter) + " m (rodflow's unit of length d)");
+    const double d = 2 * f.radius[r];
+    throw DataError(f.where(r) + ": grain sphere diameter " + fmt(d) +
+                    " is far from 1: rodflow reads reduced units (d = 1, " +
+                    "docs/conventions.md); a dump of LIGGGHTS `units si` imports with --units si --diameter " + fmt(d) +
+                    " [--gravity 9.81]");
   }
+}
+
+// The mass of one sphere, kg, for an SI dump: from --density, else from the grains' mass column
+// (the clump's mass on each of its spheres, LIGGGHTS's Monte Carlo value for clumps), else 0.
+double si_sphere_mass(const DumpFrame& f, const ClumpOptions& clumps, const ImportOptions& options,
+                      const geometry::ClumpTemplate& clump, std::vector<std::string>& notes) {
+  const double d = *options.diameter;
+  if (options.density) {
+    notes.push_back("units: m = rho pi d^3 / 6 = " + fmt(sphere_mass(d, *options.density), 7) + " kg from --density " +
+                    fmt(*options.density) + " kg/m^3");
+    return sphere_mass(d, *options.density);
+  }
+  if (f.has_mass) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (std::size_t r = 0; r < f.atoms(); ++r)
+      if (is_grain(f, r, clumps)) sum += f.mass[r], ++n;
+    if (n > 0 && sum > 0) {
+      const double m = sum / n / clump.mass;
+      notes.push_back("units: m = " + fmt(m, 7) + " kg from the dump's mass column (" + fmt(sum / n, 7) +
+                      " kg per body over the template's " + fmt(clump.mass, 7) + " m" +
+                      (clump.spheres > 1 ? "; LIGGGHTS's Monte Carlo clump mass: within ~5e-4 relative)" : ")"));
+      return m;
+    }
+  }
+  if (f.has_force)
+    throw DataError(f.file + ":" + std::to_string(f.atoms_line) +
+                    ": the dump has forces (fx fy fz, N) but neither a mass column nor --density: give --density "
+                    "(kg/m^3) so that forces convert to rodflow's unit m g");
+  notes.push_back("units: the sphere mass in kg is not known (no --density, no mass column, no forces to convert)");
+  return 0.0;
 }
 
 // The clump template: R from the scene, else from the measured sphere spacing.
@@ -114,9 +164,12 @@ geometry::ClumpTemplate choose_template(const ClumpLayout& layout, const DumpFra
 }
 
 schema::TrajectoryHeader make_header(const ClumpLayout& layout, const geometry::ClumpTemplate& clump,
-                                     const DumpFrame& first, const SceneHints& hints,
-                                     const std::optional<double>& dt) {
+                                     const DumpFrame& first, const SceneHints& hints, const std::optional<double>& dt,
+                                     const ImportOptions& options, const schema::PhysicalScale& scale) {
   schema::TrajectoryHeader h;
+  h.author = options.author;
+  h.scale = scale;
+  h.time_is_step = !dt;
   for (int a = 0; a < 3; ++a)
     h.boundary[a] = first.periodic(a) ? schema::Boundary::kPeriodic : schema::Boundary::kNone;
   h.origin = first.lo;
@@ -144,9 +197,16 @@ schema::TrajectoryHeader make_header(const ClumpLayout& layout, const geometry::
   return h;
 }
 
-std::vector<std::string> static_notes(const ClumpLayout& layout, const DumpFrame& first, const schema::TrajectoryHeader& h,
-                                      const std::optional<double>& dt) {
+std::vector<std::string> static_notes(const ClumpLayout& layout, const DumpFrame& first,
+                                      const schema::TrajectoryHeader& h, const std::optional<double>& dt,
+                                      const ImportOptions& options, const SiScale& si) {
   std::vector<std::string> notes;
+  if (options.units == DumpUnits::kSi)
+    notes.push_back("units: an SI dump (--units si) converted to reduced units: 1 d = " + fmt(si.diameter, 10) +
+                    " m (--diameter), g = " + fmt(si.gravity, 10) + " m/s^2, 1 sqrt(d/g) = " + fmt(si.time(), 10) +
+                    " s, 1 sqrt(g d) = " + fmt(si.velocity(), 10) + " m/s" +
+                    (si.mass > 0 ? ", 1 m = " + fmt(si.mass, 10) + " kg, 1 m g = " + fmt(si.force(), 10) + " N" : "") +
+                    (dt && options.dt ? "; --dt " + fmt(*options.dt, 10) + " s" : ""));
   notes.push_back("membership: " + layout.membership + "; " + std::to_string(layout.bodies()) + " bodies");
   notes.push_back("centre of mass = mean of the sphere centres (equal spheres, symmetric template); velocity = mean "
                   "of the sphere velocities (the rotational parts cancel); axis = last minus first sphere by atom id; "
@@ -168,7 +228,7 @@ std::vector<std::string> static_notes(const ClumpLayout& layout, const DumpFrame
   if (layout.ignored_atoms) notes.push_back(std::to_string(layout.ignored_atoms) + " atoms of other types ignored");
   if (!first.has_velocity) notes.push_back("the dump has no vx vy vz: velocities are zero");
   if (!first.has_omega) notes.push_back("the dump has no omegax..z: angular velocities are zero");
-  notes.push_back(dt ? "time = step * dt, dt = " + fmt(*dt, 10) : "no dt given: time = step");
+  notes.push_back(dt ? "time = step * dt, dt = " + fmt(*dt, 10) + " sqrt(d/g)" : "no dt given: time = step");
   return notes;
 }
 
@@ -276,6 +336,15 @@ bool ImportOptions::IsValid(std::string* why) const {
   };
   if (inputs.empty()) return no("no dump files given");
   if (dt && !(*dt > 0.0 && std::isfinite(*dt))) return no("--dt must be a positive number");
+  auto positive = [](const std::optional<double>& v) { return v && *v > 0.0 && std::isfinite(*v); };
+  if (units == DumpUnits::kSi) {
+    if (!diameter) return no("--units si needs --diameter D: the grain sphere diameter in metres");
+    if (!positive(diameter)) return no("--diameter must be a positive number (metres)");
+    if (gravity && !positive(gravity)) return no("--gravity must be a positive number (m/s^2)");
+    if (density && !positive(density)) return no("--density must be a positive number (kg/m^3)");
+  } else if (diameter || gravity || density) {
+    return no("--diameter, --gravity and --density describe an SI dump: give them with --units si");
+  }
   return clumps.IsValid(why);
 }
 
@@ -299,6 +368,7 @@ std::string ImportSummary::one_line() const {
     s << ", walls";
     for (const auto& w : walls) s << " " << w;
   }
+  if (units == DumpUnits::kSi) s << "; from SI units with d = " << scale.length_m << " m";
   s.precision(2);
   if (spheres_per_clump > 1) s << "; worst rigidity deviation " << std::scientific << worst_rigidity << " d";
   s << std::fixed << std::setprecision(1) << "; " << text_bytes / 1e6 << " MB of dump text in " << std::setprecision(2) << seconds
@@ -314,7 +384,15 @@ ImportSummary import_liggghts(const ImportOptions& options) {
     std::fprintf(stderr, "%s\n", m.c_str());
   });
   const SceneHints hints = options.scene ? read_scene_hints(*options.scene) : SceneHints{};
-  const std::optional<double> dt = options.dt ? options.dt : hints.dt;
+  const bool si = options.units == DumpUnits::kSi;
+  SiScale scale;
+  if (si) {
+    scale.diameter = *options.diameter;
+    scale.gravity = options.gravity.value_or(kStandardGravity);
+  }
+  // --dt is in the dump's units (seconds for SI); a scene's [run] dt is reduced, as scenes are.
+  const std::optional<double> dt =
+      options.dt ? std::optional<double>(si ? *options.dt / scale.time() : *options.dt) : hints.dt;
   ClumpOptions clump_options = options.clumps;
   if (clump_options.spheres_per_clump == 0 && hints.aspect_ratio)
     clump_options.spheres_per_clump = hints.spheres_per_clump.value_or(0) > 0
@@ -327,15 +405,25 @@ ImportSummary import_liggghts(const ImportOptions& options) {
   if (write) hashes = std::async(std::launch::async, hash_inputs, options.inputs);
 
   FrameSource source(files, warn);
+  if (si) source.set_scale(scale);  // lengths and velocities; forces and masses once the mass is known
   DumpFrame frame;
   if (!source.next(frame))
     throw DataError(files.front().string() + ": no complete frame in the dump file(s)");
-  check_reduced_units(frame, clump_options);
+  check_sphere_diameter(frame, clump_options, options);
   ClumpLayout layout = make_layout(frame, clump_options);
   std::vector<std::string> notes;
   const geometry::ClumpTemplate clump = choose_template(layout, frame, hints, notes);
-  schema::TrajectoryHeader header = make_header(layout, clump, frame, hints, dt);
-  for (auto& n : static_notes(layout, frame, header, dt)) notes.push_back(std::move(n));
+  std::vector<std::string> mass_notes;
+  schema::PhysicalScale physical;
+  if (si) {
+    scale.mass = si_sphere_mass(frame, clump_options, options, clump, mass_notes);
+    if (scale.mass > 0) dynamics_to_reduced(frame, scale);
+    source.set_scale(scale);
+    physical = {scale.diameter, scale.time(), scale.mass};
+  }
+  schema::TrajectoryHeader header = make_header(layout, clump, frame, hints, dt, options, physical);
+  for (auto& n : static_notes(layout, frame, header, dt, options, scale)) notes.push_back(std::move(n));
+  for (auto& n : mass_notes) notes.push_back(std::move(n));
   header.provenance.command_line = options.command_line;
   header.provenance.notes = notes;
   if (!dt) warn("notice: no --dt (nor [run] dt in a scene file): time = step");
@@ -347,6 +435,8 @@ ImportSummary import_liggghts(const ImportOptions& options) {
   summary.template_mass = clump.mass;
   summary.membership = layout.membership;
   summary.rigidity_tolerance = clump_options.rigidity_tolerance;
+  summary.units = options.units;
+  summary.scale = physical;
   for (const auto& w : header.walls) summary.walls.push_back(w.name);
 
   std::optional<AtomicOutput> output;

@@ -13,6 +13,11 @@
 //   (LIGGGHTS's Monte Carlo mass from the mass column goes to the provenance notes).
 // - Boundary per axis from the BOX BOUNDS flags (pp -> periodic); scene number sidewalls = 1
 //   when y is not periodic. time = step * dt with --dt (or the scene's [run] dt), else step.
+// - Units (dump_units.h): a reduced dump's grain spheres must have d = 1; an SI dump (--units si)
+//   is converted frame by frame with --diameter, --gravity and the sphere mass (--density, else
+//   the mass column), --dt is then in seconds, and the scale goes to the file's units module and
+//   the provenance notes. A dump whose spheres are far from d = 1 without --units si is refused,
+//   saying which diameter it has and which options would read it.
 // - The output is written to a temporary name and renamed at the end: a failed import leaves
 //   no file and an existing file at the output path untouched.
 #pragma once
@@ -25,6 +30,7 @@
 
 #include "rodflow/io/clump_builder.h"
 #include "rodflow/io/dump_reader.h"
+#include "rodflow/io/dump_units.h"
 #include "rodflow/schema/h5md_file.h"
 
 namespace rodflow::io {
@@ -32,8 +38,13 @@ namespace rodflow::io {
 struct ImportOptions {
   std::vector<std::filesystem::path> inputs;
   std::filesystem::path output;  // empty: parse and build the bodies only, write nothing (benchmarks)
-  std::optional<double> dt;
+  std::optional<double> dt;  // in the dump's units: reduced, or seconds with units = kSi
   std::optional<std::filesystem::path> scene;
+  DumpUnits units = DumpUnits::kReduced;
+  std::optional<double> diameter;  // kSi: the grain sphere diameter, m (required)
+  std::optional<double> gravity;   // kSi: m/s^2 (default kStandardGravity)
+  std::optional<double> density;   // kSi: grain density, kg/m^3 (default: the mass from the dump's mass column)
+  std::string author;              // the file's H5MD author (empty: schema::author_from_environment())
   ClumpOptions clumps;
   schema::WriteOptions write;
   std::string command_line;  // for the provenance
@@ -63,6 +74,8 @@ struct ImportSummary {
   std::uint64_t file_bytes = 0;     // on disk
   double seconds = 0.0;
   std::vector<std::string> notes;   // as written to the provenance
+  DumpUnits units = DumpUnits::kReduced;
+  schema::PhysicalScale scale;      // kSi: the SI size of d, sqrt(d/g) and m (0 when unknown)
 
   double megabytes_per_second() const { return seconds > 0 ? text_bytes / seconds / 1e6 : 0.0; }
   std::string one_line() const;
