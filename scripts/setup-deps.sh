@@ -6,6 +6,7 @@ packages=(g++ cmake make pkg-config zlib1g-dev libssl-dev libhdf5-dev libeigen3-
           libgtest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev gnuplot-nox
           liggghts openmpi-bin python3-numpy help2man man-db
           python3-gsd paraview python3-paraview xvfb python3-mdanalysis  # the export readers' tests (docs/export.md)
+          python3-h5py  # the H5MD layout and MDAnalysis H5MD tests (docs/trajectory-schema.md)
           slurm-wlm munge)  # the private Slurm of tests/campaign/test_slurm_executor.cpp
 # --fuzz: also clang and its libFuzzer, for the fuzz build (tests/fuzz/README.md).
 [ "${1:-}" = "--fuzz" ] && packages+=(clang-14 libclang-rt-14-dev)
