@@ -6,6 +6,9 @@
 //   minimal_dem case:  <work>/<name>.scene.toml (the scene library, as `rodflow scene`), then
 //                      `rodflow simulate` (skipped when <name>.h5 is complete and records the same
 //                      scene sha256), then `rodflow analyze --group <case> --replica <k>`;
+//   LIGGGHTS case:     the scene file, then `rodflow deck --run` (LIGGGHTS under mpirun on its
+//                      ranks) and `rodflow import liggghts` of its dumps (skipped when <name>.h5
+//                      is complete and records the same scene text), then `rodflow analyze`;
 //   shipped dump:      `rodflow import liggghts`, then `rodflow analyze --group <case> --replica 1`;
 //   up to --jobs realisations at once (job_pool.h), then `rodflow fit` over the realisations with
 //   fit = true (and again on analyses with each other shear-rate derivative method: b's
