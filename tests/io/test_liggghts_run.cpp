@@ -132,7 +132,7 @@ TEST(LiggghtsRun, TinyDeckOnOneRankRunsAsTheDeckSaysAndRerunsFromTheStart) {
     EXPECT_NE(std::string(e.what()).find("reports 1200 steps, the deck runs 1201"), std::string::npos) << e.what();
   }
   // A LIGGGHTS error at the deck's first line: its exit status and the screen file's last line
-  // (the ERROR line); the earlier run's dumps were removed before it started.
+  // (LIGGGHTS's error line); the earlier run's dumps were removed before it started.
   const std::string text = read(dir / "in.t");
   std::ofstream(dir / "in.t") << "no_such_command 1 2 3\n" << text;
   try {
@@ -142,7 +142,9 @@ TEST(LiggghtsRun, TinyDeckOnOneRankRunsAsTheDeckSaysAndRerunsFromTheStart) {
     const std::string what = e.what();
     EXPECT_NE(what.find("test: `liggghts -in in.t -log log.t` in " + dir.path().string() + " failed (exit"), std::string::npos)
         << what;
-    EXPECT_NE(what.find("ERROR"), std::string::npos) << what;
+    // The last line is LIGGGHTS's error line; its text is not checked: LIGGGHTS 3.8 sometimes prints
+    // the unknown command's name from freed memory ("ERROR: Unknown command: <garbage> (input.cpp:259)").
+    EXPECT_NE(what.find("; last line: "), std::string::npos) << what;
     EXPECT_NE(what.find((dir / "screen.t.txt").string()), std::string::npos) << what;
   }
   EXPECT_TRUE(match_files(dir / deck.dump_pattern).empty());
