@@ -132,7 +132,9 @@ TEST(LiggghtsRun, TinyDeckOnOneRankRunsAsTheDeckSaysAndRerunsFromTheStart) {
     EXPECT_NE(std::string(e.what()).find("reports 1200 steps, the deck runs 1201"), std::string::npos) << e.what();
   }
   // A LIGGGHTS error at the deck's first line: its exit status and the screen file's last line
-  // (the ERROR line); the earlier run's dumps were removed before it started.
+  // (LIGGGHTS's ERROR line, whose text LIGGGHTS 3.8 garbles about one run in ten: compared with
+  // the file, not with what LIGGGHTS should have printed); the earlier run's dumps were removed
+  // before it started.
   const std::string text = read(dir / "in.t");
   std::ofstream(dir / "in.t") << "no_such_command 1 2 3\n" << text;
   try {
@@ -142,8 +144,12 @@ TEST(LiggghtsRun, TinyDeckOnOneRankRunsAsTheDeckSaysAndRerunsFromTheStart) {
     const std::string what = e.what();
     EXPECT_NE(what.find("test: `liggghts -in in.t -log log.t` in " + dir.path().string() + " failed (exit"), std::string::npos)
         << what;
-    EXPECT_NE(what.find("ERROR"), std::string::npos) << what;
-    EXPECT_NE(what.find((dir / "screen.t.txt").string()), std::string::npos) << what;
+    const std::string screen = read(dir / "screen.t.txt");
+    const std::string last = screen.substr(screen.rfind('\n', screen.size() - 2) + 1);
+    EXPECT_NE(what.find("its output: " + (dir / "screen.t.txt").string() + "; last line: " +
+                        last.substr(0, last.find_last_not_of('\n') + 1)),
+              std::string::npos)
+        << what;
   }
   EXPECT_TRUE(match_files(dir / deck.dump_pattern).empty());
 }
