@@ -59,6 +59,7 @@ void register_deck(CLI::App& root) {
       throw UsageError("deck: --launcher and --launcher-arg are options of --run");
     std::string why;
     if (opt->run && !launch.IsValid(&why)) throw UsageError("deck: " + why);
+    if (opt->run) io::require_liggghts(launch, "deck --run");  // before anything is written
     prepare_output_directory(std::filesystem::path(opt->out_dir) / deck.main_input, notice_line);
     io::write_deck(deck, opt->out_dir);
     std::optional<io::DeckRun> run;
