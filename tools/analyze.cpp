@@ -10,6 +10,7 @@
 
 #include "commands.h"
 #include "rodflow/analysis/analysis_file.h"
+#include "rodflow/analysis/profile_listing.h"
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
@@ -31,6 +32,7 @@ nlohmann::ordered_json number_or_null(double v) {
 void register_analyze(CLI::App& root) {
   struct Options {
     std::string trajectory, output, csv, scene, window = "auto", order = "planar", derivative = "inslice";
+    std::string strain_kinematic = "auto", strain_orientation = "auto";
     double shear_start = std::numeric_limits<double>::quiet_NaN();  // unset
     analysis::AnalysisOptions a;
     bool json = false;
@@ -42,12 +44,19 @@ void register_analyze(CLI::App& root) {
   cmd->add_option("--slice", opt->a.slice, "slice thickness, d")->capture_default_str();
   cmd->add_option("--bulk", opt->a.bulk, "sidewall margin of the bulk filter, d (ignored without sidewalls)")->capture_default_str();
   cmd->add_option("--shear-start", opt->shear_start,
-                  "time the drive started (default: the trajectory's scene, else --scene's settle_time, else the first frame)");
+                  "time the drive started (default: the trajectory's scene, else --scene's settle_time, else from the "
+                  "wall motion: the first frame in which a wall moves along x)");
   cmd->add_option("--scene", opt->scene, "scene TOML supplying keys the trajectory lacks (settle_time, aspect_ratio, ly, v_tilde)");
   cmd->add_option("--window-start", opt->window, "start of the averaging window: a time, or auto")->capture_default_str();
   cmd->add_option("--window-strain", opt->a.auto_window_strain, "auto window: global strain to reach first")->capture_default_str();
-  cmd->add_option("--strain-kinematic", opt->a.strain_kinematic, "local strain for kinematic_ok (0 accepts all)")->capture_default_str();
-  cmd->add_option("--strain-orientation", opt->a.strain_orientation, "local strain for orientation_ok (0 accepts all)")->capture_default_str();
+  cmd->add_option("--strain-kinematic", opt->strain_kinematic,
+                  "local strain for kinematic_ok (0 accepts all), or auto: the paper's 5 when a slice reaches it, else "
+                  "half the largest local strain of the run")
+      ->capture_default_str();
+  cmd->add_option("--strain-orientation", opt->strain_orientation,
+                  "local strain for orientation_ok (0 accepts all), or auto: the paper's 10 when a slice reaches it, "
+                  "else half the largest local strain (not below the kinematic threshold)")
+      ->capture_default_str();
   cmd->add_option("--order-parameter", opt->order, "S definition: planar | director3d | qtensor")->capture_default_str();
   cmd->add_option("--derivative", opt->derivative, "dv_x/dz: inslice | central | spline")->capture_default_str();
   cmd->add_option("--theta-bins", opt->a.theta_bins, "bins of pdf(theta) over (-90, 90] (even)")->capture_default_str();
@@ -70,15 +79,20 @@ void register_analyze(CLI::App& root) {
     if (!analysis::from_string(opt->derivative, &o.derivative))
       throw UsageError("unknown derivative '" + opt->derivative + "' (expected inslice, central or spline)");
     if (!std::isnan(opt->shear_start)) o.shear_start = opt->shear_start;
-    if (opt->window != "auto") {
+    // "auto" or a number.
+    const auto number_or_auto = [](const std::string& text, const char* option, std::optional<double>* out) {
+      if (text == "auto") return;
       try {
         std::size_t used = 0;
-        o.window_start = std::stod(opt->window, &used);
-        if (used != opt->window.size()) throw std::invalid_argument("trailing text");
+        *out = std::stod(text, &used);
+        if (used != text.size()) throw std::invalid_argument("trailing text");
       } catch (const std::exception&) {
-        throw UsageError("--window-start must be a time or 'auto' (got '" + opt->window + "')");
+        throw UsageError(std::string(option) + " must be a number or 'auto' (got '" + text + "')");
       }
-    }
+    };
+    number_or_auto(opt->window, "--window-start", &o.window_start);
+    number_or_auto(opt->strain_kinematic, "--strain-kinematic", &o.strain_kinematic);
+    number_or_auto(opt->strain_orientation, "--strain-orientation", &o.strain_orientation);
     std::string why;
     if (!o.IsValid(&why)) throw UsageError(why);
     require_input_file(opt->trajectory);
@@ -127,7 +141,13 @@ void register_analyze(CLI::App& root) {
                     {"admitted_flagged_slices", g.drift.admitted_flagged},
                     {"admitted_max_abs_z", number_or_null(g.drift.admitted_max_abs_z)}};
       j["shear_start"] = r.setup.shear_start;
+      j["shear_start_source"] = analysis::to_string(r.setup.shear_start_source);
       j["window_start"] = r.setup.window_start;
+      j["strain_kinematic"] = {{"threshold", r.setup.strain_kinematic},
+                               {"source", analysis::to_string(r.setup.strain_kinematic_source)}};
+      j["strain_orientation"] = {{"threshold", r.setup.strain_orientation},
+                                 {"source", analysis::to_string(r.setup.strain_orientation_source)}};
+      j["max_strain"] = number_or_null(r.setup.max_strain);
       j["localized"] = r.zones.localized;
       j["creep_lambda"] = number_or_null(r.zones.creep_lambda);
       j["slip_velocity"] = number_or_null(r.zones.slip_velocity);
@@ -144,6 +164,7 @@ void register_analyze(CLI::App& root) {
                 "admitted slices: %zu of %zu flagged, max |z| = %.2f\n",
                 o.drift_threshold, g.drift.flagged, g.drift.tested, g.drift.max_abs_z, g.drift.admitted_flagged,
                 g.drift.admitted_tested, g.drift.admitted_max_abs_z);
+    std::fputs(analysis::profile_listing(r).c_str(), stdout);
   });
 }
 

@@ -84,7 +84,7 @@ CaseResult make_result() {
   op.window_start.reset();
   op.auto_window_strain = 12.0;
   op.strain_kinematic = 3.0;
-  op.strain_orientation = 6.0;
+  op.strain_orientation.reset();  // automatic
   op.order = OrderParameter::kQtensor;
   op.derivative = DerivativeMethod::kSpline;
   op.theta_bins = 18;
@@ -112,6 +112,11 @@ CaseResult make_result() {
   s.aspect_ratio = 2.0;
   s.kind = "cs";
   s.blocks_capped = 3;
+  s.strain_kinematic = 3.0;
+  s.strain_kinematic_source = StrainThresholdSource::kOption;
+  s.strain_orientation = 0.42;
+  s.strain_orientation_source = StrainThresholdSource::kRunLength;
+  s.max_strain = 0.84;
   s.notices = {"first notice", "second notice"};
   return r;
 }
@@ -262,6 +267,7 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(op.auto_window_strain, oq.auto_window_strain);
   EXPECT_EQ(op.strain_kinematic, oq.strain_kinematic);
   EXPECT_EQ(op.strain_orientation, oq.strain_orientation);
+  EXPECT_FALSE(op.strain_orientation.has_value());  // automatic survives the round trip
   EXPECT_EQ(op.order, oq.order);
   EXPECT_EQ(op.derivative, oq.derivative);
   EXPECT_EQ(op.theta_bins, oq.theta_bins);
@@ -303,6 +309,11 @@ TEST(AnalysisFile, RoundTrip) {
   EXPECT_EQ(s.aspect_ratio, ss.aspect_ratio);
   EXPECT_EQ(s.kind, ss.kind);
   EXPECT_EQ(s.blocks_capped, ss.blocks_capped);
+  EXPECT_EQ(s.strain_kinematic, ss.strain_kinematic);
+  EXPECT_EQ(s.strain_kinematic_source, ss.strain_kinematic_source);
+  EXPECT_EQ(s.strain_orientation, ss.strain_orientation);
+  EXPECT_EQ(s.strain_orientation_source, ss.strain_orientation_source);
+  EXPECT_EQ(s.max_strain, ss.max_strain);
   EXPECT_EQ(s.notices, ss.notices);
 
   EXPECT_EQ(f.scene.numbers, h.scene.numbers);

@@ -24,10 +24,13 @@ void expect_round_trip(std::initializer_list<E> all) {
 
 TEST(AnalysisOptions, EnumWordsRoundTrip) {
   expect_round_trip({DerivativeMethod::kInSlice, DerivativeMethod::kCentral, DerivativeMethod::kSpline});
-  expect_round_trip({ShearStartSource::kOption, ShearStartSource::kScene, ShearStartSource::kFirstFrame});
+  expect_round_trip({ShearStartSource::kOption, ShearStartSource::kScene, ShearStartSource::kWallMotion,
+                     ShearStartSource::kFirstFrame});
+  expect_round_trip({StrainThresholdSource::kOption, StrainThresholdSource::kPaper, StrainThresholdSource::kRunLength});
   expect_round_trip({WindowSource::kOption, WindowSource::kAutoStrain, WindowSource::kAutoMidpoint});
   expect_round_trip({DriveVelocitySource::kDrivingWall, DriveVelocitySource::kSceneVTilde, DriveVelocitySource::kUnknown});
   EXPECT_EQ(to_string(ShearStartSource::kFirstFrame), "first frame");
+  EXPECT_EQ(to_string(StrainThresholdSource::kRunLength), "auto (run length)");
 }
 
 TEST(AnalysisOptions, WindowSentencesParseBack) {
@@ -58,6 +61,11 @@ TEST(AnalysisOptions, IsValidNamesTheField) {
   o = AnalysisOptions{};
   o.shear_start = 7.0;  // set and finite
   EXPECT_TRUE(o.IsValid(&why));
+  o = AnalysisOptions{};
+  EXPECT_FALSE(o.strain_kinematic.has_value());  // automatic by default
+  o.strain_orientation = -1.0;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why.rfind("strain_orientation ", 0), 0u) << why;
   o = AnalysisOptions{};
   o.replica = 2;  // a replica of nothing
   EXPECT_FALSE(o.IsValid(&why));

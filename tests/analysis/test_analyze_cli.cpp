@@ -120,8 +120,17 @@ TEST(AnalyzeCli, SceneFileSuppliesMissingKeys) {
   EXPECT_EQ(f.attribute("/parameters/setup", "shear_start"), 3.0);
   EXPECT_EQ(f.string_attribute("/parameters/setup", "shear_start_source"), "scene");
   EXPECT_EQ(f.attribute("/global", "aspect_ratio"), 1.5);
-  // strain = 0.05 (4 - 3) = 0.05 < 5: no kinematic slice with the default thresholds.
-  EXPECT_EQ(f.attribute("/global", "kinematic_slices"), 0.0);
+  // strain = 0.05 (4 - 3) = 0.05 < 5 in every slice: the automatic thresholds fall to half of it
+  // and admit them all; the paper's 5, given, admits none.
+  EXPECT_EQ(f.string_attribute("/parameters/setup", "strain_kinematic_source"), "auto (run length)");
+  EXPECT_GT(f.attribute("/global", "kinematic_slices"), 0.0);
+  ASSERT_EQ(test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "b.h5").string() + "' --scene '" +
+                                  (dir / "scene.toml").string() + "' --window-start 4 --strain-kinematic 5",
+                              &out),
+            0)
+      << out;
+  EXPECT_EQ(Hdf5Reader(dir / "b.h5").attribute("/global", "kinematic_slices"), 0.0);
+  EXPECT_NE(out.find("kinematic strain threshold 5 (--strain-kinematic): admits 0 of"), std::string::npos) << out;
   std::ofstream(dir / "bad.toml") << "[scene\n";
   EXPECT_EQ(test::run_rodflow("analyze '" + (dir / "t.h5").string() + "' -o '" + (dir / "a.h5").string() + "' --scene '" +
                               (dir / "bad.toml").string() + "'"),
@@ -138,6 +147,8 @@ TEST(AnalyzeCli, ExitCodes) {
   EXPECT_EQ(test::run_rodflow(base + " --slice -2"), 2);
   EXPECT_EQ(test::run_rodflow(base + " --drift-threshold 0"), 2);
   EXPECT_EQ(test::run_rodflow(base + " --window-start 1e6"), 2);  // after the last frame
+  EXPECT_EQ(test::run_rodflow(base + " --strain-kinematic lots"), 2);
+  EXPECT_EQ(test::run_rodflow(base + " --strain-orientation -1"), 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "a.h5"));
   std::ofstream(dir / "junk.h5") << "not hdf5";
   EXPECT_EQ(test::run_rodflow("analyze '" + (dir / "junk.h5").string() + "' -o '" + (dir / "a.h5").string() + "'"), 1);
@@ -197,6 +208,52 @@ TEST(AnalyzeCli, ShippedLiggghtsCsDump) {
   EXPECT_NEAR(integral, 1.0, test::kRoundOff);  // 36 bins normalised to 1
   EXPECT_GT(f.scalar("/zones/slip_velocity"), 0.0);
   EXPECT_EQ(f.string_attribute("/parameters/provenance", "trajectory_source"), "liggghts import");
+}
+
+TEST(AnalyzeCli, ShippedLiggghtsCsDumpWithDefaultOptions) {
+  // A first run as a user would make it: a fresh import, no option. The dump starts 0.1 after
+  // the drive did (its bottom wall already moves in the first frame) and is a short transient:
+  // no slice reaches the paper's strains, so the automatic thresholds fall to the run and the
+  // analysis gives numbers, with a notice per threshold naming the slices it leaves out and the
+  // option value that admits each. Given that value, the slice is admitted.
+  const auto dump = test::data_dir() / "liggghts" / "cs_clump_R2" / "dump.cs_clump.txt.gz";
+  test::TempDir dir;
+  std::string out;
+  ASSERT_EQ(test::run_rodflow("import liggghts '" + dump.string() + "' --dt 2e-5 -o '" + (dir / "cs.h5").string() + "'", &out), 0)
+      << out;
+  ASSERT_EQ(test::run_rodflow("analyze '" + (dir / "cs.h5").string() + "' -o '" + (dir / "a.h5").string() + "'", &out), 0)
+      << out;
+  EXPECT_NE(out.find("the bottom wall already moves"), std::string::npos) << out;
+  EXPECT_EQ(out.find("S = nan"), std::string::npos) << out;
+  EXPECT_NE(out.find("slice profiles: window"), std::string::npos) << out;  // the profile table is printed
+  Hdf5Reader f(dir / "a.h5");
+  EXPECT_EQ(f.string_attribute("/parameters/setup", "shear_start_source"), "first frame");
+  EXPECT_EQ(f.string_attribute("/parameters/setup", "strain_kinematic_source"), "auto (run length)");
+  EXPECT_TRUE(std::isfinite(f.attribute("/global", "S")));
+  EXPECT_TRUE(std::isfinite(f.attribute("/global", "k")));
+  EXPECT_GE(f.attribute("/global", "kinematic_slices"), 2.0);
+  EXPECT_NEAR(f.attribute("/parameters/setup", "strain_kinematic"), 0.5 * f.attribute("/parameters/setup", "max_strain"),
+              test::kRoundOff);
+  // The notice's first left-out slice and the value that admits it.
+  const std::string marker = "below it: z = ";
+  const auto at = out.find(marker);
+  ASSERT_NE(at, std::string::npos) << out;
+  const double z_left_out = std::stod(out.substr(at + marker.size()));
+  const std::string option = "(--strain-kinematic ";
+  const auto opt_at = out.find(option, at);
+  ASSERT_NE(opt_at, std::string::npos) << out;
+  const std::string value = out.substr(opt_at + option.size(), out.find(' ', opt_at + option.size()) - opt_at - option.size());
+  const auto z = f.dataset("/profiles/z"), ok = f.dataset("/profiles/kinematic_ok");
+  std::size_t k = 0;
+  while (k < z.size() && std::abs(z[k] - z_left_out) > test::kRoundOff) ++k;
+  ASSERT_LT(k, z.size()) << "no slice at z = " << z_left_out;
+  EXPECT_EQ(ok[k], 0.0);
+  ASSERT_EQ(test::run_rodflow("analyze '" + (dir / "cs.h5").string() + "' -o '" + (dir / "b.h5").string() +
+                                  "' --strain-kinematic " + value,
+                              &out),
+            0)
+      << out;
+  EXPECT_EQ(Hdf5Reader(dir / "b.h5").dataset("/profiles/kinematic_ok")[k], 1.0) << "--strain-kinematic " << value;
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "rodflow/analysis/analysis_file.h"
 #include "rodflow/analysis/hdf5_table.h"
+#include "rodflow/analysis/strain_criterion.h"
 #include "rodflow/common/error.h"
 #include "rodflow/schema/h5md_file.h"
 #include "synthetic_trajectory.h"
@@ -259,7 +260,9 @@ TEST(CaseAnalysis, LocalStrainCriterion) {
   // gdot = 0.05 everywhere, drive from t = 0: strain at window start t_w is 0.05 t_w.
   for (double tw : {50.0, 100.0, 200.0}) {
     Case r;
-    r.options.window_start = tw;  // default thresholds 5 and 10
+    r.options.window_start = tw;
+    r.options.strain_kinematic = kPaperStrainKinematic;
+    r.options.strain_orientation = kPaperStrainOrientation;
     r.t0 = tw;
     const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
       place(i, b, r.scene);
@@ -270,6 +273,52 @@ TEST(CaseAnalysis, LocalStrainCriterion) {
       EXPECT_EQ(res.profiles.kinematic_ok[k], tw >= 100.0) << tw;
       EXPECT_EQ(res.profiles.orientation_ok[k], tw >= 200.0) << tw;
     }
+    EXPECT_EQ(res.setup.strain_kinematic_source, StrainThresholdSource::kOption);
+  }
+}
+
+// The first figure after `option` in a notice ("--strain-kinematic 0.399 admits it": 0.399).
+double option_value_in(const std::string& notice, const std::string& option) {
+  const auto at = notice.find(option + " ");
+  return at == std::string::npos ? std::nan("") : std::stod(notice.substr(at + option.size() + 1));
+}
+
+TEST(CaseAnalysis, AutomaticStrainThresholdsFollowTheRunLength) {
+  // gdot = 0.1 in the two lowest slices (z < 4), 0.02 above; driven from t = 0. A window at
+  // t = 20 leaves strains 2 and 0.4, short of the paper's 5 and 10: both thresholds fall to half
+  // the largest strain, 1, and admit the two lowest slices; the notice names each slice left out
+  // with its strain and the option value that admits it. At t = 120 (strains 12 and 2.4) the
+  // paper's thresholds are reached and used.
+  const auto velocity = [](double z) { return z < 4.0 ? 1.0 - 0.1 * z : 0.6 - 0.02 * (z - 4.0); };
+  for (double tw : {20.0, 120.0}) {
+    Case r;
+    r.options.window_start = tw;
+    r.t0 = tw;
+    const auto res = run(r, [&](std::size_t, std::size_t i, BodyState& b) {
+      place(i, b, r.scene);
+      b.velocity = {velocity(b.position[2]), 0.0, 0.0};
+    });
+    const bool paper = tw > 100.0;
+    EXPECT_NEAR(res.setup.max_strain, 0.1 * tw, test::kSumRoundOff);
+    EXPECT_EQ(res.setup.strain_kinematic_source, paper ? StrainThresholdSource::kPaper : StrainThresholdSource::kRunLength);
+    EXPECT_EQ(res.setup.strain_orientation_source, paper ? StrainThresholdSource::kPaper : StrainThresholdSource::kRunLength);
+    EXPECT_NEAR(res.setup.strain_kinematic, paper ? kPaperStrainKinematic : 0.05 * tw, test::kSumRoundOff);
+    EXPECT_NEAR(res.setup.strain_orientation, paper ? kPaperStrainOrientation : 0.05 * tw, test::kSumRoundOff);
+    for (std::size_t k = 0; k < 10; ++k) {
+      EXPECT_EQ(res.profiles.kinematic_ok[k], k < 2) << tw << " slice " << k;
+      EXPECT_EQ(res.profiles.orientation_ok[k], k < 2) << tw << " slice " << k;
+    }
+    std::string notice;
+    for (const auto& n : res.setup.notices)
+      if (n.rfind("kinematic strain threshold", 0) == 0) notice = n;
+    ASSERT_FALSE(notice.empty()) << "no notice for the slices left out";
+    EXPECT_NE(notice.find(paper ? "auto: the paper's" : "no slice reached the paper's 5"), std::string::npos) << notice;
+    EXPECT_NE(notice.find("admits 2 of 10 slices with data"), std::string::npos) << notice;
+    EXPECT_NE(notice.find("below it: z = 5 d at strain"), std::string::npos) << notice;
+    // The option value it names admits the slice: it is at most that slice's strain.
+    const double admit = option_value_in(notice, "--strain-kinematic");
+    EXPECT_LE(admit, res.profiles.strain[2]) << notice;
+    EXPECT_GT(admit, 0.99 * res.profiles.strain[2]) << notice;  // rounded down to 3 digits only
   }
 }
 
@@ -384,6 +433,66 @@ TEST(CaseAnalysis, ShearStartDefaultsAndOptions) {
   for (auto d : {DerivativeMethod::kInSlice, DerivativeMethod::kCentral, DerivativeMethod::kSpline}) {
     ASSERT_TRUE(from_string(to_string(d), &m));
     EXPECT_EQ(m, d);
+  }
+}
+
+TEST(CaseAnalysis, ShearStartFromTheWallMotion) {
+  // An import without scene keys: the bottom wall rests at x = 0 until t = 4.25, then moves at
+  // V = 1. The first moving frame (t = 5) has moved it by 0.75 since the last frame at rest
+  // (t = 4): the start is put at 5 - 0.75 / 1 = 4.25. The auto window opens at the midpoint of
+  // [4.25, 9] and the transient starts with the first driven frame.
+  SyntheticScene scene;
+  scene.scene_keys = false;
+  const double start = 4.25;
+  const auto h = test::make_header(scene, 10 * kPerSlice);
+  std::vector<double> times;
+  for (int f = 0; f < 10; ++f) times.push_back(f);
+  AnalysisOptions o;
+  o.strain_kinematic = o.strain_orientation = 0.0;
+  CaseAnalysis a(h, times, o);
+  for (double t : times) {
+    schema::Frame f = test::make_frame(h, scene, t, [&](std::size_t i, BodyState& b) {
+      place(i, b, scene);
+      b.velocity = {1.0 - b.position[2] / 20.0, 0.0, 0.0};
+    });
+    f.walls[0].velocity = {t < start ? 0.0 : 1.0, 0.0, 0.0};
+    f.walls[0].position[0] = std::max(0.0, t - start);
+    a.accumulate(f);
+  }
+  const CaseResult res = a.reduce();
+  EXPECT_EQ(res.setup.shear_start_source, ShearStartSource::kWallMotion);
+  EXPECT_NEAR(res.setup.shear_start, start, test::kRoundOff);
+  EXPECT_NEAR(res.setup.window_start, start + 0.5 * (9.0 - start), test::kRoundOff);
+  ASSERT_FALSE(res.transient.time.empty());
+  EXPECT_EQ(res.transient.time.front(), 5.0);
+  EXPECT_TRUE(std::any_of(res.setup.notices.begin(), res.setup.notices.end(), [](const std::string& n) {
+    return n.find("from the wall motion") != std::string::npos;
+  }));
+  // reset() and a second pass give the same start (no state left from the first).
+  a.reset();
+  for (double t : times) {
+    schema::Frame f = test::make_frame(h, scene, t, [&](std::size_t i, BodyState& b) { place(i, b, scene); });
+    f.walls[0].velocity = {t < start ? 0.0 : 1.0, 0.0, 0.0};
+    f.walls[0].position[0] = std::max(0.0, t - start);
+    a.accumulate(f);
+  }
+  EXPECT_NEAR(a.reduce().setup.shear_start, start, test::kRoundOff);
+}
+
+TEST(CaseAnalysis, WallsThatNeverMoveNeedTheShearStartOption) {
+  SyntheticScene scene;
+  scene.scene_keys = false;
+  scene.wall_velocity = 0.0;
+  const auto h = test::make_header(scene, 10 * kPerSlice);
+  const std::vector<double> times{0, 1, 2, 3};
+  AnalysisOptions o;
+  CaseAnalysis a(h, times, o);
+  for (double t : times) a.accumulate(test::make_frame(h, scene, t, [&](std::size_t i, BodyState& b) { place(i, b, scene); }));
+  try {
+    (void)a.reduce();
+    FAIL() << "a trajectory whose walls never move has no shear start";
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("--shear-start"), std::string::npos) << e.what();
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "test_util.h"
 
@@ -32,6 +33,8 @@ analysis::AnalysisFile make_file(bool with_drift) {
   }
   f.result.options.strain_kinematic = 5.0;
   f.result.options.strain_orientation = 10.0;
+  f.result.setup.strain_kinematic = 5.0;  // the thresholds used (given: the options')
+  f.result.setup.strain_orientation = 10.0;
   f.result.options.drift_threshold = 2.0;
   f.result.global.window_frames = 40;
   f.result.setup.window_start = 10.0;
@@ -74,11 +77,26 @@ TEST(Steadiness, TablesAndSection) {
   EXPECT_EQ(t.rows[0][11], "1/3");
   EXPECT_EQ(t.rows[0][12], "6 (2.5)");
   EXPECT_EQ(t.rows[1][12], "– (–)");
-  const Table c = steadiness_csv_table(rows);
-  c.validate();
-  EXPECT_EQ(c.header.size(), 19u);
-  EXPECT_EQ(c.rows[0][12], "2");    // drift_flagged
-  EXPECT_EQ(c.rows[1][16], "nan");  // max_abs_z
+  const std::string csv = to_csv(steadiness_csv_table(rows));
+  std::istringstream lines(csv);
+  std::string header, first, second;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  std::getline(lines, second);
+  const auto cells = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::istringstream l(line);
+    for (std::string c; std::getline(l, c, ',');) out.push_back(c);
+    if (!line.empty() && line.back() == ',') out.push_back("");
+    return out;
+  };
+  ASSERT_EQ(cells(header).size(), 21u);
+  EXPECT_EQ(cells(header)[14], "drift_flagged");
+  EXPECT_EQ(cells(first)[14], "2");
+  EXPECT_EQ(cells(header)[18], "max_abs_z");
+  EXPECT_EQ(cells(second)[18], "");  // none: an empty cell, not "nan"
+  EXPECT_EQ(cells(header)[8], "strain_kinematic_source");
+  EXPECT_EQ(cells(first)[8], "option");
   const std::string md = steadiness_section(rows);
   EXPECT_EQ(md.rfind("## Steadiness\n", 0), 0u);
   EXPECT_NE(md.find("1 of 3 tested slices flagged; 6 slices with data untested"), std::string::npos) << md;

@@ -162,8 +162,8 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     w.attribute(a, "shear_start_option", op.shear_start.value_or(std::numeric_limits<double>::quiet_NaN()));
     w.attribute(a, "window_start_option", op.window_start.value_or(std::numeric_limits<double>::quiet_NaN()));
     w.attribute(a, "auto_window_strain", op.auto_window_strain);
-    w.attribute(a, "strain_kinematic", op.strain_kinematic);
-    w.attribute(a, "strain_orientation", op.strain_orientation);
+    w.attribute(a, "strain_kinematic", op.strain_kinematic.value_or(std::numeric_limits<double>::quiet_NaN()));
+    w.attribute(a, "strain_orientation", op.strain_orientation.value_or(std::numeric_limits<double>::quiet_NaN()));
     w.attribute(a, names::kOrderParameter, to_string(op.order));
     w.attribute(a, "derivative", to_string(op.derivative));
     w.attribute(a, "theta_bins", static_cast<double>(op.theta_bins));
@@ -190,6 +190,11 @@ void write_analysis_file(const std::filesystem::path& path, const CaseResult& r,
     w.attribute(st, "aspect_ratio", s.aspect_ratio);
     w.attribute(st, "kind", s.kind);
     w.attribute(st, "blocks_capped", static_cast<double>(s.blocks_capped));
+    w.attribute(st, "strain_kinematic", s.strain_kinematic);
+    w.attribute(st, "strain_kinematic_source", to_string(s.strain_kinematic_source));
+    w.attribute(st, "strain_orientation", s.strain_orientation);
+    w.attribute(st, "strain_orientation_source", to_string(s.strain_orientation_source));
+    w.attribute(st, "max_strain", s.max_strain);
     std::string notices;
     for (const auto& n : s.notices) notices += (notices.empty() ? "" : "\n") + n;
     w.attribute(st, "notices", notices);
@@ -344,8 +349,8 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   if (const double v = f.attribute(a, "shear_start_option"); !std::isnan(v)) op.shear_start = v;
   if (const double v = f.attribute(a, "window_start_option"); !std::isnan(v)) op.window_start = v;
   op.auto_window_strain = f.attribute(a, "auto_window_strain");
-  op.strain_kinematic = f.attribute(a, "strain_kinematic");
-  op.strain_orientation = f.attribute(a, "strain_orientation");
+  if (const double v = f.attribute(a, "strain_kinematic"); !std::isnan(v)) op.strain_kinematic = v;
+  if (const double v = f.attribute(a, "strain_orientation"); !std::isnan(v)) op.strain_orientation = v;
   if (const std::string w = f.string_attribute(a, names::kOrderParameter); !from_string(w, &op.order))
     throw DataError(file + ": " + a + ": unknown order parameter '" + w + "' (expected planar, director3d or qtensor)");
   if (const std::string w = f.string_attribute(a, "derivative"); !from_string(w, &op.derivative))
@@ -381,6 +386,19 @@ AnalysisFile read_analysis_file(const std::filesystem::path& path) {
   s.aspect_ratio = f.attribute(st, "aspect_ratio");
   s.kind = f.string_attribute(st, "kind");
   s.blocks_capped = as_size(f.attribute(st, "blocks_capped"));
+  // The thresholds used; a file written before automatic thresholds has the options' values only.
+  const auto threshold = [&](const char* name, std::optional<double> option, double* value,
+                             StrainThresholdSource* source) {
+    *value = optional_attribute(f, st.c_str(), name, option.value_or(std::numeric_limits<double>::quiet_NaN()));
+    *source = StrainThresholdSource::kOption;
+    const std::string key = std::string(name) + "_source";
+    if (f.attribute_exists(st, key))
+      if (const std::string w = f.string_attribute(st, key); !from_string(w, source))
+        throw DataError(file + ": " + st + ": unknown " + key + " '" + w + "'");
+  };
+  threshold("strain_kinematic", op.strain_kinematic, &s.strain_kinematic, &s.strain_kinematic_source);
+  threshold("strain_orientation", op.strain_orientation, &s.strain_orientation, &s.strain_orientation_source);
+  s.max_strain = optional_attribute(f, st.c_str(), "max_strain", std::numeric_limits<double>::quiet_NaN());
   std::istringstream notices(f.string_attribute(st, "notices"));
   for (std::string line; std::getline(notices, line);)
     if (!line.empty()) s.notices.push_back(line);

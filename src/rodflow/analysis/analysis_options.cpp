@@ -30,8 +30,12 @@ bool parse_word(const std::array<std::pair<E, const char*>, N>& table, std::stri
 
 constexpr std::array<std::pair<DerivativeMethod, const char*>, 3> kDerivativeWords{{
     {DerivativeMethod::kInSlice, "inslice"}, {DerivativeMethod::kCentral, "central"}, {DerivativeMethod::kSpline, "spline"}}};
-constexpr std::array<std::pair<ShearStartSource, const char*>, 3> kShearStartWords{{
-    {ShearStartSource::kOption, "option"}, {ShearStartSource::kScene, "scene"}, {ShearStartSource::kFirstFrame, "first frame"}}};
+constexpr std::array<std::pair<ShearStartSource, const char*>, 4> kShearStartWords{{
+    {ShearStartSource::kOption, "option"}, {ShearStartSource::kScene, "scene"},
+    {ShearStartSource::kWallMotion, "wall motion"}, {ShearStartSource::kFirstFrame, "first frame"}}};
+constexpr std::array<std::pair<StrainThresholdSource, const char*>, 3> kThresholdWords{{
+    {StrainThresholdSource::kOption, "option"}, {StrainThresholdSource::kPaper, "auto (paper)"},
+    {StrainThresholdSource::kRunLength, "auto (run length)"}}};
 constexpr std::array<std::pair<WindowSource, const char*>, 3> kWindowWords{{
     {WindowSource::kOption, "option"}, {WindowSource::kAutoStrain, "auto (global strain)"},
     {WindowSource::kAutoMidpoint, "auto (midpoint)"}}};
@@ -46,6 +50,8 @@ bool from_string(std::string_view word, DerivativeMethod* out) { return parse_wo
 std::string to_string(ShearStartSource s) { return word_of(kShearStartWords, s); }
 bool from_string(std::string_view word, ShearStartSource* out) { return parse_word(kShearStartWords, word, out); }
 std::string to_string(WindowSource s) { return word_of(kWindowWords, s); }
+std::string to_string(StrainThresholdSource s) { return word_of(kThresholdWords, s); }
+bool from_string(std::string_view word, StrainThresholdSource* out) { return parse_word(kThresholdWords, word, out); }
 std::string to_string(DriveVelocitySource s) { return word_of(kDriveWords, s); }
 bool from_string(std::string_view word, DriveVelocitySource* out) { return parse_word(kDriveWords, word, out); }
 
@@ -80,8 +86,10 @@ bool AnalysisOptions::IsValid(std::string* why) const {
   };
   if (!(slice > 0.0) || !std::isfinite(slice)) return bad("slice must be a positive thickness");
   if (!(bulk >= 0.0) || !std::isfinite(bulk)) return bad("bulk must be >= 0");
-  if (!(strain_kinematic >= 0.0)) return bad("strain_kinematic must be >= 0");
-  if (!(strain_orientation >= 0.0)) return bad("strain_orientation must be >= 0");
+  if (strain_kinematic && !(*strain_kinematic >= 0.0))
+    return bad("strain_kinematic must be >= 0");
+  if (strain_orientation && !(*strain_orientation >= 0.0))
+    return bad("strain_orientation must be >= 0");
   if (!(auto_window_strain >= 0.0)) return bad("auto_window_strain must be >= 0");
   if (theta_bins < 2 || theta_bins % 2 != 0) return bad("theta_bins must be an even number >= 2 (mirror symmetry)");
   if (!(transverse_bin > 0.0)) return bad("transverse_bin must be positive");

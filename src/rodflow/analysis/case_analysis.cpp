@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "rodflow/analysis/case_setup.h"
 #include "rodflow/analysis/drift_test.h"
 #include "rodflow/analysis/global_orientation.h"
 #include "rodflow/analysis/rotation_slope.h"
@@ -26,12 +25,17 @@ CaseAnalysis::CaseAnalysis(const schema::TrajectoryHeader& header, std::span<con
   if (!options_.IsValid(&why)) throw UsageError(why);
   header.validate();
   setup_ = infer_case_setup(header, times, options_);
+  initial_setup_ = setup_;
+  shear_start_known_ = setup_.shear_start_source != ShearStartSource::kWallMotion;
   window_resolved_ = options_.window_start.has_value();
   theta_axis_ = UniformAxis(-90.0, 180.0 / static_cast<double>(options_.theta_bins), options_.theta_bins);
   bodies_ = header.bodies();
 }
 
 void CaseAnalysis::reset() {
+  setup_ = initial_setup_;
+  wall_start_ = WallMotionStart();
+  shear_start_known_ = setup_.shear_start_source != ShearStartSource::kWallMotion;
   slices_ready_ = false;
   if (!options_.window_start) window_resolved_ = false;
   series_.reset();
@@ -57,7 +61,8 @@ void CaseAnalysis::start_slices(const schema::Frame& f) {
 void CaseAnalysis::accumulate(const schema::Frame& f) {
   const auto& h = *header_;
   if (f.bodies() != h.bodies()) throw DataError("frame at t = " + std::to_string(f.time) + " has a different body count");
-  const bool driven = f.time >= setup_.shear_start - time_slack(setup_.shear_start);
+  if (!shear_start_known_) shear_start_known_ = wall_start_.observe(h, f, &setup_);
+  const bool driven = shear_start_known_ && f.time >= setup_.shear_start - time_slack(setup_.shear_start);
   if (driven && !window_resolved_) {
     resolve_auto_window(h, f, options_.auto_window_strain, &setup_);
     window_resolved_ = true;
@@ -119,6 +124,9 @@ void CaseAnalysis::accumulate(const schema::Frame& f) {
 }
 
 CaseResult CaseAnalysis::reduce() const {
+  if (!shear_start_known_)
+    throw DataError("no shear start: the trajectory's scene has none and no wall moves along x (faster than 1e-6 "
+                    "sqrt(g d)) in any frame; give it with --shear-start (or --scene)");
   if (!slices_ready_ || series_.frames() == 0)
     throw DataError("no frame in the averaging window (window start " + std::to_string(setup_.window_start) + ")");
   CaseResult R;
@@ -133,7 +141,7 @@ CaseResult CaseAnalysis::reduce() const {
   const SliceSeries ss{series_, layout_, usable_slices(total, layout_, options_.min_bodies, &P.n), options_.min_blocks};
   SliceProfiles::reduce(ss, &P, &S);
   VelocityGradient::reduce(ss, &P, &S);
-  apply_derivative_and_criteria(options_, S, ss.usable, &P);
+  apply_derivative_and_criteria(options_, &S, ss.usable, &P);
   GlobalResult& G = R.global;
   GlobalOrientation::reduce(ss, P, options_.order, S.aspect_ratio, &G);
   G.window_frames = static_cast<std::size_t>(frames);

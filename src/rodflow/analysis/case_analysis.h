@@ -3,12 +3,14 @@
 // accumulate / reduce / reset pattern of freud's density/RDF.h). One accumulator per observable,
 // all over one shared block series of per-slice sums (slice_record.h, block_average.h):
 //
-//   case_setup.h           shear start, walls, drive, sidewalls, the window (auto: global strain
-//                          auto_window_strain, at most the midpoint of the driven run)
+//   case_setup.h           shear start (option, scene, else the wall motion), walls, drive,
+//                          sidewalls, the window (auto: global strain auto_window_strain, at most
+//                          the midpoint of the driven run)
 //   slice_profiles.h       slices k = [k h, (k+1) h) in z from the bottom reference; v, omega_y,
 //                          phi, S (paper Eq. 1, three definitions), theta_bar per slice
 //   velocity_gradient.h    dv_x/dz by `derivative` (all three are stored), gdot, omega_paper,
-//                          the strain criterion (strain_criterion.h), theta mirrored where
+//                          the strain criterion (strain_criterion.h: given or automatic
+//                          thresholds, a notice for the slices left out), theta mirrored where
 //                          dv_x/dz > 0 (mirror.h)
 //   global_orientation.h   global S and theta_bar; pdf(theta) and omega_theta(theta)
 //   rotation_slope.h       k of omega_paper = -k gdot (paper Fig. 2; alpha = 2k = 1 - S^b, Eq. 2)
@@ -28,6 +30,7 @@
 
 #include "rodflow/analysis/analysis_options.h"
 #include "rodflow/analysis/block_average.h"
+#include "rodflow/analysis/case_setup.h"
 #include "rodflow/analysis/case_result.h"
 #include "rodflow/analysis/orientation.h"
 #include "rodflow/analysis/slice_record.h"
@@ -63,7 +66,10 @@ class CaseAnalysis {
 
   const schema::TrajectoryHeader* header_;
   AnalysisOptions options_;
+  CaseSetup initial_setup_;  // before any frame (reset() returns to it)
   CaseSetup setup_;
+  WallMotionStart wall_start_;
+  bool shear_start_known_ = true;
   UniformAxis slices_;
   UniformAxis theta_axis_;
   SliceRecordLayout layout_;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -18,6 +19,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
+}
+
+std::string number(double v) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
 }
 
 int find_wall(const schema::TrajectoryHeader& h, const std::string& word) {
@@ -44,10 +51,8 @@ CaseSetup infer_case_setup(const schema::TrajectoryHeader& header, std::span<con
     s.shear_start = sc.numbers.at("shear_start");
     s.shear_start_source = ShearStartSource::kScene;
   } else {
-    s.shear_start = times.front();
-    s.shear_start_source = ShearStartSource::kFirstFrame;
-    s.notices.push_back("no shear start in the trajectory's scene: taking the first frame's time " +
-                        std::to_string(times.front()) + " (use --shear-start)");
+    s.shear_start = kNaN;  // WallMotionStart, frame by frame
+    s.shear_start_source = ShearStartSource::kWallMotion;
   }
   // Walls and the drive.
   s.bottom_wall = find_wall(header, "bottom");
@@ -85,6 +90,52 @@ CaseSetup infer_case_setup(const schema::TrajectoryHeader& header, std::span<con
     s.window_start = kNaN;
   }
   return s;
+}
+
+bool WallMotionStart::observe(const schema::TrajectoryHeader& header, const schema::Frame& f, CaseSetup* setup) {
+  CaseSetup& s = *setup;
+  const bool first = first_;
+  first_ = false;
+  // The wall moving fastest along x (only the scene's drive, when it names one).
+  const bool named = s.drive_wall >= 0 && !lower(header.scene.string("drive", "")).empty();
+  int moving = -1;
+  double speed = kRestSpeed;
+  for (std::size_t w = 0; w < f.walls.size(); ++w) {
+    if (named && static_cast<int>(w) != s.drive_wall) continue;
+    const double v = std::abs(f.walls[w].velocity[0]);
+    if (v > speed) moving = static_cast<int>(w), speed = v;
+  }
+  if (f.walls.empty()) {
+    s.shear_start = f.time;
+    s.shear_start_source = ShearStartSource::kFirstFrame;
+    s.notices.push_back("no shear start in the trajectory's scene and no walls: taking the first frame's time " +
+                        number(f.time) + " (use --shear-start or --scene)");
+    return true;
+  }
+  if (moving < 0) {  // every wall at rest: not sheared yet
+    t_rest_ = f.time;
+    x_rest_.resize(f.walls.size());
+    for (std::size_t w = 0; w < f.walls.size(); ++w) x_rest_[w] = f.walls[w].position[0];
+    return false;
+  }
+  const auto& wall = f.walls[static_cast<std::size_t>(moving)];
+  const std::string name = header.walls[static_cast<std::size_t>(moving)].name;
+  if (first) {
+    s.shear_start = f.time;
+    s.shear_start_source = ShearStartSource::kFirstFrame;
+    s.notices.push_back("no shear start in the trajectory's scene, and the " + name + " wall already moves (v_x = " +
+                        number(wall.velocity[0]) + ") in the first frame: taking its time " + number(f.time) +
+                        "; the shear may have started earlier (use --shear-start or --scene)");
+    return true;
+  }
+  // Displacement since the last frame at rest, at the velocity now: back to the start.
+  const double back = (wall.position[0] - x_rest_[static_cast<std::size_t>(moving)]) / wall.velocity[0];
+  s.shear_start = std::clamp(f.time - (std::isfinite(back) ? back : 0.0), t_rest_, f.time);
+  s.shear_start_source = ShearStartSource::kWallMotion;
+  s.notices.push_back("shear start " + number(s.shear_start) + " from the wall motion: the " + name +
+                      " wall is at rest at t = " + number(t_rest_) + " and moves at v_x = " +
+                      number(wall.velocity[0]) + " at t = " + number(f.time) + " (use --shear-start to override)");
+  return true;
 }
 
 double bottom_reference_z(const CaseSetup& setup, const schema::TrajectoryHeader& header, const schema::Frame& f) {

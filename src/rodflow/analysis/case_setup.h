@@ -1,6 +1,10 @@
 // What the per-case analysis infers from a trajectory before and while it reads frames (paper
 // Sec. II; conventions in docs/conventions.md):
-//   - the shear start: the option, else the scene's "shear_start", else the first frame's time;
+//   - the shear start: the option, else the scene's "shear_start", else from the wall motion
+//     (WallMotionStart): the first frame in which a wall moves along x, faster than kRestSpeed,
+//     after frames in which every wall was at rest; the start is placed where the wall's
+//     displacement since its last frame at rest, at its velocity, puts it. Without walls, or
+//     with a wall that already moves in the first frame, the first frame's time;
 //   - the walls named "bottom" and "top", the driving wall (the scene's "drive", else the wall
 //     moving fastest along x at the first window frame), sidewalls (scene "sidewalls" = 1, or y
 //     not periodic), the aspect ratio (the scene's, else the template of most bodies);
@@ -10,15 +14,34 @@
 //   - the drive velocity V: measured on the driving wall over the window, else the scene's v_tilde.
 #pragma once
 #include <span>
+#include <vector>
 
 #include "rodflow/analysis/analysis_options.h"
 #include "rodflow/schema/trajectory.h"
 
 namespace rodflow::analysis {
 
-// Everything known before the first frame. Throws DataError for an empty trajectory.
+// Everything known before the first frame (shear_start NaN when it is to come from the wall
+// motion). Throws DataError for an empty trajectory.
 CaseSetup infer_case_setup(const schema::TrajectoryHeader& header, std::span<const double> times,
                            const AnalysisOptions& options);
+
+// A wall faster than this along x (sqrt(g d)) is moving; LIGGGHTS and minimal_dem write exactly 0
+// for a wall at rest, and drives are O(1).
+inline constexpr double kRestSpeed = 1e-6;
+
+// The shear start from the wall motion, frame by frame (frames in time order).
+class WallMotionStart {
+ public:
+  // Returns true once the shear start is known; it is then in setup->shear_start, with its
+  // source and a notice.
+  bool observe(const schema::TrajectoryHeader& header, const schema::Frame& frame, CaseSetup* setup);
+
+ private:
+  bool first_ = true;
+  double t_rest_ = 0.0;
+  std::vector<double> x_rest_;  // every wall's x at the last frame at rest
+};
 
 // z of the bottom reference in a frame: the bottom wall's sphere centres, else the box's lower edge.
 double bottom_reference_z(const CaseSetup& setup, const schema::TrajectoryHeader& header, const schema::Frame& frame);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 #include "rodflow/analysis/derivatives.h"
@@ -132,26 +133,49 @@ Estimator dvdz_estimator(const SliceSeries& ss, const Profiles& profiles, Deriva
   return [n = ss.layout.slices()](std::span<const double>) { return std::vector<double>(n, kNaN); };
 }
 
-void apply_derivative_and_criteria(const AnalysisOptions& options, const CaseSetup& setup, std::span<const int> usable,
+void apply_derivative_and_criteria(const AnalysisOptions& options, CaseSetup* setup, std::span<const int> usable,
                                    Profiles* profiles) {
   Profiles& P = *profiles;
+  CaseSetup& S = *setup;
   switch (options.derivative) {
     case DerivativeMethod::kInSlice: P.dvdz = P.dvdz_inslice, P.dvdz_err = P.dvdz_inslice_err; break;
     case DerivativeMethod::kCentral: P.dvdz = P.dvdz_central, P.dvdz_err = P.dvdz_central_err; break;
     case DerivativeMethod::kSpline: P.dvdz = P.dvdz_spline, P.dvdz_err = P.dvdz_spline_err; break;
   }
-  const double duration = shear_duration(setup.window_start, setup.shear_start);
-  for (std::size_t k = 0; k < P.dvdz.size(); ++k) {
+  const double duration = shear_duration(S.window_start, S.shear_start);
+  const std::size_t n = P.dvdz.size();
+  std::vector<int> data(n, 0);
+  S.max_strain = kNaN;
+  for (std::size_t k = 0; k < n; ++k) {
     const double g = P.dvdz[k];
     P.gdot.push_back(std::abs(g));
     P.gdot_err.push_back(P.dvdz_err[k]);
     P.omega_paper.push_back(omega_paper(P.omega_y[k], g));
     P.strain.push_back(local_strain(std::abs(g), duration));
-    const bool data = usable[k] && std::isfinite(g);
-    P.kinematic_ok.push_back(strain_reached(data, P.strain[k], options.strain_kinematic));
-    P.orientation_ok.push_back(strain_reached(data, P.strain[k], options.strain_orientation));
+    data[k] = usable[k] && std::isfinite(g);
+    if (data[k] && !(P.strain[k] <= S.max_strain)) S.max_strain = P.strain[k];
     P.theta_bar[k] *= theta_mirror_factor(g);
-    P.talbot_rate.push_back(talbot_mean_rate(setup.aspect_ratio, (4.0 * P.S_planar[k] - 1.0) / 3.0, P.theta_bar[k]));
+    P.talbot_rate.push_back(talbot_mean_rate(setup->aspect_ratio, (4.0 * P.S_planar[k] - 1.0) / 3.0, P.theta_bar[k]));
+  }
+  const StrainThreshold kin = resolve_strain_threshold(options.strain_kinematic, kPaperStrainKinematic, S.max_strain);
+  StrainThreshold ori = resolve_strain_threshold(options.strain_orientation, kPaperStrainOrientation, S.max_strain);
+  if (!options.strain_kinematic && ori.source == StrainThresholdSource::kRunLength && ori.value < kin.value) {
+    ori.value = kin.value;
+    ori.raised = true;
+  }
+  S.strain_kinematic = kin.value;
+  S.strain_kinematic_source = kin.source;
+  S.strain_orientation = ori.value;
+  S.strain_orientation_source = ori.source;
+  for (std::size_t k = 0; k < n; ++k) {
+    P.kinematic_ok.push_back(strain_reached(data[k], P.strain[k], kin.value));
+    P.orientation_ok.push_back(strain_reached(data[k], P.strain[k], ori.value));
+  }
+  for (const auto& [which, option, t, paper] :
+       {std::tuple{"kinematic", "--strain-kinematic", kin, kPaperStrainKinematic},
+        std::tuple{"orientation", "--strain-orientation", ori, kPaperStrainOrientation}}) {
+    const std::string notice = excluded_slices_notice(which, option, t, paper, S.max_strain, P.z, P.strain, data);
+    if (!notice.empty()) S.notices.push_back(notice);
   }
   P.S = select_order(options.order, P.S_planar, P.S_director3d, P.S_qtensor);
   P.S_err = select_order(options.order, P.S_planar_err, P.S_director3d_err, P.S_qtensor_err);

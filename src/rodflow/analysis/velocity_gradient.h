@@ -24,8 +24,10 @@ class VelocityGradient {
 Estimator dvdz_estimator(const SliceSeries& s, const Profiles& profiles, DerivativeMethod method);
 
 // dvdz, gdot, omega_paper, strain, kinematic_ok, orientation_ok, theta_bar mirrored, S and
-// talbot_rate from the chosen derivative and order parameter.
-void apply_derivative_and_criteria(const AnalysisOptions& options, const CaseSetup& setup, std::span<const int> usable,
+// talbot_rate from the chosen derivative and order parameter. The strain thresholds used (the
+// options', else automatic: strain_criterion.h), the largest local strain and a notice per
+// threshold that leaves slices with data out go to *setup.
+void apply_derivative_and_criteria(const AnalysisOptions& options, CaseSetup* setup, std::span<const int> usable,
                                    Profiles* profiles);
 
 }  // namespace rodflow::analysis

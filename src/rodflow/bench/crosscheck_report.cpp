@@ -141,8 +141,8 @@ void analysis_section(std::ostream& md, const CrosscheckRun& r) {
      << "Slices of " << format_value(ao.slice, 3) << " d from the bottom bumps' centres, bulk filter "
      << format_value(ao.bulk, 3) << " d from the sidewalls, shear start t = " << format_value(*ao.shear_start, 4)
      << ", averaging window " << format_value(*ao.window_start, 4) << " <= t <= " << format_value(r.window_end, 4)
-     << ", strain thresholds " << format_value(ao.strain_kinematic, 3) << " (kinematic) and "
-     << format_value(ao.strain_orientation, 3) << " (orientation), S definition " << analysis::to_string(ao.order)
+     << ", strain thresholds " << format_value(ao.strain_kinematic.value_or(NAN), 3) << " (kinematic) and "
+     << format_value(ao.strain_orientation.value_or(NAN), 3) << " (orientation), S definition " << analysis::to_string(ao.order)
      << ", dv_x/dz in-slice fit.\n\n"
      << "**Errors.** Per quantity and engine: the mean over realisations ± its standard error sd/√N; `sd`, the "
         "between-realisation standard deviation; `block err`, the mean of the realisations' block-averaged "

@@ -157,6 +157,9 @@ CollapseFitSummary CollapseFit::compute(const std::vector<CaseProfile>& cases) c
   if (s.n_points < min_points) {
     s.message = "collapse fit: " + std::to_string(s.n_points) + " usable non-sphere slice(s) in " +
                 std::to_string(s.n_cases) + " case(s); need at least " + std::to_string(min_points);
+    if (s.n_drifting > 0)
+      s.message += " (" + std::to_string(s.n_drifting) + " more left out by the drift test alone: --keep-drifting "
+                   "keeps them)";
     return s;
   }
   s.weighted = o.residual != ResidualKind::kRelative;

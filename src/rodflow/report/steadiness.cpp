@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "rodflow/analysis/strain_criterion.h"
+
 namespace rodflow::report {
 namespace {
 
@@ -22,8 +24,12 @@ double min_finite(double a, double b) {
 
 std::string cell(double v, int digits = 3) { return std::isfinite(v) ? format_value(v, digits) : "–"; }
 std::string count(std::size_t n) { return std::to_string(n); }
-// "12.4 (5)": the lowest strain of the admitted slices and the threshold it was compared with.
-std::string strain_cell(double lowest, double threshold) { return cell(lowest) + " (" + cell(threshold) + ")"; }
+// "12.4 (5)": the lowest strain of the admitted slices and the threshold it was compared with
+// ("(0.42 auto)" for a threshold lowered to a short run).
+std::string strain_cell(double lowest, double threshold, const std::string& source) {
+  const bool lowered = source == analysis::to_string(analysis::StrainThresholdSource::kRunLength);
+  return cell(lowest) + " (" + cell(threshold) + (lowered ? " auto" : "") + ")";
+}
 
 }  // namespace
 
@@ -35,8 +41,10 @@ SteadinessRow steadiness_row(const std::string& name, const analysis::AnalysisFi
   row.window_frames = r.global.window_frames;
   row.window_start = r.setup.window_start;
   row.window_end = r.setup.t_end;
-  row.strain_kinematic = r.options.strain_kinematic;
-  row.strain_orientation = r.options.strain_orientation;
+  row.strain_kinematic = r.setup.strain_kinematic;
+  row.strain_orientation = r.setup.strain_orientation;
+  row.strain_kinematic_source = analysis::to_string(r.setup.strain_kinematic_source);
+  row.strain_orientation_source = analysis::to_string(r.setup.strain_orientation_source);
   row.drift_threshold = r.options.drift_threshold;
   row.min_strain_kinematic = row.min_strain_orientation = kNaN;
   row.max_abs_z = row.admitted_max_abs_z = kNaN;
@@ -76,27 +84,48 @@ Table steadiness_table(const std::vector<SteadinessRow>& rows) {
   for (const SteadinessRow& r : rows)
     t.rows.push_back({r.name, cell(r.window_start, 4) + "–" + cell(r.window_end, 4), count(r.window_frames),
                       count(r.slices), count(r.kinematic_ok), count(r.orientation_ok),
-                      strain_cell(r.min_strain_kinematic, r.strain_kinematic),
-                      strain_cell(r.min_strain_orientation, r.strain_orientation), count(r.tested), count(r.flagged),
+                      strain_cell(r.min_strain_kinematic, r.strain_kinematic, r.strain_kinematic_source),
+                      strain_cell(r.min_strain_orientation, r.strain_orientation, r.strain_orientation_source), count(r.tested), count(r.flagged),
                       count(r.untested), count(r.admitted_flagged) + "/" + count(r.admitted_tested),
                       cell(r.max_abs_z) + " (" + cell(r.admitted_max_abs_z) + ")", cell(r.drift_threshold)});
   return t;
 }
 
-Table steadiness_csv_table(const std::vector<SteadinessRow>& rows) {
-  Table t;
+DataTable steadiness_csv_table(const std::vector<SteadinessRow>& rows) {
+  DataTable t;
   t.caption = "Steadiness, one number per column";
-  t.header = {"case", "window_start", "window_end", "window_frames", "slices", "kinematic_ok", "orientation_ok",
-              "strain_kinematic", "strain_orientation", "min_strain_kinematic_ok", "min_strain_orientation_ok",
-              "drift_tested", "drift_flagged", "drift_untested", "admitted_tested", "admitted_flagged", "max_abs_z",
-              "admitted_max_abs_z", "drift_threshold"};
-  const auto num = [](double v) { return std::isfinite(v) ? format_value(v, 6) : std::string("nan"); };
+  const auto n = [](const char* name, const char* unit, const char* what) { return number_column(name, name, unit, what); };
+  t.columns = {text_column("case", "the realisation"),
+               n("window_start", "sqrt(d/g)", "start of the averaging window"),
+               n("window_end", "sqrt(d/g)", "last frame's time"),
+               n("window_frames", "1", "frames in the window"),
+               n("slices", "1", "slices with data"),
+               n("kinematic_ok", "1", "slices that reached the kinematic strain threshold"),
+               n("orientation_ok", "1", "slices that reached the orientation strain threshold"),
+               n("strain_kinematic", "1", "kinematic local-strain threshold used"),
+               text_column("strain_kinematic_source", "how it was chosen: option, auto (paper), auto (run length)"),
+               n("strain_orientation", "1", "orientation local-strain threshold used"),
+               text_column("strain_orientation_source", "how it was chosen: option, auto (paper), auto (run length)"),
+               n("min_strain_kinematic_ok", "1", "lowest local strain of a kinematic_ok slice"),
+               n("min_strain_orientation_ok", "1", "lowest local strain of an orientation_ok slice"),
+               n("drift_tested", "1", "slices drift-tested"),
+               n("drift_flagged", "1", "slices flagged by the drift test"),
+               n("drift_untested", "1", "slices with data not drift-tested"),
+               n("admitted_tested", "1", "admitted slices drift-tested"),
+               n("admitted_flagged", "1", "admitted slices flagged"),
+               n("max_abs_z", "1", "largest |z| of the drift test"),
+               n("admitted_max_abs_z", "1", "largest |z| over the admitted slices"),
+               n("drift_threshold", "1", "|z| above which a slice drifts")};
+  const auto num = [](double v) { return number_cell(v, 6); };
+  const auto cnt = [](std::size_t v) { return count_cell(static_cast<std::int64_t>(v)); };
   for (const SteadinessRow& r : rows)
-    t.rows.push_back({r.name, num(r.window_start), num(r.window_end), count(r.window_frames), count(r.slices),
-                      count(r.kinematic_ok), count(r.orientation_ok), num(r.strain_kinematic),
-                      num(r.strain_orientation), num(r.min_strain_kinematic), num(r.min_strain_orientation),
-                      count(r.tested), count(r.flagged), count(r.untested), count(r.admitted_tested),
-                      count(r.admitted_flagged), num(r.max_abs_z), num(r.admitted_max_abs_z), num(r.drift_threshold)});
+    t.rows.push_back({text_cell(r.name), num(r.window_start), num(r.window_end), cnt(r.window_frames), cnt(r.slices),
+                      cnt(r.kinematic_ok), cnt(r.orientation_ok), num(r.strain_kinematic),
+                      text_cell(r.strain_kinematic_source), num(r.strain_orientation),
+                      text_cell(r.strain_orientation_source), num(r.min_strain_kinematic),
+                      num(r.min_strain_orientation), cnt(r.tested), cnt(r.flagged), cnt(r.untested),
+                      cnt(r.admitted_tested), cnt(r.admitted_flagged), num(r.max_abs_z), num(r.admitted_max_abs_z),
+                      num(r.drift_threshold)});
   return t;
 }
 
@@ -106,12 +135,15 @@ std::string steadiness_section(const std::vector<SteadinessRow>& rows) {
     flagged += r.admitted_flagged;
     tested += r.admitted_tested;
     untested += r.untested;
-    lowered += r.strain_kinematic < 5.0 || r.strain_orientation < 10.0 ? 1 : 0;
+    lowered += r.strain_kinematic < analysis::kPaperStrainKinematic || r.strain_orientation < analysis::kPaperStrainOrientation
+                   ? 1
+                   : 0;
   }
   std::ostringstream md;
   md << "## Steadiness\n\n"
      << "Slices count when the local strain they have accumulated at the start of the averaging window reaches "
-        "the paper's thresholds (5 for the kinematics, 10 for the orientation; the thresholds used are in brackets). "
+        "the paper's thresholds (5 for the kinematics, 10 for the orientation; the thresholds used are in brackets, "
+        "'auto' marking one lowered to a run too short for the paper's: half its largest local strain). "
         "The drift test compares, per slice, S and k = -omega_paper/gdot in the first and second half of the window: "
         "z = (second - first)/sqrt(err1^2 + err2^2) with block-averaged errors; a slice is flagged when |z| exceeds "
         "the threshold for either, and an untested slice (a half too short, no noise estimate, or gdot not resolved "

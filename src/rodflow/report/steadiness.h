@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "rodflow/analysis/analysis_file.h"
+#include "rodflow/report/data_table.h"
 #include "rodflow/report/table.h"
 
 namespace rodflow::report {
@@ -22,6 +23,7 @@ struct SteadinessRow {
   std::size_t slices = 0;                               // slices with data (finite v)
   std::size_t kinematic_ok = 0, orientation_ok = 0;
   double strain_kinematic = 0, strain_orientation = 0;  // thresholds used
+  std::string strain_kinematic_source, strain_orientation_source;  // how each was chosen (analysis_options.h)
   double min_strain_kinematic = 0, min_strain_orientation = 0;  // lowest strain of the kinematic_ok /
                                                                 // orientation_ok slices (NaN: none)
   std::size_t tested = 0, flagged = 0, untested = 0;    // over the slices with data
@@ -33,9 +35,10 @@ struct SteadinessRow {
 // From the per-slice columns of the file (a file written before the drift test: all untested).
 SteadinessRow steadiness_row(const std::string& name, const analysis::AnalysisFile& file);
 
-// For report.md (formatted cells) and for steadiness.csv (one number per column, "nan" for none).
+// For report.md (formatted cells) and for steadiness.csv (one number per column, empty for none,
+// with its units: data_table.h).
 Table steadiness_table(const std::vector<SteadinessRow>& rows);
-Table steadiness_csv_table(const std::vector<SteadinessRow>& rows);
+DataTable steadiness_csv_table(const std::vector<SteadinessRow>& rows);
 
 // The Markdown section: a heading, what the columns mean, the table.
 std::string steadiness_section(const std::vector<SteadinessRow>& rows);
