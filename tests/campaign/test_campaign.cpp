@@ -12,6 +12,7 @@
 #include "rodflow/campaign/manifest.h"
 #include "rodflow/campaign/plan.h"
 #include "rodflow/campaign/runner.h"
+#include "rodflow/common/child_process.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/sha256.h"
 #include "rodflow/geometry/clump_template.h"
@@ -322,13 +323,20 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
   ASSERT_EQ(fit["cases"].size(), 4u);
   // The spread table: R2 over its two replicas.
   const std::string spread = read(report / "case_spread.csv");
-  EXPECT_NE(spread.find("R2,S,2,"), std::string::npos) << spread;
+  EXPECT_NE(spread.find("R2,S,1,2,"), std::string::npos) << spread;  // group, quantity, unit, replicas
   EXPECT_NE(md.find("## Realisation spread"), std::string::npos);
   for (const char* f : {"b_by_definition.csv", "relations.csv", "inputs.csv", "tables.tex", "campaign.csv"})
     EXPECT_TRUE(fs::is_regular_file(report / f)) << f;
   const std::string campaign_csv = read(report / "campaign.csv");
   EXPECT_NE(campaign_csv.find("R2.r2,R2,2,2,cs,1,simulated,2,"), std::string::npos) << campaign_csv;
   EXPECT_NE(campaign_csv.find("lig,lig,1,,dump,1,imported,"), std::string::npos) << campaign_csv;
+  EXPECT_NE(read(report / "campaign.units.csv").find("grain_sphere_steps,number,1,"), std::string::npos);
+  // Every CSV of the campaign's report, campaign.csv with them, reads as numbers
+  // (tests/report/read_report_csv.py).
+  const fs::path reader = test::data_dir().parent_path() / "tests" / "report" / "read_report_csv.py";
+  const auto csv = process::run({"/usr/bin/python3", reader.string(), report.string()});
+  EXPECT_EQ(csv.exit_code, 0) << reader << " on " << report << ": " << csv.stdout_text;
+  EXPECT_NE(csv.stdout_text.find("\"campaign.csv\""), std::string::npos) << csv.stdout_text;
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     EXPECT_GT(first["figures_rendered"].get<int>(), 0);
     bool png = false;

@@ -68,13 +68,19 @@ TEST(CaseSpread, MeanSdSemAndBlockErrorByHand) {
   EXPECT_TRUE(std::isnan(g[1].S.sd));
   EXPECT_TRUE(std::isnan(g[1].S.sem));
 
-  const Table t = spread_table(g, "planar");
+  const DataTable data = spread_table(g, "planar");
+  const Table t = data.display();
   ASSERT_EQ(t.rows.size(), 8u);  // 2 groups x S, phi, theta_bar, k
   EXPECT_EQ(t.header[4], "sd");
   // cs_R2 S: mean to the decimal place of the smaller of sd (0.026) and block error (0.011).
   EXPECT_EQ(t.rows[0], (std::vector<std::string>{"cs_R2", "S", "3", "0.630", "0.026", "0.015", "0.011", "2.4"}));
   EXPECT_EQ(t.rows[1][2], "2");  // phi over two replicas
   EXPECT_EQ(t.rows[4], (std::vector<std::string>{"cs_R1", "S", "1", "0.0100", "–", "–", "0.001", "–"}));
+  // The CSV: full numbers, the row's unit, empty cells where there is no spread.
+  const std::string csv = to_csv(data);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "case,quantity,unit,replicas,mean,sd,sem,block_error,sd_over_block_error");
+  EXPECT_NE(csv.find("\ncs_R1,S,1,1,0.01,,,0.001,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ncs_R2,theta_bar,deg,"), std::string::npos) << csv;
 }
 
 TEST(CaseSpread, CaseRowTakesGroupReplicaAndSeedFromTheAnalysisFile) {
@@ -105,7 +111,7 @@ TEST(CaseSpread, CaseRowTakesGroupReplicaAndSeedFromTheAnalysisFile) {
   row = case_row(c, "planar", true);
   EXPECT_EQ(row.group, "cs_R2.r2");
   EXPECT_EQ(row.replica, 0);
-  const Table t = case_table({row}, "planar");
+  const Table t = case_table({row}, "planar").display();
   EXPECT_EQ(t.rows[0][2], "–");
   EXPECT_EQ(t.rows[0][3], "7");
 }

@@ -63,11 +63,17 @@ TEST(FunctionalFormsTable, TableAndSentence) {
              row("linear", "1 - c S", "c", false, 0, 0, 0, 0)};
   f.preferred_form = "power";
   f.delta_aic_next = 4;
-  const Table t = functional_forms_table(f);
+  const DataTable data = functional_forms_table(f);
+  const Table t = data.display();
   ASSERT_EQ(t.rows.size(), 3u);
   EXPECT_EQ(t.rows[0][1], "b = 2.60 ± 0.10");
   EXPECT_EQ(t.rows[0][6], "yes");
   EXPECT_EQ(t.rows[2][1], "did not converge");
+  // The CSV: the parameter's name, value and error apart; nothing for the form that did not converge.
+  const std::string csv = to_csv(data);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "alpha,parameter,value,value_err,chi2,dof,aic,akaike_weight,converged,preferred");
+  EXPECT_NE(csv.find("\n1 - S^b,b,2.6,0.1,40,39,42,0.88,1,1\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n1 - c S,c,,,,39,,0,0,0\n"), std::string::npos) << csv;
   EXPECT_EQ(functional_forms_sentence(f), "The data prefer alpha = 1 - S^b (Akaike weight 0.88); alpha = (1 - S)^p: dAIC 4.");
   f.delta_aic_next = 1.5;
   EXPECT_EQ(functional_forms_sentence(f).rfind("The data do not single out one form (dAIC < 2); least AIC: alpha = 1 - S^b", 0),

@@ -2,11 +2,15 @@
 // analysis::write_analysis_file, fitted by the real `rodflow fit`, then reported. The case table
 // is checked against values the test computes itself from what it wrote (S, theta_bar, phi over
 // the slices used, k of the weighted line through the origin with its Birge-scaled error, alpha,
-// slices used); report.md carries the fit line verbatim and the inputs' sha256; tables.tex and
-// the CSVs exist; figures are PNG/SVG with gnuplot and scripts only without it (PATH without
-// gnuplot); a failed report leaves no directory behind and an existing one untouched.
+// slices used) as numbers in cases.csv and formatted in report.md; report.md carries the fit line
+// verbatim and the inputs' sha256; every CSV reads as numbers in Python (read_report_csv.py) with
+// its units sidecar; figures are PNG/SVG/PDF with gnuplot (the collapse in two panels with the
+// paper's and the fitted alpha(S), each case in its palette colour) and scripts only without it
+// (PATH without gnuplot); a failed report leaves no directory behind and an existing one untouched.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "rodflow/analysis/analysis_file.h"
@@ -14,6 +18,7 @@
 #include "rodflow/common/sha256.h"
 #include "rodflow/report/directory_output.h"
 #include "rodflow/report/fit_result.h"
+#include "rodflow/report/paper_figures.h"
 #include "rodflow/report/report.h"
 #include "rodflow/report/table.h"
 #include "test_util.h"
@@ -21,7 +26,8 @@
 namespace rodflow::report {
 namespace {
 
-constexpr double kEq2Roughly = 0.05;  // the synthetic S carries an offset of 0.07: Eq. 2 holds only roughly
+constexpr double kEq2Roughly = 0.05;
+constexpr double kCsvDigits = 1e-9;  // CSV numbers carry 10 significant digits  // the synthetic S carries an offset of 0.07: Eq. 2 holds only roughly
 
 namespace fs = std::filesystem;
 
@@ -235,43 +241,58 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
   EXPECT_NE(log.find("report of 3 cases, 8 figures (8 rendered) -> " + out.string()), std::string::npos) << log;
 
   const std::string md = read_text(out / "report.md");
-  // The case table, value by value.
+  // The case table, value by value: numbers in cases.csv (value and error in their own columns,
+  // empty cells for missing values), formatted in report.md.
   const auto rows = read_csv(out / "cases.csv");
   const FitResult fitted = read_fit_result(fit_);
   ASSERT_EQ(rows.size(), 4u);
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+    EXPECT_NE(it, rows[0].end()) << "cases.csv has no column " << name;
+    return static_cast<std::size_t>(it - rows[0].begin());
+  };
+  const auto number = [](const std::string& cell) { return cell.empty() ? std::nan("") : std::stod(cell); };
   EXPECT_EQ(rows[0][0], "case");
   for (std::size_t i = 0; i < kCampaign.size(); ++i) {
     const Spec& s = kCampaign[i];
     const analysis::CaseResult r = make_case(s);
     const auto& row = rows[i + 1];
-    ASSERT_EQ(row.size(), 18u);
-    EXPECT_EQ(row[0], s.name);
-    EXPECT_EQ(row[1], s.name);  // no /parameters group: the case is its own group
-    EXPECT_EQ(row[2], "–");     // nor a replica number
-    EXPECT_EQ(row[3], "–");     // no seed in these scenes
-    EXPECT_EQ(row[4], "cs");
-    EXPECT_EQ(row[5], format_value(s.R));
-    EXPECT_EQ(row[6], format_value(s.mu_p));
-    EXPECT_EQ(row[7], "0.3");
-    EXPECT_EQ(row[8], "10");
-    EXPECT_EQ(row[9], "1.2");
-    EXPECT_EQ(row[10], "1");
-    EXPECT_EQ(row[11], "–");  // no psi in a CS scene
-    EXPECT_EQ(row[12], format_with_error(r.global.S_planar, r.global.S_planar_err));
-    EXPECT_EQ(row[13], format_value(r.global.theta_bar, 3));
+    ASSERT_EQ(row.size(), rows[0].size());
+    EXPECT_EQ(row[col("case")], s.name);
+    EXPECT_EQ(row[col("group")], s.name);  // no /parameters group: the case is its own group
+    EXPECT_EQ(row[col("replica")], "");    // nor a replica number
+    EXPECT_EQ(row[col("seed")], "");       // no seed in these scenes
+    EXPECT_EQ(row[col("kind")], "cs");
+    EXPECT_EQ(number(row[col("R")]), s.R);
+    EXPECT_EQ(number(row[col("mu_p")]), s.mu_p);
+    EXPECT_EQ(number(row[col("mu_w")]), 0.3);
+    EXPECT_EQ(number(row[col("L_y")]), 10.0);
+    EXPECT_EQ(number(row[col("M_tilde")]), 1.2);
+    EXPECT_EQ(number(row[col("V_tilde")]), 1.0);
+    EXPECT_EQ(row[col("psi")], "");  // no psi in a CS scene
+    EXPECT_TRUE(test::near_relative(number(row[col("S")]), r.global.S_planar, kCsvDigits));
+    EXPECT_TRUE(test::near_relative(number(row[col("S_err")]), r.global.S_planar_err, kCsvDigits));
+    EXPECT_TRUE(test::near_relative(number(row[col("theta_bar")]), r.global.theta_bar, kCsvDigits));
+    EXPECT_NE(md.find(format_with_error(r.global.S_planar, r.global.S_planar_err)), std::string::npos) << md;
     // Slices used: kinematic_ok (0..6) and orientation_ok (1..7), i.e. 1..6; for spheres the fit
     // needs no orientation_ok (their S is taken as 0), so 0..6. The count is the fit's own.
     const int first = s.R == 1.0 ? 0 : 1;
     double phi = 0;
     for (int k = first; k <= 6; ++k) phi += r.profiles.phi[k];
-    EXPECT_EQ(row[14], format_value(phi / (7 - first), 3));
+    EXPECT_TRUE(test::near_relative(number(row[col("phi")]), phi / (7 - first), kCsvDigits));
     double k = 0, k_err = 0;
     expected_slope(r, &k, &k_err);
-    EXPECT_EQ(row[15], format_with_error(k, k_err));
-    EXPECT_EQ(row[16], format_with_error(2 * k, 2 * k_err));
-    EXPECT_EQ(row[17], std::to_string(7 - first) + "/8") << s.name;
+    EXPECT_TRUE(test::near_relative(number(row[col("k")]), k, kCsvDigits));
+    EXPECT_TRUE(test::near_relative(number(row[col("k_err")]), k_err, kCsvDigits));
+    EXPECT_EQ(row[col("k_source")], "fit");
+    EXPECT_TRUE(test::near_relative(number(row[col("alpha")]), 2 * k, kCsvDigits));
+    EXPECT_TRUE(test::near_relative(number(row[col("alpha_err")]), 2 * k_err, kCsvDigits));
+    EXPECT_NE(md.find(format_with_error(k, k_err)), std::string::npos) << md;
+    EXPECT_EQ(row[col("slices_used")], std::to_string(7 - first)) << s.name;
+    EXPECT_EQ(row[col("slices")], "8");
     ASSERT_NE(fitted.find_case(s.name), nullptr);
-    EXPECT_EQ(row[17], std::to_string(fitted.find_case(s.name)->points) + "/8") << s.name << ": as the fit used them";
+    EXPECT_EQ(row[col("slices_used")], std::to_string(fitted.find_case(s.name)->points)) << s.name
+                                                                                       << ": as the fit used them";
     if (s.R != 1.0) {
       EXPECT_NEAR(k, (1 - std::pow(s.S0 - 0.07, kB)) / 2, kEq2Roughly);  // Eq. 2 holds roughly
     }
@@ -280,9 +301,10 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
   const auto spread = read_csv(out / "case_spread.csv");
   ASSERT_EQ(spread.size(), 1u + 4 * kCampaign.size());
   EXPECT_EQ(spread[0][0], "case");
+  EXPECT_EQ(spread[0][5], "sd");
   EXPECT_EQ(spread[1][0], "R1");
-  EXPECT_EQ(spread[1][2], "1");    // one replica
-  EXPECT_EQ(spread[1][4], "–");    // no spread from one
+  EXPECT_EQ(spread[1][3], "1");  // one replica
+  EXPECT_EQ(spread[1][5], "");   // no spread from one
   EXPECT_NE(md.find("## Realisation spread"), std::string::npos);
 
   // The fit line, verbatim as `rodflow fit` printed it and as fit.json stores it.
@@ -297,21 +319,33 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
   ASSERT_EQ(steady.size(), 4u);
   EXPECT_EQ(steady[0][4], "slices");
   EXPECT_EQ(steady[1][4], "8");
-  EXPECT_EQ(steady[1][11], "0");  // drift_tested
-  EXPECT_EQ(steady[1][13], "8");  // drift_untested
+  EXPECT_EQ(steady[0][13], "drift_tested");
+  EXPECT_EQ(steady[1][13], "0");
+  EXPECT_EQ(steady[0][15], "drift_untested");
+  EXPECT_EQ(steady[1][15], "8");
   // b by definition, chosen first; the systematic table; the relations.
   const auto defs = read_csv(out / "b_by_definition.csv");
   ASSERT_EQ(defs.size(), 4u);
-  EXPECT_EQ(defs[1][0], "planar (chosen)");
+  EXPECT_EQ(defs[0][0], "definition");
+  EXPECT_EQ(defs[1][0], "planar");
+  EXPECT_EQ(defs[1][1], "1");  // chosen
   EXPECT_EQ(defs[2][0], "director3d");
+  EXPECT_EQ(defs[2][1], "0");
+  EXPECT_NE(md.find("| planar (chosen) |"), std::string::npos) << md;
   const auto deriv = read_csv(out / "b_by_derivative.csv");
   ASSERT_EQ(deriv.size(), 3u);
-  EXPECT_EQ(deriv[1][0], "inslice (main)");
+  EXPECT_EQ(deriv[1][0], "inslice");
+  EXPECT_EQ(deriv[1][1], "1");  // main
   EXPECT_EQ(deriv[2][0], "central");
   const FitResult central = read_fit_result(*dir_ / "fit_central.json");
   const FitResult main = read_fit_result(fit_);
-  EXPECT_EQ(deriv[2][1], format_with_error(central.b, central.b_err));
-  EXPECT_EQ(deriv[2][3], format_value(central.b - main.b, 3));
+  EXPECT_EQ(deriv[0][2], "b");
+  EXPECT_EQ(deriv[0][3], "b_err");
+  EXPECT_TRUE(test::near_relative(std::stod(deriv[2][2]), central.b, kCsvDigits));
+  EXPECT_TRUE(test::near_relative(std::stod(deriv[2][3]), central.b_err, kCsvDigits));
+  EXPECT_EQ(deriv[0][6], "b_minus_main");
+  EXPECT_TRUE(test::near_relative(std::stod(deriv[2][6]), central.b - main.b, kCsvDigits));
+  EXPECT_NE(md.find(format_with_error(central.b, central.b_err)), std::string::npos) << md;
   EXPECT_NE(central.b, main.b);
   // The fit line with its systematic part (central against inslice) and the paper's values.
   EXPECT_NE(md.find("```\n" + fit_line_with_systematics(main, "inslice", {{"central", central}}) + "\n```"),
@@ -348,26 +382,66 @@ TEST_F(Campaign, CaseTableFitLineProvenanceFigures) {
     EXPECT_TRUE(fs::exists(out / "figures" / (std::string(name) + ".gp"))) << name;
     EXPECT_NE(md.find("](figures/" + std::string(name) + ".png)"), std::string::npos) << name;
   }
-  // One Jeffery curve per R.
+  // Jeffery's curve for each case, dashed in the case's colour, one legend entry for them all.
   const std::string jeffery = read_text(out / "figures" / "fig3_omega_theta.gp");
-  for (const char* R : {"R = 1\"", "R = 2\"", "R = 4\""}) {
-    const std::string title = std::string("Jeffery, ") + R;
-    EXPECT_NE(jeffery.find(title), std::string::npos) << title;
-  }
-  // The collapse figure holds omega/alpha of the used slices: 6 per rod case, 7 for the spheres.
+  for (std::size_t i = 0; i < kCampaign.size(); ++i)
+    EXPECT_NE(jeffery.find(std::string("with lines lw 3 dt 2 lc rgb \"") + kPalette[i] + "\""), std::string::npos)
+        << kCampaign[i].name;
+  EXPECT_NE(jeffery.find("keyentry"), std::string::npos);
+  // The collapse figure: alpha against S and omega/alpha against gdot, both over the used slices
+  // (6 per rod case, 7 for the spheres) with x and y errors (4 columns per row), and the paper's
+  // and this run's alpha(S) and -gdot/2 as sampled curves (2 columns).
   const std::string gp = read_text(out / "figures" / "fig4_collapse.gp");
-  EXPECT_NE(gp.find("-0.5*x"), std::string::npos);
-  int data_rows = 0;
+  EXPECT_NE(gp.find("set multiplot title"), std::string::npos);
+  std::size_t panels = 0;
+  for (auto at = gp.find("set lmargin at screen"); at != std::string::npos; at = gp.find("set lmargin at screen", at + 1))
+    ++panels;
+  EXPECT_EQ(panels, 2u);
+  EXPECT_NE(gp.find("paper: α = 1 − S^{2.6}"), std::string::npos) << gp.substr(gp.size() - 2000);
+  EXPECT_NE(gp.find("this run: α = 1 − S^{" + format_value(main.b, 3) + "}"), std::string::npos);
+  int with_errors = 0;
   std::istringstream in(gp);
   bool inside = false;
   for (std::string line; std::getline(in, line);) {
     if (line.rfind("$data", 0) == 0) inside = true;
     else if (line == "EOD") inside = false;
-    else if (inside) ++data_rows;
+    else if (inside && std::count(line.begin(), line.end(), ' ') == 3) ++with_errors;
   }
-  EXPECT_EQ(data_rows, 19);
+  EXPECT_EQ(with_errors, 2 * 19);
+  for (const char* name : {"fig2_velocity", "fig4_collapse"})
+    EXPECT_EQ(read_text(out / "figures" / (std::string(name) + ".pdf")).substr(0, 5), "%PDF-") << name;
   // No temporary siblings left.
   for (const auto& e : fs::directory_iterator(out.parent_path())) EXPECT_EQ(e.path().filename(), "tiny");
+}
+
+TEST_F(Campaign, CsvTablesReadAsNumbersByPython) {
+  // Every CSV of a report read as a script would (tests/report/read_report_csv.py: the csv module
+  // and float()): each has its units sidecar, every number column parses, text columns are the
+  // named ones, no "±", "–" or "nan" anywhere.
+  const fs::path out = *dir_ / "csv";
+  std::string log;
+  ASSERT_EQ(test::run_rodflow("report --fit '" + fit_.string() + "' --fit-derivative central='" +
+                                  (*dir_ / "fit_central.json").string() + "'" + case_args_ + " -o '" + out.string() + "'",
+                              &log),
+            0)
+      << log;
+  const fs::path script = test::data_dir().parent_path() / "tests" / "report" / "read_report_csv.py";
+  ASSERT_EQ(run_shell("/usr/bin/python3 '" + script.string() + "' '" + out.string() + "'", &log), 0) << log;
+  const auto j = nlohmann::json::parse(log.substr(log.find('{')));
+  const auto files = j["files"].get<std::vector<std::string>>();
+  for (const char* name : {"cases.csv", "case_spread.csv", "b_vs_paper.csv", "b_by_definition.csv", "b_by_derivative.csv",
+                           "functional_forms.csv", "relations.csv", "claims.csv", "claim_values.csv", "inputs.csv",
+                           "steadiness.csv"})
+    EXPECT_NE(std::find(files.begin(), files.end(), name), files.end()) << name << " not read";
+  EXPECT_GT(j["numbers"].get<int>(), 100);
+  const auto cases = j["columns"]["cases.csv"].get<std::vector<std::string>>();
+  for (const char* c : {"S", "S_err", "k", "k_err", "alpha", "alpha_err", "slices_used", "slices"})
+    EXPECT_NE(std::find(cases.begin(), cases.end(), c), cases.end()) << c;
+  // The sidecar names the units.
+  const std::string units = read_text(out / "cases.units.csv");
+  EXPECT_NE(units.find("L_y,number,d,"), std::string::npos) << units;
+  EXPECT_NE(units.find("theta_bar,number,deg,"), std::string::npos) << units;
+  EXPECT_NE(units.find("case,text,,"), std::string::npos) << units;
 }
 
 TEST_F(Campaign, WithoutGnuplotFiguresAreScriptsWithANotice) {

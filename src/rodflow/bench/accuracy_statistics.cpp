@@ -245,7 +245,7 @@ report::Figure statistics_figure(const std::vector<WindowCase>& cases) {
   f.log_x = f.log_y = true;
   for (const auto& c : cases) {
     const std::string name = c.empty() ? "" : c[0].case_name;
-    report::Series sS{c.empty() ? "" : name + " S_err", {}, {}, {}, report::SeriesStyle::kLinesPoints};
+    report::Series sS = report::titled_series(c.empty() ? "" : name + " S_err", report::SeriesStyle::kLinesPoints);
     report::Series sk = sS, st = sS;
     sk.title = c.empty() ? "" : name + " k_err";
     st.title = c.empty() ? "" : name + " theta_bar_err / 100 deg";

@@ -57,7 +57,7 @@ StiffnessRun run_at(const scene::Scene& cell, double kn, int threads, const std:
   return run;
 }
 
-report::Series series(const char* title, report::SeriesStyle style) { return {title, {}, {}, {}, style}; }
+report::Series series(const char* title, report::SeriesStyle style) { return report::titled_series(title, style); }
 
 }  // namespace
 

@@ -83,7 +83,7 @@ report::Figure time_step_figure(std::span<const TimeStepPoint> points, std::int6
   f.y_label = "|relative error|";
   f.log_x = f.log_y = true;
   const char* names[] = {"e sphere-wall", "e sphere-sphere", "t_c sphere-wall", "t_c sphere-sphere", "ledger closure (e=1, mu=0)"};
-  for (const char* name : names) f.series.push_back({name, {}, {}, {}, report::SeriesStyle::kLinesPoints});
+  for (const char* name : names) f.series.push_back(report::titled_series(name, report::SeriesStyle::kLinesPoints));
   for (const TimeStepPoint& p : points) {
     const double errs[] = {p.sphere_wall.e_error(), p.sphere_sphere.e_error(), p.sphere_wall.tc_error(),
                            p.sphere_sphere.tc_error(), p.conservative.ledger};

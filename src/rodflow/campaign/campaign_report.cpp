@@ -97,20 +97,40 @@ std::string campaign_section(const CampaignRecord& rec, const std::string& manif
   return md.str();
 }
 
-CsvTable campaign_table(const CampaignRecord& rec) {
-  CsvTable t;
-  t.header = {"case",  "group", "replica", "seed", "kind",  "in_fit", "source", "aspect_ratio", "bodies", "grain_spheres",
-              "steps", "grain_sphere_steps", "produce_seconds", "analyze_seconds", "grain_sphere_steps_per_second",
-              "earlier_simulate_seconds"};
+report::DataTable campaign_table(const CampaignRecord& rec) {
+  using report::CsvColumn;
+  report::DataTable t;
+  t.caption = "Campaign: one row per realisation";
+  const auto col = [](const char* name, bool text, const char* unit, const char* what) {
+    return report::Column{name, {CsvColumn{name, text, text ? "" : unit, what}}};
+  };
+  t.columns = {col("case", true, "", "the realisation"),
+               col("group", true, "", "the case it realises"),
+               col("replica", false, "1", "replica number, 1-based"),
+               col("seed", false, "1", "insertion seed (empty: an imported dump)"),
+               col("kind", true, "", "scene preset (cs, ss, ssh) or dump"),
+               col("in_fit", false, "1", "1 when the realisation is in the collapse fit"),
+               col("source", true, "", "simulated, reused or imported"),
+               col("aspect_ratio", false, "1", "aspect ratio R (empty: an imported dump)"),
+               col("bodies", false, "1", "clumps in the scene"),
+               col("grain_spheres", false, "1", "grain spheres (bodies x spheres per body)"),
+               col("steps", false, "1", "time steps of the run"),
+               col("grain_sphere_steps", false, "1", "cost: steps x grain spheres"),
+               col("produce_seconds", false, "s", "wall seconds to simulate or import at this run"),
+               col("analyze_seconds", false, "s", "wall seconds of the analysis"),
+               col("grain_sphere_steps_per_second", false, "1/s", "measured speed"),
+               col("earlier_simulate_seconds", false, "s", "a reused trajectory: wall seconds of the run that made it")};
+  const auto c = [](const std::string& v) { return report::Cell{v, {v}}; };
   for (std::size_t i = 0; i < rec.plans->size(); ++i) {
     const CasePlan& p = (*rec.plans)[i];
     const CaseRun& r = (*rec.runs)[i];
     const CaseCells x = cells(p, r);
-    t.rows.push_back({p.name, p.group, std::to_string(p.replica), x.seed, x.kind, p.spec->in_fit ? "1" : "0",
-                      to_string(r.source), x.R, x.bodies,
-                      p.spec->simulated ? std::to_string(p.bodies * p.spheres_per_body) : "", x.steps, x.cost,
-                      fmt("%.3f", r.source == Source::kReused ? 0.0 : r.produce_seconds), fmt("%.3f", r.analyze_seconds),
-                      x.rate, r.earlier_seconds > 0 ? fmt("%.3f", r.earlier_seconds) : ""});
+    t.rows.push_back({c(p.name), c(p.group), c(std::to_string(p.replica)), c(x.seed), c(x.kind),
+                      c(p.spec->in_fit ? "1" : "0"), c(to_string(r.source)), c(x.R), c(x.bodies),
+                      c(p.spec->simulated ? std::to_string(p.bodies * p.spheres_per_body) : ""), c(x.steps), c(x.cost),
+                      c(fmt("%.3f", r.source == Source::kReused ? 0.0 : r.produce_seconds)),
+                      c(fmt("%.3f", r.analyze_seconds)), c(x.rate),
+                      c(r.earlier_seconds > 0 ? fmt("%.3f", r.earlier_seconds) : "")});
   }
   return t;
 }

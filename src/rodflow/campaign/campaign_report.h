@@ -2,7 +2,7 @@
 // section at the end of report.md (manifest path and SHA-256, work directory, command line, wall
 // times, jobs and threads; per realisation its case, replica, seed, trajectory source, R, N_p,
 // steps, cost in grain-sphere steps, wall seconds and measured rate; the manifest text) and
-// campaign.csv, the same table (campaign_csv.h).
+// campaign.csv, the same table with its units sidecar campaign.units.csv (report/data_table.h).
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -13,6 +13,7 @@
 
 #include "rodflow/campaign/campaign_csv.h"
 #include "rodflow/campaign/plan.h"
+#include "rodflow/report/data_table.h"
 
 namespace rodflow::campaign {
 
@@ -52,7 +53,8 @@ double simulated_cost(const CampaignRecord& record);
 // manifest text (manifest_text: the file's bytes).
 std::string campaign_section(const CampaignRecord& record, const std::string& manifest_text);
 
-// campaign.csv: one row per realisation.
-CsvTable campaign_table(const CampaignRecord& record);
+// campaign.csv: one row per realisation, numbers only in its number columns (campaign.units.csv
+// beside it: report/data_table.h).
+report::DataTable campaign_table(const CampaignRecord& record);
 
 }  // namespace rodflow::campaign

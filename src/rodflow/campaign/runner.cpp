@@ -395,7 +395,9 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
   write_text_atomically(out.path() / "report.md",
                         read_input_file(staged / "report.md") +
                             campaign_section(record, read_input_file(plan.manifest_path)));
-  write_text_atomically(out.path() / "campaign.csv", format_csv(campaign_table(record)));
+  const report::DataTable table = campaign_table(record);
+  write_text_atomically(out.path() / "campaign.csv", report::to_csv(table));
+  write_text_atomically(out.path() / "campaign.units.csv", report::units_csv(table));
   out.commit();
   return s;
 }

@@ -1,7 +1,9 @@
 // What `rodflow reproduce` prints: the dry run and the campaign summary, as text or JSON
 // (runner.h).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <ostream>
 
 #include "rodflow/campaign/runner.h"
@@ -108,10 +110,32 @@ nlohmann::ordered_json to_json(const CampaignPlan& plan, const DryRun& dry, cons
   return j;
 }
 
+// The case table for a terminal: numbers to 4 significant digits, columns empty in every row left out.
+CsvTable compact(CsvTable t) {
+  std::vector<bool> keep(t.header.size(), false);
+  for (auto& row : t.rows)
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      keep[i] = keep[i] || !row[i].empty();
+      char* end = nullptr;
+      const double v = std::strtod(row[i].c_str(), &end);
+      if (!row[i].empty() && end && *end == '\0' && std::isfinite(v)) row[i] = format("%.4g", v);
+    }
+  CsvTable out;
+  for (std::size_t i = 0; i < t.header.size(); ++i)
+    if (keep[i]) out.header.push_back(t.header[i]);
+  for (const auto& row : t.rows) {
+    std::vector<std::string> cells;
+    for (std::size_t i = 0; i < row.size(); ++i)
+      if (keep[i]) cells.push_back(row[i]);
+    out.rows.push_back(std::move(cells));
+  }
+  return out;
+}
+
 void print_summary(const CampaignPlan& plan, const CampaignSummary& s, std::ostream& os) {
   os << s.fit.value("summary", "") << "\n";
   const std::filesystem::path cases = plan.output / "cases.csv";
-  print_aligned(parse_csv(read_input_file(cases), cases.string()), os);
+  print_aligned(compact(parse_csv(read_input_file(cases), cases.string())), os);
   os << format("reproduce %s: %zu cases, %zu realisations (%zu simulated, %zu reused, %zu imported), %.4g "
                "grain-sphere steps simulated, %d figures (%d rendered), %.1f s -> %s\n",
                plan.manifest.name.c_str(), plan.manifest.cases.size(), plan.realisations.size(),

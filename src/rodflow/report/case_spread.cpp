@@ -5,13 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <tuple>
 
 namespace rodflow::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string cell(double v, int digits) { return std::isfinite(v) ? format_value(v, digits) : "–"; }
 
 // The mean to the decimal place that shows the smaller of sd and block error with two significant
 // digits (as format_with_error places a value), else to 4 significant digits.
@@ -88,20 +87,31 @@ std::vector<GroupSpread> case_spread(const std::vector<CaseRow>& rows) {
   return out;
 }
 
-Table spread_table(const std::vector<GroupSpread>& groups, const std::string& definition) {
-  Table t;
+DataTable spread_table(const std::vector<GroupSpread>& groups, const std::string& definition) {
+  DataTable t;
   t.caption = "Spread between realisations, per case: mean over the replicas, their standard deviation (sd, n - 1), "
               "the standard error of the mean (sd / sqrt(n)) and the mean block-averaged error of one replica; "
               "sd / block error well above 1: the block errors understate the realisation spread. S (" +
               definition + ") and theta_bar global, phi the mean over the slices used, k the analysis's slope of "
               "omega_paper = -k gdot";
-  t.header = {"case", "quantity", "replicas", "mean", "sd", "sem", "block error", "sd / block error"};
+  const std::string per_row = "the row's unit column";
+  t.columns = {text_column("case", "the case (group of realisations)"),
+               text_column("quantity", "S, phi, theta_bar or k"),
+               csv_only(text_column("", "unit of the row's values: 1 (S, phi, k) or deg (theta_bar)", "unit")),
+               number_column("replicas", "replicas", "1", "replicas with a finite value"),
+               number_column("mean", "mean", per_row, "mean over the replicas"),
+               number_column("sd", "sd", per_row, "standard deviation between the replicas (n - 1)"),
+               number_column("sem", "sem", per_row, "standard error of the mean, sd / sqrt(n)"),
+               number_column("block error", "block_error", per_row, "mean block-averaged error of one replica"),
+               number_column("sd / block error", "sd_over_block_error", "1", "sd divided by the block error")};
   for (const GroupSpread& g : groups) {
-    const std::pair<const char*, const QuantitySpread*> quantities[] = {
-        {"S", &g.S}, {"phi", &g.phi}, {"theta_bar [deg]", &g.theta_bar}, {"k", &g.k}};
-    for (const auto& [name, q] : quantities)
-      t.rows.push_back({g.group, name, std::to_string(q->n), mean_cell(*q), cell(q->sd, 2), cell(q->sem, 2),
-                        cell(q->block_error, 2), cell(q->sd / q->block_error, 2)});
+    const std::tuple<const char*, const char*, const char*, const QuantitySpread*> quantities[] = {
+        {"S", "S", "1", &g.S}, {"phi", "phi", "1", &g.phi}, {"theta_bar [deg]", "theta_bar", "deg", &g.theta_bar},
+        {"k", "k", "1", &g.k}};
+    for (const auto& [name, csv_name, unit, q] : quantities)
+      t.rows.push_back({text_cell(g.group), Cell{name, {csv_name}}, Cell{"", {unit}}, count_cell(q->n),
+                        custom_cell(mean_cell(*q), {q->mean}), number_cell(q->sd, 2), number_cell(q->sem, 2),
+                        number_cell(q->block_error, 2), number_cell(q->sd / q->block_error, 2)});
   }
   return t;
 }

@@ -36,7 +36,8 @@ QuantitySpread quantity_spread(const std::vector<double>& values, const std::vec
 // The groups in the order of their first row.
 std::vector<GroupSpread> case_spread(const std::vector<CaseRow>& rows);
 
-// One row per group and quantity (case_spread.csv, the report's "Realisation spread" table).
-Table spread_table(const std::vector<GroupSpread>& groups, const std::string& definition);
+// One row per group and quantity (case_spread.csv, the report's "Realisation spread" table); the
+// CSV names each row's unit (S, phi, k: 1; theta_bar: deg).
+DataTable spread_table(const std::vector<GroupSpread>& groups, const std::string& definition);
 
 }  // namespace rodflow::report

@@ -19,16 +19,6 @@ double scene_number(const analysis::AnalysisFile& f, const std::string& key) {
 }
 
 std::string cell(double v, int digits = 4) { return std::isfinite(v) ? format_value(v, digits) : "–"; }
-std::string cell_err(double v, double e) { return std::isfinite(v) ? format_with_error(v, e) : "–"; }
-// "1.25–2.79": the interval to the decimal place format_with_error gives the value for this error.
-std::string interval(const std::array<double, 2>& ci, double err) {
-  if (!std::isfinite(ci[0]) || !std::isfinite(ci[1])) return "–";
-  if (!std::isfinite(err) || err <= 0) return format_value(ci[0]) + "–" + format_value(ci[1]);
-  const int decimals = std::max(0, 1 - static_cast<int>(std::floor(std::log10(err))));
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%.*f–%.*f", decimals, ci[0], decimals, ci[1]);
-  return buf;
-}
 
 }  // namespace
 
@@ -125,45 +115,80 @@ CaseRow case_row(const ReportCase& c, const std::string& definition, bool requir
   return row;
 }
 
-Table case_table(const std::vector<CaseRow>& rows, const std::string& definition) {
-  Table t;
+DataTable case_table(const std::vector<CaseRow>& rows, const std::string& definition) {
+  DataTable t;
   t.caption = "Cases: S (" + definition +
               ") and theta_bar over the orientation_ok slices, phi averaged over the slices used, k of "
               "omega_paper = -k gdot (paper Eq. 2, alpha = 2k)";
-  t.header = {"case", "group", "replica", "seed", "scene", "R", "mu_p", "mu_w", "L_y", "M_tilde", "V_tilde",
-              "psi [deg]", "S ± err", "theta_bar [deg]", "phi", "k ± err", "alpha = 2k", "slices used"};
+  const CsvColumn used{"slices_used", false, "1", "slices the collapse fit used"};
+  const CsvColumn total{"slices", false, "1", "slices of the profile"};
+  t.columns = {text_column("case", "the realisation (analysis file's case name)"),
+               text_column("group", "the case it realises"),
+               number_column("replica", "replica", "1", "replica number, 1-based (empty: not a replica)"),
+               number_column("seed", "seed", "1", "insertion seed of the scene (empty: not in the scene)"),
+               text_column("scene", "scene kind: cs, ss, ssh, custom (empty: a dump without scene)", "kind"),
+               number_column("R", "R", "1", "aspect ratio of the clumps"),
+               number_column("mu_p", "mu_p", "1", "grain-grain friction coefficient"),
+               number_column("mu_w", "mu_w", "1", "grain-wall friction coefficient"),
+               number_column("L_y", "L_y", "d", "cell width between the sidewalls"),
+               number_column("M_tilde", "M_tilde", "1", "top-wall mass over the grains' mass"),
+               number_column("V_tilde", "V_tilde", "sqrt(g d)", "drive velocity"),
+               number_column("psi [deg]", "psi", "deg", "inclination of the SSH heap"),
+               value_error_column("S ± err", "S", "1", "global order parameter (" + definition + ") and its block error"),
+               value_error_column("theta_bar [deg]", "theta_bar", "deg", "global mean orientation, mirrored (docs/conventions.md)"),
+               value_error_column("phi", "phi", "1", "solid fraction averaged over the slices used"),
+               value_error_column("k ± err", "k", "1", "slope of omega_paper = -k gdot (fit result, else the analysis)"),
+               csv_only(text_column("", "where k comes from: fit (Birge-scaled error) or analysis", "k_source")),
+               value_error_column("alpha = 2k", "alpha", "1", "hampering factor alpha = 2k (paper Eq. 2)"),
+               fraction_column("slices used", used, total)};
   for (const CaseRow& r : rows) {
-    std::string k = cell_err(r.k, r.k_err);
-    if (r.k_source != "fit" && k != "–") k += " (analysis)";
-    t.rows.push_back({r.name, r.group, r.replica > 0 ? std::to_string(r.replica) : "–",
-                      std::isfinite(r.seed) ? format_value(r.seed, 17) : "–", r.kind.empty() ? "–" : r.kind, cell(r.R), cell(r.mu_p), cell(r.mu_w), cell(r.ly),
-                      cell(r.m_tilde), cell(r.v_tilde), cell(r.psi_deg), cell_err(r.S, r.S_err), cell(r.theta_bar, 3),
-                      cell(r.phi, 3), k, cell_err(r.alpha, r.alpha_err),
-                      std::to_string(r.slices_used) + "/" + std::to_string(r.slices_total)});
+    Cell k = value_error_cell(r.k, r.k_err);
+    if (r.k_source != "fit" && std::isfinite(r.k)) k.text += " (analysis)";
+    t.rows.push_back({text_cell(r.name), text_cell(r.group),
+                      r.replica > 0 ? count_cell(r.replica) : number_cell(kNaN),
+                      custom_cell(std::isfinite(r.seed) ? format_value(r.seed, 17) : "", {r.seed}),
+                      text_cell(r.kind), number_cell(r.R), number_cell(r.mu_p), number_cell(r.mu_w), number_cell(r.ly),
+                      number_cell(r.m_tilde), number_cell(r.v_tilde), number_cell(r.psi_deg),
+                      value_error_cell(r.S, r.S_err),
+                      custom_cell(std::isfinite(r.theta_bar) ? format_value(r.theta_bar, 3) : "",
+                                  {r.theta_bar, std::isfinite(r.theta_bar) ? r.theta_bar_err : kNaN}),
+                      custom_cell(std::isfinite(r.phi) ? format_value(r.phi, 3) : "",
+                                  {r.phi, std::isfinite(r.phi) ? r.phi_err : kNaN}),
+                      k, Cell{"", {std::isfinite(r.k) ? r.k_source : ""}}, value_error_cell(r.alpha, r.alpha_err),
+                      fraction_cell(r.slices_used, r.slices_total)});
   }
   return t;
 }
 
-Table definition_table(const FitResult& fit) {
-  Table t;
+DataTable definition_table(const FitResult& fit) {
+  DataTable t;
   t.caption = "Collapse exponent b of alpha = 1 - S^b (paper Eq. 2) for each S definition; " + fit.order_parameter +
               " is the fit's choice (first row); 95% interval: " + (fit.ci_method.empty() ? "?" : fit.ci_method);
-  t.header = {"S definition", "b ± err", "95% CI", "chi2/dof", "cases", "points"};
+  t.columns = {text_column("S definition", "planar, director3d or qtensor (docs/conventions.md)", "definition"),
+               csv_only(number_column("", "chosen", "1", "1 for the fit's own definition")),
+               value_error_column("b ± err", "b", "1", "collapse exponent (empty: the fit failed)"),
+               interval_column("95% CI", "b_ci95", "1", "95% interval of b"),
+               number_column("chi2/dof", "chi2_dof", "1", "chi-square per degree of freedom"),
+               number_column("cases", "cases", "1", "cases in the fit"),
+               number_column("points", "points", "1", "slices in the fit")};
   for (const DefinitionFit& d : fit.by_definition) {
+    const bool chosen = d.definition == fit.order_parameter;
+    Cell name = text_cell(d.definition);
+    if (chosen) name.text += " (chosen)";
     if (!d.ok) {
-      t.rows.push_back({d.definition, "fit failed", "–", "–", std::to_string(d.n_cases), std::to_string(d.n_points)});
+      t.rows.push_back({name, count_cell(chosen), custom_cell("fit failed", {kNaN, kNaN}), interval_cell(kNaN, kNaN, kNaN),
+                        number_cell(kNaN), count_cell(d.n_cases), count_cell(d.n_points)});
       continue;
     }
-    t.rows.push_back({d.definition + (d.definition == fit.order_parameter ? " (chosen)" : ""),
-                      cell_err(d.b, d.b_err), interval(d.ci95, d.b_err), cell(d.chi2_dof, 3), std::to_string(d.n_cases),
-                      std::to_string(d.n_points)});
+    t.rows.push_back({name, count_cell(chosen), value_error_cell(d.b, d.b_err), interval_cell(d.ci95[0], d.ci95[1], d.b_err),
+                      number_cell(d.chi2_dof, 3), count_cell(d.n_cases), count_cell(d.n_points)});
   }
   return t;
 }
 
-Table derivative_table(const std::string& main_method, const FitResult& main,
-                       const std::vector<std::pair<std::string, FitResult>>& methods) {
-  Table t;
+DataTable derivative_table(const std::string& main_method, const FitResult& main,
+                           const std::vector<std::pair<std::string, FitResult>>& methods) {
+  DataTable t;
   std::vector<std::pair<std::string, const FitResult*>> all = {{main_method, &main}};
   for (const auto& [m, f] : methods)
     if (m != main_method) all.emplace_back(m, &f);
@@ -177,25 +202,44 @@ Table derivative_table(const std::string& main_method, const FitResult& main,
                 all.size(), cell((hi - lo) / 2, 2).c_str(), cell(main.b_err, 2).c_str());
   t.caption = "b by shear-rate derivative method (rodflow analyze --derivative), S definition " +
               main.order_parameter + ": " + buf;
-  t.header = {"derivative", "b ± err (stat.)", "95% CI", "b - b_main", "chi2/dof", "points"};
-  for (const auto& [m, f] : all)
-    t.rows.push_back({m + (f == &main ? " (main)" : ""), cell_err(f->b, f->b_err), interval(f->ci95, f->b_err),
-                      f == &main ? "0" : cell(f->b - main.b, 3), cell(f->chi2_dof, 3), std::to_string(f->n_points)});
+  t.columns = {text_column("derivative", "shear-rate derivative method: inslice, central or spline"),
+               csv_only(number_column("", "main", "1", "1 for the main fit's method")),
+               value_error_column("b ± err (stat.)", "b", "1", "collapse exponent with its statistical error"),
+               interval_column("95% CI", "b_ci95", "1", "95% interval of b"),
+               number_column("b - b_main", "b_minus_main", "1", "b minus the main fit's b"),
+               number_column("chi2/dof", "chi2_dof", "1", "chi-square per degree of freedom"),
+               number_column("points", "points", "1", "slices in the fit")};
+  for (const auto& [m, f] : all) {
+    const bool is_main = f == &main;
+    Cell name = text_cell(m);
+    if (is_main) name.text += " (main)";
+    t.rows.push_back({name, count_cell(is_main), value_error_cell(f->b, f->b_err), interval_cell(f->ci95[0], f->ci95[1], f->b_err),
+                      is_main ? custom_cell("0", {0.0}) : number_cell(f->b - main.b, 3), number_cell(f->chi2_dof, 3),
+                      count_cell(f->n_points)});
+  }
   return t;
 }
 
-Table relations_table(const FitResult& fit) {
-  Table t;
+DataTable relations_table(const FitResult& fit) {
+  DataTable t;
   t.caption = "Relations evaluated on the fit's slices (no fitted parameter except b in eq2): chi2/dof of "
               "omega - pred gdot, collapse rms of omega/(pred gdot) - 1, spread of the case means";
-  t.header = {"relation", "cases", "points", "chi2/dof", "collapse rms", "case spread", "note"};
+  t.columns = {text_column("relation", "spheres, eq2 (paper Eq. 2), jeffery or talbot"),
+               number_column("cases", "cases", "1", "cases evaluated"),
+               number_column("points", "points", "1", "slices evaluated"),
+               number_column("chi2/dof", "chi2_dof", "1", "chi-square per degree of freedom of omega - pred gdot"),
+               number_column("collapse rms", "collapse_rms", "1", "rms of omega/(pred gdot) - 1"),
+               number_column("case spread", "case_spread", "1", "spread of the case means of omega/(pred gdot)"),
+               text_column("note", "why a relation is not available, or what it covers")};
   for (const RelationFit& r : fit.relations) {
     if (!r.available) {
-      t.rows.push_back({r.name, "0", "0", "n/a", "n/a", "n/a", r.note.empty() ? "not available" : r.note});
+      t.rows.push_back({text_cell(r.name), count_cell(0), count_cell(0), custom_cell("n/a", {kNaN}),
+                        custom_cell("n/a", {kNaN}), custom_cell("n/a", {kNaN}),
+                        text_cell(r.note.empty() ? "not available" : r.note)});
       continue;
     }
-    t.rows.push_back({r.name, std::to_string(r.n_cases), std::to_string(r.n_points), cell(r.chi2_dof, 3),
-                      cell(r.collapse_rms, 3), cell(r.case_spread, 3), r.note});
+    t.rows.push_back({text_cell(r.name), count_cell(r.n_cases), count_cell(r.n_points), number_cell(r.chi2_dof, 3),
+                      number_cell(r.collapse_rms, 3), number_cell(r.case_spread, 3), Cell{r.note, {r.note}}});
   }
   return t;
 }

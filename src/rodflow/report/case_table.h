@@ -22,6 +22,7 @@
 
 #include "rodflow/analysis/analysis_file.h"
 #include "rodflow/report/fit_result.h"
+#include "rodflow/report/data_table.h"
 #include "rodflow/report/table.h"
 
 namespace rodflow::report {
@@ -61,11 +62,13 @@ struct CaseRow {
 
 CaseRow case_row(const ReportCase& c, const std::string& definition, bool require_orientation_ok);
 
-Table case_table(const std::vector<CaseRow>& rows, const std::string& definition);
-Table definition_table(const FitResult& fit);
+// Each table is shown formatted in report.md and tables.tex and written as numbers to its CSV
+// (data_table.h: value and error in separate columns, empty cells for missing values, units).
+DataTable case_table(const std::vector<CaseRow>& rows, const std::string& definition);
+DataTable definition_table(const FitResult& fit);
 // methods[i] = {derivative method, its fit}; main_method labels the main fit's row.
-Table derivative_table(const std::string& main_method, const FitResult& main,
-                       const std::vector<std::pair<std::string, FitResult>>& methods);
-Table relations_table(const FitResult& fit);
+DataTable derivative_table(const std::string& main_method, const FitResult& main,
+                           const std::vector<std::pair<std::string, FitResult>>& methods);
+DataTable relations_table(const FitResult& fit);
 
 }  // namespace rodflow::report

@@ -90,16 +90,43 @@ std::vector<const ClaimGroup*> series(const std::vector<ClaimGroup>& groups,
   return s;
 }
 
+ClaimValue value_of(const std::string& quantity, const ClaimGroup& g, const std::string& parameter, double parameter_value,
+                    const Measured& m) {
+  ClaimValue v;
+  v.quantity = quantity;
+  v.subject = g.group;
+  v.parameter = parameter;
+  v.parameter_value = parameter_value;
+  v.value = known(m) ? m.value : kClaimUnknown;
+  v.error = known(m) ? m.error : kClaimUnknown;
+  v.realisations = m.n;
+  return v;
+}
+
+ClaimValue value_of(const std::string& quantity, const std::string& subject, const ExponentFit& f) {
+  ClaimValue v;
+  v.quantity = quantity;
+  v.subject = subject;
+  v.realisations = f.realisations;
+  if (!f.ok) return v;
+  v.value = f.b, v.error = f.b_err, v.ci_lo = f.ci_lo, v.ci_hi = f.ci_hi;
+  return v;
+}
+
+// "R 1.5: 0.560 ± 0.017; R 1.8: ..." and each number into *values (quantity: its name there).
 std::string listing(const std::vector<const ClaimGroup*>& s, const std::string& key_name,
                     const std::function<double(const ClaimGroup&)>& key,
-                    const std::function<const Measured&(const ClaimGroup&)>& value) {
+                    const std::function<const Measured&(const ClaimGroup&)>& value, const std::string& quantity,
+                    std::vector<ClaimValue>* values) {
   std::string out;
   for (const ClaimGroup* g : s) {
     if (!out.empty()) out += "; ";
     out += key_name + " " + fmt(key(*g)) + ": " + fmt(value(*g));
+    values->push_back(value_of(quantity, *g, key_name, key(*g), value(*g)));
   }
   return out;
 }
+
 
 // No step of the series decreases beyond kSignificance (for increasing = true), and the last
 // value exceeds the first beyond it.
@@ -113,8 +140,8 @@ bool monotonic(const std::vector<const ClaimGroup*>& s, const std::function<cons
   return increasing ? greater(v(*s.back()), v(*s.front())) : greater(v(*s.front()), v(*s.back()));
 }
 
-ClaimResult untested(int n, std::string claim, std::string why) {
-  return {n, std::move(claim), std::move(why), "", Verdict::kNotTested};
+ClaimResult untested(int n, std::string claim, std::string why, std::vector<ClaimValue> values = {}) {
+  return {n, std::move(claim), std::move(why), "", Verdict::kNotTested, std::move(values)};
 }
 Verdict verdict(bool pass) { return pass ? Verdict::kReproduced : Verdict::kNotReproduced; }
 
@@ -137,7 +164,11 @@ ClaimResult claim1(const ClaimInputs& in) {
   for (const std::string f : {"cs", "ss", "ssh"})
     if (auto it = in.by_flow.find(f); it != in.by_flow.end() && it->second.ok) flows.emplace_back(f, &it->second);
   std::string measured = "all: b = " + fmt(in.all);
-  for (const auto& [name, f] : flows) measured += "; " + name + ": b = " + fmt(*f);
+  std::vector<ClaimValue> values{value_of("b", "all", in.all)};
+  for (const auto& [name, f] : flows) {
+    measured += "; " + name + ": b = " + fmt(*f);
+    values.push_back(value_of("b", name, *f));
+  }
   const bool paper_inside = in.all.ci_lo <= kPaperB && kPaperB <= in.all.ci_hi;
   bool consistent = true;
   for (std::size_t i = 0; i < flows.size(); ++i)
@@ -147,12 +178,12 @@ ClaimResult claim1(const ClaimInputs& in) {
     }
   const std::string rule = "2.6 inside the 95% interval of all; the flows' b agree pairwise within " +
                            fmt(kSignificance) + " sigma";
-  if (!paper_inside || !consistent) return {1, claim, measured, rule, Verdict::kNotReproduced};
+  if (!paper_inside || !consistent) return {1, claim, measured, rule, Verdict::kNotReproduced, values};
   if (flows.size() < 2)
     return {1, claim, measured + " (only " + (flows.empty() ? std::string("one flow") : flows[0].first) +
                           " fitted: one b across flows untested)",
-            rule, Verdict::kNotTested};
-  return {1, claim, measured, rule, Verdict::kReproduced};
+            rule, Verdict::kNotTested, values};
+  return {1, claim, measured, rule, Verdict::kReproduced, values};
 }
 
 ClaimResult claim2(const ClaimInputs& in) {
@@ -161,10 +192,14 @@ ClaimResult claim2(const ClaimInputs& in) {
   if (it == in.by_flow.end()) return untested(2, claim, "no SS case without gravity in the fit");
   const ExponentFit& f = it->second;
   std::string measured = "SS, g = 0: b = " + fmt(f);
-  if (auto ss = in.by_flow.find("ss"); ss != in.by_flow.end() && ss->second.ok)
+  std::vector<ClaimValue> values{value_of("b", "ss_no_gravity", f)};
+  if (auto ss = in.by_flow.find("ss"); ss != in.by_flow.end() && ss->second.ok) {
     measured += "; SS with gravity: b = " + fmt(ss->second);
-  if (!f.ok) return untested(2, claim, measured);
-  return {2, claim, measured, "2.9 inside the 95% interval", verdict(f.ci_lo <= kPaperBNoGravity && kPaperBNoGravity <= f.ci_hi)};
+    values.push_back(value_of("b", "ss", ss->second));
+  }
+  if (!f.ok) return untested(2, claim, measured, values);
+  return {2, claim, measured, "2.9 inside the 95% interval",
+          verdict(f.ci_lo <= kPaperBNoGravity && kPaperBNoGravity <= f.ci_hi), values};
 }
 
 ClaimResult claim3(const std::vector<ClaimGroup>& groups) {
@@ -180,12 +215,13 @@ ClaimResult claim3(const std::vector<ClaimGroup>& groups) {
     if (d > std::max(kSignificance * err0(g->k.error), kSphereSlopeTolerance)) pass = false;
     if (std::none_of(mus.begin(), mus.end(), [&](double m) { return same(m, g->mu_p); })) mus.push_back(g->mu_p);
   }
-  const std::string measured = listing(spheres, "mu_p", [](const ClaimGroup& g) { return g.mu_p; }, k_of);
+  std::vector<ClaimValue> values;
+  const std::string measured = listing(spheres, "mu_p", [](const ClaimGroup& g) { return g.mu_p; }, k_of, "k", &values);
   const std::string rule = "every |k - 1/2| <= max(" + fmt(kSignificance) + " sigma, " + fmt(kSphereSlopeTolerance) +
                            "); at least two mu_p values";
-  if (!pass) return {3, claim, measured, rule, Verdict::kNotReproduced};
-  if (mus.size() < 2) return {3, claim, measured + " (one mu_p only)", rule, Verdict::kNotTested};
-  return {3, claim, measured, rule, Verdict::kReproduced};
+  if (!pass) return {3, claim, measured, rule, Verdict::kNotReproduced, values};
+  if (mus.size() < 2) return {3, claim, measured + " (one mu_p only)", rule, Verdict::kNotTested, values};
+  return {3, claim, measured, rule, Verdict::kReproduced, values};
 }
 
 auto r_series(const std::vector<ClaimGroup>& groups, bool with_spheres, double drive) {
@@ -196,36 +232,51 @@ auto r_series(const std::vector<ClaimGroup>& groups, bool with_spheres, double d
 ClaimResult claim4(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "S rises with R and saturates";
   const auto s = with(r_series(groups, false, drive), S_of);
-  const std::string measured = listing(s, "R", R_of, S_of);
+  std::vector<ClaimValue> values;
+  const std::string measured = listing(s, "R", R_of, S_of, "S", &values);
   if (s.size() < 3) return untested(4, claim, "needs three base-case R > 1, has " + std::to_string(s.size()) +
-                                                  (measured.empty() ? "" : ": " + measured));
+                                                  (measured.empty() ? "" : ": " + measured), values);
   const bool rises = monotonic(s, S_of, true);
   const double first = (s[1]->S.value - s[0]->S.value) / (s[1]->R - s[0]->R);
   const double last = (s.back()->S.value - s[s.size() - 2]->S.value) / (s.back()->R - s[s.size() - 2]->R);
   const bool saturates = first > 0 && last < kSaturationRatio * first;
+  ClaimValue slope;
+  slope.subject = "R series";
+  slope.quantity = "dS/dR first";
+  slope.value = first;
+  values.push_back(slope);
+  slope.quantity = "dS/dR last";
+  slope.value = last;
+  values.push_back(slope);
   return {4, claim,
           measured + "; dS/dR first " + fmt(first, 2) + ", last " + fmt(last, 2),
           "S increases (no step down beyond " + fmt(kSignificance) + " sigma, last above first) and the last dS/dR < " +
               fmt(kSaturationRatio) + " x the first",
-          verdict(rises && saturates)};
+          verdict(rises && saturates), values};
 }
 
 ClaimResult claim5(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "phi is non-monotonic in R with a maximum near R = 1.5";
   const auto s = with(r_series(groups, true, drive), phi_of);
-  const std::string measured = listing(s, "R", R_of, phi_of);
+  std::vector<ClaimValue> values;
+  const std::string measured = listing(s, "R", R_of, phi_of, "phi", &values);
   if (s.size() < 3 || s.front()->R >= kPhiMaximumLo || s.back()->R <= kPhiMaximumHi)
     return untested(5, claim, "needs base-case R below " + fmt(kPhiMaximumLo) + " and above " + fmt(kPhiMaximumHi) +
-                                  " and one between" + (measured.empty() ? "" : ": " + measured));
+                                  " and one between" + (measured.empty() ? "" : ": " + measured), values);
   const auto top = std::max_element(s.begin(), s.end(), [](const ClaimGroup* a, const ClaimGroup* b) {
     return a->phi.value < b->phi.value;
   });
   const bool near = (*top)->R >= kPhiMaximumLo && (*top)->R <= kPhiMaximumHi;
   const bool peak = greater((*top)->phi, s.front()->phi) && greater((*top)->phi, s.back()->phi);
+  ClaimValue top_R;
+  top_R.quantity = "R of the largest phi";
+  top_R.subject = "R series";
+  top_R.value = (*top)->R;
+  values.push_back(top_R);
   return {5, claim, measured + "; maximum at R = " + fmt((*top)->R),
           "the largest phi at " + fmt(kPhiMaximumLo) + " <= R <= " + fmt(kPhiMaximumHi) + ", above both ends by " +
               fmt(kSignificance) + " sigma",
-          verdict(near && peak)};
+          verdict(near && peak), values};
 }
 
 ClaimResult claim6(const std::vector<ClaimGroup>& groups, double drive) {
@@ -234,19 +285,21 @@ ClaimResult claim6(const std::vector<ClaimGroup>& groups, double drive) {
                         [](const ClaimGroup& g) { return g.mu_p; });
   auto mu = [](const ClaimGroup& g) { return g.mu_p; };
   if (s.size() < 2) return untested(6, claim, "needs CS R = 2 at two or more mu_p, has " + std::to_string(s.size()));
-  const std::string measured = "S: " + listing(s, "mu_p", mu, S_of) + " | phi: " + listing(s, "mu_p", mu, phi_of) +
-                               " | k: " + listing(s, "mu_p", mu, k_of);
+  std::vector<ClaimValue> values;
+  const std::string measured = "S: " + listing(s, "mu_p", mu, S_of, "S", &values) +
+                               " | phi: " + listing(s, "mu_p", mu, phi_of, "phi", &values) +
+                               " | k: " + listing(s, "mu_p", mu, k_of, "k", &values);
   // Each quantity over the mu_p values where it is known (S and phi need orientation_ok slices).
   const auto S_s = with(s, S_of), phi_s = with(s, phi_of), k_s = with(s, k_of);
   if (S_s.size() < 2 || phi_s.size() < 2 || k_s.size() < 2)
-    return untested(6, claim, measured + " (S, phi and k each need two mu_p values with data)");
+    return untested(6, claim, measured + " (S, phi and k each need two mu_p values with data)", values);
   const bool S_ok = monotonic(S_s, S_of, false), phi_ok = monotonic(phi_s, phi_of, false),
              k_ok = monotonic(k_s, k_of, true);
   std::string rule = "with mu_p rising: S and phi fall, k rises (each beyond " + fmt(kSignificance) +
                      " sigma end to end, over the mu_p values where it is known)";
   if (!(S_ok && phi_ok && k_ok))
     rule += std::string("; failed:") + (S_ok ? "" : " S") + (phi_ok ? "" : " phi") + (k_ok ? "" : " k");
-  return {6, claim, measured, rule, verdict(S_ok && phi_ok && k_ok)};
+  return {6, claim, measured, rule, verdict(S_ok && phi_ok && k_ok), values};
 }
 
 // The base CS case at the same R as g.
@@ -259,6 +312,7 @@ const ClaimGroup* base_of(const std::vector<ClaimGroup>& groups, const ClaimGrou
 ClaimResult claim7(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "mu_w, L_y and M~ change the profiles but not pdf(theta)";
   std::string measured;
+  std::vector<ClaimValue> values;
   int compared = 0;
   bool pass = true;
   const std::pair<Free, const char*> frees[] = {{Free::kMuW, "mu_w"}, {Free::kLy, "L_y"}, {Free::kMTilde, "M~"}};
@@ -273,12 +327,17 @@ ClaimResult claim7(const std::vector<ClaimGroup>& groups, double drive) {
       const double v = free == Free::kMuW ? g.mu_w : free == Free::kLy ? g.ly : g.m_tilde;
       measured += std::string(measured.empty() ? "" : "; ") + g.group + " (" + name + " " + fmt(v) + "): S " + fmt(g.S) +
                   ", theta_bar " + fmt(g.theta_bar) + " vs base " + fmt(b->S) + ", " + fmt(b->theta_bar);
+      const double base_v = free == Free::kMuW ? b->mu_w : free == Free::kLy ? b->ly : b->m_tilde;
+      values.push_back(value_of("S", g, name, v, g.S));
+      values.push_back(value_of("theta_bar", g, name, v, g.theta_bar));
+      values.push_back(value_of("S", *b, name, base_v, b->S));
+      values.push_back(value_of("theta_bar", *b, name, base_v, b->theta_bar));
     }
   if (compared == 0) return untested(7, claim, "no CS case that differs from a base case in mu_w, L_y (> 5 d) or M~ only");
   return {7, claim, measured,
           "pdf(theta) summarised by S and theta_bar: each equal to the base case's within " + fmt(kSignificance) +
               " sigma (the profile part is shown in the figures, not judged)",
-          verdict(pass)};
+          verdict(pass), values};
 }
 
 ClaimResult claim8(const std::vector<ClaimGroup>& groups, double drive) {
@@ -290,10 +349,16 @@ ClaimResult claim8(const std::vector<ClaimGroup>& groups, double drive) {
     const bool S_d = known(g.S) && known(b->S) && differ(g.S, b->S);
     const bool t_d = known(g.theta_bar) && known(b->theta_bar) && differ(g.theta_bar, b->theta_bar);
     const bool k_d = known(g.k) && known(b->k) && differ(g.k, b->k);
+    std::vector<ClaimValue> values;
+    for (const ClaimGroup* c : {&g, b}) {
+      const std::pair<const char*, const Measured*> quantities[] = {{"S", &c->S}, {"theta_bar", &c->theta_bar}, {"k", &c->k}};
+      for (const auto& [q, m] : quantities) values.push_back(value_of(q, *c, "L_y", c->ly, *m));
+    }
     return {8, claim,
             g.group + " vs " + b->group + ": S " + fmt(g.S) + " vs " + fmt(b->S) + ", theta_bar " + fmt(g.theta_bar) +
                 " vs " + fmt(b->theta_bar) + ", k " + fmt(g.k) + " vs " + fmt(b->k),
-            "S, theta_bar or k differs from L_y = 10 d beyond " + fmt(kSignificance) + " sigma", verdict(S_d || t_d || k_d)};
+            "S, theta_bar or k differs from L_y = 10 d beyond " + fmt(kSignificance) + " sigma", verdict(S_d || t_d || k_d),
+            values};
   }
   return untested(8, claim, "no CS case at L_y = 5 d with a base case of the same R");
 }
@@ -301,8 +366,10 @@ ClaimResult claim8(const std::vector<ClaimGroup>& groups, double drive) {
 ClaimResult claim9(const std::vector<ClaimGroup>& groups, double drive) {
   const std::string claim = "The mean orientation tilts away from the flow direction, less as R grows";
   const auto s = with(r_series(groups, false, drive), theta_of);
-  const std::string measured = listing(s, "R", R_of, theta_of);
-  if (s.size() < 2) return untested(9, claim, "needs two base-case R > 1" + (measured.empty() ? "" : ": " + measured));
+  std::vector<ClaimValue> values;
+  const std::string measured = listing(s, "R", R_of, theta_of, "theta_bar", &values);
+  if (s.size() < 2)
+    return untested(9, claim, "needs two base-case R > 1" + (measured.empty() ? "" : ": " + measured), values);
   const double sign = std::copysign(1.0, s.front()->theta_bar.value);
   bool tilted = true;
   std::vector<ClaimGroup> magnitude;  // |theta_bar| in the series' order
@@ -318,7 +385,7 @@ ClaimResult claim9(const std::vector<ClaimGroup>& groups, double drive) {
   const bool shrinks = monotonic(mag, theta_of, false);
   return {9, claim, measured,
           "every theta_bar of one sign and beyond " + fmt(kSignificance) + " sigma from 0; |theta_bar| falls with R",
-          verdict(tilted && shrinks)};
+          verdict(tilted && shrinks), values};
 }
 
 ClaimResult claim10(const ClaimInputs& in) {
@@ -331,16 +398,26 @@ ClaimResult claim10(const ClaimInputs& in) {
   const RelationChi2 *eq2 = find("eq2"), *jef = find("jeffery"), *tal = find("talbot");
   if (!eq2 || (!jef && !tal)) return untested(10, claim, "the fit result has no Eq. 2 and Jeffery/Talbot comparison");
   std::string measured = "chi2/dof: eq2 " + fmt(eq2->chi2_dof);
+  std::vector<ClaimValue> values;
+  const auto chi2 = [&](const RelationChi2& r) {
+    ClaimValue v;
+    v.quantity = "chi2/dof";
+    v.subject = r.name;
+    v.value = r.chi2_dof;
+    values.push_back(v);
+  };
+  chi2(*eq2);
   bool pass = true;
   for (const RelationChi2* r : {jef, tal}) {
     if (!r) continue;
+    chi2(*r);
     measured += ", " + r->name + " " + fmt(r->chi2_dof);
     if (!(r->chi2_dof >= kCollapseChi2Ratio * eq2->chi2_dof)) pass = false;
   }
   if (!jef || !tal) measured += std::string(" (") + (jef ? "talbot" : "jeffery") + " not available)";
   return {10, claim, measured,
           "each relation's chi2/dof at least " + fmt(kCollapseChi2Ratio) + "x Eq. 2's on the same slices",
-          jef && tal ? verdict(pass) : (pass ? Verdict::kNotTested : Verdict::kNotReproduced)};
+          jef && tal ? verdict(pass) : (pass ? Verdict::kNotTested : Verdict::kNotReproduced), values};
 }
 
 ClaimResult claim11(const std::vector<ClaimGroup>& groups, double drive) {
@@ -348,12 +425,13 @@ ClaimResult claim11(const std::vector<ClaimGroup>& groups, double drive) {
   // Elongated grains only: every R > 1 rotates slower than spheres, so the spheres alone would
   // make any series "fall".
   const auto s = with(r_series(groups, false, drive), k_of);
-  const std::string measured = listing(s, "R", R_of, k_of);
+  std::vector<ClaimValue> values;
+  const std::string measured = listing(s, "R", R_of, k_of, "k", &values);
   if (s.size() < 3) return untested(11, claim, "needs three base-case R > 1, has " + std::to_string(s.size()) +
-                                                   (measured.empty() ? "" : ": " + measured));
+                                                   (measured.empty() ? "" : ": " + measured), values);
   return {11, claim, measured,
           "k falls with R: no step up beyond " + fmt(kSignificance) + " sigma, last below first beyond it",
-          verdict(monotonic(s, k_of, false))};
+          verdict(monotonic(s, k_of, false)), values};
 }
 
 Measured average(std::span<const ClaimRealisation> rs, double ClaimRealisation::*value,
@@ -423,14 +501,38 @@ std::vector<ClaimResult> evaluate_claims(const ClaimInputs& in) {
           claim7(groups, drive),  claim8(groups, drive),  claim9(groups, drive), claim10(in),    claim11(groups, drive)};
 }
 
-Table claims_table(const std::vector<ClaimResult>& results) {
-  Table t;
+DataTable claims_table(const std::vector<ClaimResult>& results) {
+  DataTable t;
   t.caption = "The paper's claims, each with the numbers measured here (mean ± standard error over replicas; "
               "\"1 run\": block-averaged error of a single realisation) and the verdict its rule gives";
-  t.header = {"#", "claim", "measured", "rule", "verdict"};
+  t.columns = {number_column("#", "claim_number", "1", "the claim's number (docs/report.md)"),
+               text_column("claim", "the paper's claim in words"),
+               text_column("measured", "the numbers measured here, in words (claim_values.csv has them one by one)"),
+               text_column("rule", "how the verdict follows from them"),
+               text_column("verdict", "reproduced, not reproduced or not tested")};
   for (const auto& r : results)
-    t.rows.push_back({std::to_string(r.number), r.claim, r.measured.empty() ? "–" : r.measured,
-                      r.rule.empty() ? "–" : r.rule, to_string(r.verdict)});
+    t.rows.push_back({count_cell(r.number), text_cell(r.claim), text_cell(r.measured), text_cell(r.rule),
+                      text_cell(to_string(r.verdict))});
+  return t;
+}
+
+DataTable claim_values_table(const std::vector<ClaimResult>& results) {
+  DataTable t;
+  t.caption = "The numbers behind each claim's verdict";
+  const std::string unit = "1 (theta_bar: deg)";
+  t.columns = {number_column("#", "claim_number", "1", "the claim's number"),
+               text_column("quantity", "S, phi, theta_bar, k, b, chi2/dof, dS/dR first|last, R of the largest phi"),
+               text_column("subject", "the case (group), flow or series it belongs to"),
+               text_column("parameter", "the parameter the series runs over (R, mu_p, mu_w, L_y, M~; empty: none)"),
+               number_column("parameter value", "parameter_value", "1 (L_y: d)", "the parameter's value"),
+               value_error_column("value", "value", unit, "the number, mean over realisations, and its standard error"),
+               number_column("realisations", "realisations", "1", "realisations behind it (0: not from realisations)"),
+               interval_column("95% CI", "ci95", "1", "95% interval (exponents b only)")};
+  for (const auto& r : results)
+    for (const ClaimValue& v : r.values)
+      t.rows.push_back({count_cell(r.number), text_cell(v.quantity), text_cell(v.subject), text_cell(v.parameter),
+                        number_cell(v.parameter_value), value_error_cell(v.value, v.error), count_cell(v.realisations),
+                        interval_cell(v.ci_lo, v.ci_hi, v.error)});
   return t;
 }
 

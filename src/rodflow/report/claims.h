@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "rodflow/report/table.h"
+#include "rodflow/report/data_table.h"
 
 namespace rodflow::report {
 
@@ -92,15 +92,31 @@ struct ClaimInputs {
   std::vector<RelationChi2> relations;
 };
 
+// One number behind a claim's `measured` text, for claim_values.csv: the quantity (S, phi,
+// theta_bar, k, b, chi2/dof, ...), the case or flow it belongs to, the parameter the series runs
+// over (R, mu_p, ...; "" for none) with its value, the value with its error, the realisations
+// behind it and, for an exponent b, its 95% interval.
+struct ClaimValue {
+  std::string quantity, subject, parameter;
+  double parameter_value = kClaimUnknown;
+  double value = kClaimUnknown, error = kClaimUnknown;
+  int realisations = 0;
+  double ci_lo = kClaimUnknown, ci_hi = kClaimUnknown;
+};
+
 struct ClaimResult {
   int number = 0;
   std::string claim;     // the paper's claim in words
   std::string measured;  // the numbers, in words
   std::string rule;      // how the verdict follows from them
   Verdict verdict = Verdict::kNotTested;
+  std::vector<ClaimValue> values;  // the numbers of `measured`, one by one
 };
 
 std::vector<ClaimResult> evaluate_claims(const ClaimInputs& inputs);
-Table claims_table(const std::vector<ClaimResult>& results);
+// claims.csv and the report's table: one row per claim (its numbers in words);
+// claim_values.csv: one row per number (ClaimValue), value and error in separate columns.
+DataTable claims_table(const std::vector<ClaimResult>& results);
+DataTable claim_values_table(const std::vector<ClaimResult>& results);
 
 }  // namespace rodflow::report

@@ -238,19 +238,32 @@ std::string fit_line_with_systematics(const FitResult& main, const std::string& 
   return line + buf;
 }
 
-Table functional_forms_table(const FitResult& fit) {
-  Table t;
+DataTable functional_forms_table(const FitResult& fit) {
+  DataTable t;
   t.caption = "Functional form of the hampering factor alpha(S), each fitted on the same slices with the same "
               "residuals and weights (one parameter each): AIC = chi2 + 2, Akaike weight exp(-dAIC/2) normalised";
-  t.header = {"alpha", "parameter", "chi2", "dof", "AIC", "Akaike weight", "preferred"};
+  t.columns = {text_column("alpha", "the form of alpha(S)"),
+               display_only("parameter"),
+               csv_only(text_column("", "its parameter's name", "parameter")),
+               csv_only(value_error_column("", "value", "1", "the fitted parameter (empty: did not converge)")),
+               number_column("chi2", "chi2", "1", "chi-square"),
+               number_column("dof", "dof", "1", "degrees of freedom"),
+               number_column("AIC", "aic", "1", "Akaike information criterion chi2 + 2"),
+               number_column("Akaike weight", "akaike_weight", "1", "exp(-dAIC/2), normalised over the forms"),
+               csv_only(number_column("", "converged", "1", "1 when the fit converged")),
+               number_column("preferred", "preferred", "1", "1 for the form of least AIC")};
   for (const FormRow& f : fit.forms) {
+    const bool preferred = f.form == fit.preferred_form;
     if (!f.ok) {
-      t.rows.push_back({f.alpha, "did not converge", "–", std::to_string(f.dof), "–", "0", ""});
+      t.rows.push_back({text_cell(f.alpha), display_cell("did not converge"), Cell{"", {f.parameter}},
+                        Cell{"", {"", ""}}, number_cell(kNaN), count_cell(f.dof), number_cell(kNaN),
+                        custom_cell("0", {0.0}), count_cell(0), Cell{"", {preferred ? "1" : "0"}}});
       continue;
     }
-    t.rows.push_back({f.alpha, f.parameter + " = " + format_with_error(f.value, f.error), format_value(f.chi2),
-                      std::to_string(f.dof), format_value(f.aic), format_value(f.aic_weight, 3),
-                      f.form == fit.preferred_form ? "yes" : ""});
+    t.rows.push_back({text_cell(f.alpha), display_cell(f.parameter + " = " + format_with_error(f.value, f.error)),
+                      Cell{"", {f.parameter}}, Cell{"", {csv_number(f.value), csv_number(f.error)}},
+                      number_cell(f.chi2), count_cell(f.dof), number_cell(f.aic), number_cell(f.aic_weight, 3),
+                      count_cell(1), Cell{preferred ? "yes" : "", {preferred ? "1" : "0"}}});
   }
   return t;
 }

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "rodflow/report/data_table.h"
 #include "rodflow/report/table.h"
 
 namespace rodflow::report {
@@ -113,7 +114,7 @@ std::string fit_line_with_systematics(const FitResult& main, const std::string& 
                                       const std::vector<std::pair<std::string, FitResult>>& by_derivative);
 
 // One row per functional form: alpha, parameter ± error, chi2, dof, AIC, Akaike weight, preferred.
-Table functional_forms_table(const FitResult& fit);
+DataTable functional_forms_table(const FitResult& fit);
 // "The data prefer alpha = 1 - S^b (Akaike weight 0.81); alpha = ...: dAIC 4.2." when the runner-up
 // is 2 or more above, else "The data do not single out one form (dAIC < 2): ..."; "" when the
 // forms were not compared.

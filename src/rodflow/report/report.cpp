@@ -1,8 +1,10 @@
 #include "rodflow/report/report.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -27,6 +29,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
 fs::path without_trailing_separator(fs::path p) {
   if (p.filename().empty() && p.has_parent_path()) p = p.parent_path();
   return p;
@@ -42,29 +46,94 @@ InputRecord record(const std::string& role, const fs::path& p) {
 }
 
 std::string md_table(const Table& t) { return to_markdown(t) + "\n"; }
+std::string md_table(const DataTable& t) { return md_table(t.display()); }
+
+// b of this run beside the paper's (fit_result.h kPaperB, kPaperBNoGravity): the main fit, then
+// each flow's refit that worked (claims.h ClaimInputs::by_flow).
+DataTable paper_b_table(const ClaimInputs& in) {
+  DataTable t;
+  t.caption = "The collapse exponent b of alpha = 1 - S^b (paper Eq. 2): this run beside the paper (Pol, Artoni, "
+              "Richard: 2.6 for CS, SS and SSH with gravity, about 2.9 for SS without gravity)";
+  t.columns = {text_column("fit", "which cases were fitted: all of the fit, or one flow's refit", "subject"),
+               value_error_column("b (this run)", "b", "1", "the fitted exponent and its error"),
+               interval_column("95% CI", "b_ci95", "1", "95% interval of b"),
+               number_column("realisations", "realisations", "1", "realisations in the fit"),
+               number_column("b (paper)", "b_paper", "1", "the paper's value"),
+               number_column("(b - b_paper) / err", "z_paper", "1", "distance to the paper's value in errors of b")};
+  const auto row = [&](const std::string& name, const ExponentFit& f, double paper) {
+    if (!f.ok) return;
+    t.rows.push_back({text_cell(name), value_error_cell(f.b, f.b_err), interval_cell(f.ci_lo, f.ci_hi, f.b_err),
+                      count_cell(f.realisations), number_cell(paper, 3),
+                      number_cell(f.b_err > 0 ? (f.b - paper) / f.b_err : kNaN, 2)});
+  };
+  row("all fitted cases", in.all, kPaperB);
+  const std::pair<const char*, const char*> flows[] = {
+      {"cs", "CS"}, {"ss", "SS"}, {"ssh", "SSH"}, {"ss_no_gravity", "SS without gravity"}};
+  for (const auto& [key, name] : flows)
+    if (auto it = in.by_flow.find(key); it != in.by_flow.end())
+      row(name, it->second, std::string(key) == "ss_no_gravity" ? kPaperBNoGravity : kPaperB);
+  return t;
+}
 
 struct FigureText {
   std::string heading, caption;
 };
 
-FigureText figure_text(const std::string& name) {
+// A figure split over several images (paper_figures.h) is fig2_velocity, fig2_velocity_2, ...:
+// the base name, and the part's number ("" for the first).
+std::string base_name(const std::string& name) {
+  const auto u = name.find_last_of('_');
+  if (u == std::string::npos || u + 1 == name.size()) return name;
+  for (std::size_t i = u + 1; i < name.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(name[i]))) return name;
+  return name.substr(0, u);
+}
+std::string part_of(const std::string& name) {
+  const std::string b = base_name(name);
+  return b == name ? "" : ", part " + name.substr(b.size() + 1);
+}
+
+// A series with a point the axes can show.
+bool drawable(const Series& s, const Figure& f) {
+  if (s.key_only) return false;
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!f.log_x || s.x[i] > 0) && (!f.log_y || s.y[i] > 0))
+      return true;
+  return false;
+}
+bool has_data(const Figure& f) {
+  if (std::any_of(f.series.begin(), f.series.end(), [&](const Series& s) { return drawable(s, f); })) return true;
+  return std::any_of(f.panels.begin(), f.panels.end(), [](const Figure& p) { return has_data(p); });
+}
+// Series without a drawable point are dropped (legend entries alone stay beside data).
+void prune_empty_series(Figure& f) {
+  f.series.erase(std::remove_if(f.series.begin(), f.series.end(),
+                                [&](const Series& s) { return !s.key_only && !drawable(s, f); }),
+                 f.series.end());
+  for (Figure& p : f.panels) prune_empty_series(p);
+}
+
+FigureText figure_text(const std::string& full_name) {
+  const std::string name = base_name(full_name);
   if (name == "fig2_velocity") return {"Velocity profiles (paper Fig. 2)", "v_x(z) per case, block-averaging errors."};
   if (name == "fig2_omega")
-    return {"Rotation-rate profiles (paper Fig. 2)", "omega_paper(z) per case and -gdot(z)/2, the value for spheres."};
-  if (name == "fig3_pdf_theta") return {"Orientation pdf (paper Fig. 3a)", "pdf(theta) over the orientation_ok slices."};
+    return {"Rotation-rate profiles (paper Fig. 2)", "ω(z) per case and −γ̇(z)/2 (dashed), the value for spheres."};
+  if (name == "fig3_pdf_theta") return {"Orientation pdf (paper Fig. 3a)", "pdf(θ) over the orientation_ok slices."};
   if (name == "fig3_omega_theta")
     return {"Rotation rate by orientation (paper Fig. 3b)",
-            "omega_theta(theta) = <omega_paper/gdot> per theta bin, and Jeffery's curve for each case's R."};
+            "ω_θ(θ) = <ω/γ̇> per θ bin, and Jeffery's curve for each case's R (dashed)."};
   if (name == "fig4_collapse")
     return {"Collapse (paper Fig. 4)",
-            "omega_paper/alpha vs gdot over the slices the fit used, alpha = 1 - S^b with each slice's S and the "
-            "fitted b; dashed: -gdot/2."};
+            "Over the slices the fit used: left, each slice's α = −2ω/γ̇ against its S with the paper's curve "
+            "α = 1 − S^2.6 (dashed) and this run's, 1 − S^b with the fitted b (solid); right, ω/α against γ̇ with "
+            "α = 1 − S^b from the slice's S and the fitted b, and the line −γ̇/2 (dashed). Error bars: block errors "
+            "of ω, γ̇ and S, propagated."};
   if (name == "fig4_collapse_log")
-    return {"Collapse, log-log (paper Fig. 4 inset)", "|omega_paper/alpha| vs gdot; dashed: gdot/2."};
+    return {"Collapse, log-log (paper Fig. 4 inset)", "|ω/α| against γ̇; dashed: γ̇/2."};
   if (name == "fig3a_inset_S_phi")
-    return {"S and phi vs R (paper Fig. 3a inset)", "Global S (the fit's definition) and phi averaged over the slices used."};
+    return {"S and φ vs R (paper Fig. 3a inset)", "Global S (the fit's definition) and φ averaged over the slices used."};
   if (name == "fig5a_inset_S_strain")
-    return {"S vs global strain (paper Fig. 5a inset)", "S of all bulk bodies per frame against gamma_g = V t / L_z."};
+    return {"S vs global strain (paper Fig. 5a inset)", "S of all bulk bodies per frame against γ_g = V t / L_z."};
   return {name, ""};
 }
 
@@ -155,19 +224,27 @@ ReportSummary write_report(const ReportOptions& options) {
   // Tables.
   std::vector<CaseRow> rows;
   for (const auto& c : cases) rows.push_back(case_row(c, fit.order_parameter, fit.require_orientation_ok));
-  const Table t_cases = case_table(rows, fit.order_parameter);
+  const DataTable t_cases = case_table(rows, fit.order_parameter);
   std::vector<SteadinessRow> steadiness;
   for (const auto& c : cases) steadiness.push_back(steadiness_row(c.name, c.analysis));
-  const Table t_spread = spread_table(case_spread(rows), fit.order_parameter);
-  const Table t_b = definition_table(fit);
-  const Table t_rel = relations_table(fit);
-  const Table t_claims = claims_table(evaluate_claims(claim_inputs(cases, rows, fit)));
+  const DataTable t_spread = spread_table(case_spread(rows), fit.order_parameter);
+  const DataTable t_b = definition_table(fit);
+  const DataTable t_rel = relations_table(fit);
+  const ClaimInputs claim_in = claim_inputs(cases, rows, fit);
+  const std::vector<ClaimResult> claims = evaluate_claims(claim_in);
+  const DataTable t_claims = claims_table(claims);
+  const DataTable t_claim_values = claim_values_table(claims);
+  const DataTable t_paper = paper_b_table(claim_in);
   const bool systematic = !derivative_fits.empty();
-  const Table t_deriv = systematic ? derivative_table(main_method, fit, derivative_fits) : Table{};
-  Table t_inputs;
+  const DataTable t_deriv = systematic ? derivative_table(main_method, fit, derivative_fits) : DataTable{};
+  DataTable t_inputs;
   t_inputs.caption = "Input files";
-  t_inputs.header = {"role", "file", "sha256", "bytes"};
-  for (const auto& in : inputs) t_inputs.rows.push_back({in.role, in.path, in.sha256, std::to_string(in.bytes)});
+  t_inputs.columns = {text_column("role", "what the file is to the report"), text_column("file", "its path"),
+                      text_column("sha256", "SHA-256 of its bytes"),
+                      number_column("bytes", "bytes", "byte", "its size")};
+  for (const auto& in : inputs)
+    t_inputs.rows.push_back({text_cell(in.role), text_cell(in.path), text_cell(in.sha256),
+                             count_cell(static_cast<std::int64_t>(in.bytes))});
 
   DirectoryOutput out(output);
   const fs::path dir = out.path();
@@ -175,39 +252,39 @@ ReportSummary write_report(const ReportOptions& options) {
     write_text_atomically(dir / name, text);
     summary.files.push_back(name);
   };
-  write("cases.csv", to_csv(t_cases));
-  write("case_spread.csv", to_csv(t_spread));
-  write("b_by_definition.csv", to_csv(t_b));
-  if (systematic) write("b_by_derivative.csv", to_csv(t_deriv));
-  write("relations.csv", to_csv(t_rel));
-  write("claims.csv", to_csv(t_claims));
-  const Table t_forms = functional_forms_table(fit);
-  if (!t_forms.rows.empty()) write("functional_forms.csv", to_csv(t_forms));
-  write("inputs.csv", to_csv(t_inputs));
-  write("steadiness.csv", to_csv(steadiness_csv_table(steadiness)));
+  // Each CSV with its units sidecar NAME.units.csv (data_table.h; docs/report.md "CSV files").
+  auto write_table = [&](const std::string& stem, const DataTable& t) {
+    write(stem + ".csv", to_csv(t));
+    write(stem + ".units.csv", units_csv(t));
+  };
+  write_table("cases", t_cases);
+  write_table("case_spread", t_spread);
+  write_table("b_vs_paper", t_paper);
+  write_table("b_by_definition", t_b);
+  if (systematic) write_table("b_by_derivative", t_deriv);
+  write_table("relations", t_rel);
+  write_table("claims", t_claims);
+  write_table("claim_values", t_claim_values);
+  const DataTable t_forms = functional_forms_table(fit);
+  if (!t_forms.rows.empty()) write_table("functional_forms", t_forms);
+  write_table("inputs", t_inputs);
+  write_table("steadiness", steadiness_csv_table(steadiness));
   std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
                     utc_timestamp() + "\n";
-  tex += to_latex(t_cases, "tab:cases") + "\n" + to_latex(t_spread, "tab:case-spread") + "\n" +
-         to_latex(t_b, "tab:b") + "\n";
-  if (systematic) tex += to_latex(t_deriv, "tab:b-derivative") + "\n";
-  tex += to_latex(t_rel, "tab:relations") + "\n" + to_latex(t_claims, "tab:claims");
+  tex += to_latex(t_paper.display(), "tab:b-paper") + "\n" + to_latex(t_cases.display(), "tab:cases") + "\n" +
+         to_latex(t_spread.display(), "tab:case-spread") + "\n" + to_latex(t_b.display(), "tab:b") + "\n";
+  if (systematic) tex += to_latex(t_deriv.display(), "tab:b-derivative") + "\n";
+  tex += to_latex(t_rel.display(), "tab:relations") + "\n" + to_latex(t_claims.display(), "tab:claims");
   write("tables.tex", tex);
 
   // Figures.
   std::ostringstream figs;
   bool said_gnuplot = false;
   for (Figure f : paper_figures(cases, fit)) {
-    f.series.erase(std::remove_if(f.series.begin(), f.series.end(), [&](const Series& s) {
-                     for (std::size_t i = 0; i < s.x.size(); ++i)
-                       if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!f.log_x || s.x[i] > 0) &&
-                           (!f.log_y || s.y[i] > 0))
-                         return false;
-                     return true;
-                   }),
-                   f.series.end());
+    prune_empty_series(f);
     const FigureText text = figure_text(f.name);
-    figs << "### " << text.heading << "\n\n";
-    if (f.series.empty()) {
+    figs << "### " << text.heading << part_of(f.name) << "\n\n";
+    if (!has_data(f)) {
       figs << "*No data for this figure in these cases.*\n\n";
       summary.notices.push_back("figure " + f.name + ": no data");
       continue;
@@ -218,7 +295,7 @@ ReportSummary write_report(const ReportOptions& options) {
     if (rr.rendered) {
       ++summary.figures_rendered;
       figs << "![" << text.heading << "](figures/" << f.name << ".png)\n\n" << text.caption << " ([SVG](figures/"
-           << f.name << ".svg), [gnuplot script](figures/" << f.name << ".gp))\n\n";
+           << f.name << ".svg), [PDF](figures/" << f.name << ".pdf), [gnuplot script](figures/" << f.name << ".gp))\n\n";
     } else {
       const bool no_gnuplot = rr.message.rfind("gnuplot not installed", 0) == 0;
       figs << "*" << (no_gnuplot ? "gnuplot is not installed" : "gnuplot failed") << ": only the script [figures/"
@@ -242,6 +319,7 @@ ReportSummary write_report(const ReportOptions& options) {
         "Provenance (paper: Pol, Artoni, Richard, \"Collective alignment controls rotation frustration in granular "
         "flows of elongated particles\").\n\n";
   md << "## Collapse fit (paper Eq. 2: omega = -(alpha/2) gdot, alpha = 1 - S^b)\n\n";
+  md << md_table(t_paper);
   md << "The fit line, as `rodflow fit` printed it:\n\n```\n" << fit.summary << "\n```\n\n";
   md << "Statistical and systematic parts, combined, beside the paper's values:\n\n```\n"
      << fit_line_with_systematics(fit, main_method, derivative_fits) << "\n```\n\n";
