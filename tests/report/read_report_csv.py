@@ -18,7 +18,7 @@ import sys
 
 SENTENCE_COLUMNS = {"claim", "measured", "rule", "note"}
 TEXT_COLUMNS = {
-    "case", "group", "scene", "kind", "source", "definition", "derivative", "relation", "note", "claim",
+    "case", "group", "scene", "kind", "engine", "source", "definition", "derivative", "relation", "note", "claim",
     "measured", "rule", "verdict", "alpha", "parameter", "role", "file", "sha256", "quantity", "unit",
     "k_source", "subject", "series", "ci_method", "strain_kinematic_source", "strain_orientation_source",
 }
