@@ -186,6 +186,10 @@ std::vector<Figure> omega_theta_figures(const std::vector<Group>& groups) {
   return split(
       fig, groups,
       [](Figure& f, const Group& g) {
+        // Data before every case's Jeffery curve, so that the curves are drawn on top.
+        const auto curves = std::find_if(f.series.begin(), f.series.end(),
+                                         [](const Series& s) { return s.style == SeriesStyle::kLines; });
+        std::vector<Series> data;
         for (std::size_t m = 0; m < g.members.size(); ++m) {
           const auto& o = g.members[m]->analysis.result.orientation;
           Series s = styled(g, SeriesStyle::kErrorLines);
@@ -193,8 +197,9 @@ std::vector<Figure> omega_theta_figures(const std::vector<Group>& groups) {
           s.y = o.omega_theta;
           if (o.omega_theta_err.size() == o.omega_theta.size()) s.y_err = o.omega_theta_err;
           else s.style = SeriesStyle::kLinesPoints;
-          f.series.push_back(std::move(s));
+          data.push_back(std::move(s));
         }
+        f.series.insert(curves, data.begin(), data.end());
         const auto& o = g.members.front()->analysis.result.orientation;
         Series j = styled(g, SeriesStyle::kLines);
         j.title.clear();
