@@ -10,6 +10,7 @@
 
 #include "rodflow/common/data_dir.h"
 #include "rodflow/common/error.h"
+#include "rodflow/common/input_file.h"
 #include "rodflow/common/sha256.h"
 #include "rodflow/scene/scene.h"
 
@@ -192,7 +193,8 @@ fs::path find_manifest(const std::string& campaign, const fs::path& data_dir) {
   if (campaign.size() > 5 && campaign.compare(campaign.size() - 5, 5, ".toml") == 0) p = campaign;
   else if (campaign.find('/') != std::string::npos) p = campaign;
   else p = data_dir / "campaigns" / (campaign + ".toml");
-  if (!fs::is_regular_file(p))
+  std::error_code ec;  // a name the system refuses (too long) is a missing manifest, not an exception
+  if (!fs::is_regular_file(p, ec))
     throw UsageError("--campaign " + campaign + ": no manifest " + p.string() +
                      " (give quick, paper, or a FILE.toml; RODFLOW_DATA sets the datasets directory)");
   return p;
@@ -201,10 +203,12 @@ fs::path find_manifest(const std::string& campaign, const fs::path& data_dir) {
 Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
   Manifest m;
   m.path = path;
-  m.sha256 = sha256_file(path);
+  // One read: the bytes hashed are the bytes parsed.
+  const std::string text = read_input_file(path);
+  m.sha256 = sha256_hex(text);
   toml::table t;
   try {
-    t = toml::parse_file(path.string());
+    t = toml::parse(text, path.string());
   } catch (const toml::parse_error& e) {
     throw DataError(path.string() + ":" + std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
   }
@@ -280,8 +284,9 @@ Manifest read_manifest(const fs::path& path, const fs::path& data_dir) {
           if (!f.is_string()) r.fail(at, "expected file names (strings)");
           const fs::path rel = f.as_string()->get();
           fs::path found = rel.is_absolute() ? rel : path.parent_path() / rel;
-          if (!fs::is_regular_file(found) && !rel.is_absolute()) found = data_dir / rel;
-          if (!fs::is_regular_file(found))
+          std::error_code ec;  // a name the system refuses (too long, say) is a missing file
+          if (!fs::is_regular_file(found, ec) && !rel.is_absolute()) found = data_dir / rel;
+          if (!fs::is_regular_file(found, ec))
             r.fail(at, "no dump file " + rel.string() + " (looked in " + path.parent_path().string() + " and " +
                            data_dir.string() + ")");
           c.dumps.push_back(found);

@@ -8,7 +8,6 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
-#include <vector>
 
 #include "rodflow/common/error.h"
 
@@ -57,10 +56,13 @@ std::string sha256_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path.string() + ": cannot open for hashing (" + std::strerror(errno) + ")");
   Digest d;
-  std::vector<char> buffer(1 << 20);
+  // 64 kB blocks, left uninitialised: a zeroed 1 MB block cost more than hashing a small file
+  // (an mmap and 256 page faults per call; 80% of the manifest reader's time under ASan).
+  constexpr std::size_t kBlock = 64 * 1024;
+  const std::unique_ptr<char[]> buffer(new char[kBlock]);
   while (in) {
-    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    d.update(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    in.read(buffer.get(), static_cast<std::streamsize>(kBlock));
+    d.update(buffer.get(), static_cast<std::size_t>(in.gcount()));
   }
   if (in.bad()) throw DataError(path.string() + ": read failed while hashing (" + std::strerror(errno) + ")");
   return d.hex();
