@@ -2,12 +2,13 @@
 # LLVMFuzzerTestOneInput runs, through regression_main.cpp, on its seed corpus and on every input
 # that once crashed it (ctest fuzz_regressions_<target>). With -DRODFLOW_FUZZ=ON and clang, each
 # is also a libFuzzer binary fuzz_<target>; see tests/fuzz/README.md for the build and the runs.
-set(fuzz_targets dump scene fit_csv manifest trajectory)
+set(fuzz_targets dump scene fit_csv manifest trajectory_bytes trajectory_schema)
 set(fuzz_dump_libs rodflow_io)
 set(fuzz_scene_libs rodflow_scene)
 set(fuzz_fit_csv_libs rodflow_fit)
 set(fuzz_manifest_libs rodflow_campaign)
-set(fuzz_trajectory_libs rodflow_schema)
+set(fuzz_trajectory_bytes_libs rodflow_schema)
+set(fuzz_trajectory_schema_libs rodflow_schema)
 foreach(target ${fuzz_targets})
   add_executable(fuzz_regress_${target} fuzz_${target}.cpp regression_main.cpp)
   target_link_libraries(fuzz_regress_${target} PRIVATE ${fuzz_${target}_libs})

@@ -1,6 +1,7 @@
 // The fuzz targets' shared helpers: the readers under test take a path, so each input is
 // written to one file per process under $TMPDIR (a tmpfs such as /dev/shm keeps that cheap),
-// overwritten at each execution and removed at exit.
+// overwritten at each execution and removed at exit; and Choices, the input read as a stream of
+// decisions by a structure-aware target.
 #pragma once
 #include <unistd.h>
 
@@ -32,11 +33,38 @@ class InputFile {
     std::fclose(f);
     return path_;
   }
+  const std::filesystem::path& path() const { return path_; }
   const std::filesystem::path& directory() const { return dir_; }
 
  private:
   std::filesystem::path dir_;
   std::filesystem::path path_;
+};
+
+// The input as a stream of decisions: each call takes the next byte(s); past the end every
+// decision is 0, so that a structure-aware target's defaults (all zeros) build the valid case
+// and a mutated byte changes one decision.
+class Choices {
+ public:
+  Choices(const std::uint8_t* data, std::size_t size) : data_(data), size_(size) {}
+  std::uint8_t byte() { return pos_ < size_ ? data_[pos_++] : 0; }
+  std::uint64_t word() {
+    std::uint64_t v = 0;
+    for (int i = 0; i < 8; ++i) v = (v << 8) | byte();
+    return v;
+  }
+  // A value in [0, n) (0 for n = 0).
+  std::size_t below(std::size_t n) { return n == 0 ? 0 : byte() % n; }
+  // An entry of a table: the first one by default.
+  template <class T, std::size_t N>
+  const T& pick(const T (&table)[N]) {
+    return table[below(N)];
+  }
+
+ private:
+  const std::uint8_t* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
 };
 
 }  // namespace rodflow::fuzz

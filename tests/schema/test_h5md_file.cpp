@@ -239,6 +239,104 @@ TEST(H5mdFile, RefusesNonTrajectories) {
   EXPECT_THROW(TrajectoryReader(dir / "empty.h5"), DataError);
 }
 
+namespace {
+
+// Replaces the dataset at `path` of a trajectory by one of shape dims (chunked along an
+// unlimited first axis when `chunked`), with `write` values (0.5 each) or none at all.
+void replace_dataset(const std::filesystem::path& file, const char* path, std::vector<hsize_t> dims, bool chunked,
+                     bool write) {
+  hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  ASSERT_GE(H5Ldelete(f, path, H5P_DEFAULT), 0);
+  std::vector<hsize_t> maxdims = dims, chunk = dims;
+  hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  if (chunked) {
+    maxdims[0] = H5S_UNLIMITED;
+    chunk[0] = 1;
+    H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
+  }
+  hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
+  hid_t d = H5Dcreate2(f, path, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  if (write) {
+    std::size_t n = 1;
+    for (hsize_t x : dims) n *= x;
+    const std::vector<double> values(n, 0.5);
+    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data());
+  }
+  H5Dclose(d);
+  H5Sclose(space);
+  H5Pclose(dcpl);
+  H5Fclose(f);
+}
+
+std::string reader_error(const std::filesystem::path& file) {
+  try {
+    TrajectoryReader r(file);
+    Frame f;
+    for (std::size_t i = 0; i < r.frames(); ++i) r.read(i, f);
+  } catch (const DataError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+// Found by tests/fuzz/fuzz_trajectory_schema: frames were read into buffers sized from the
+// header, whatever the shape of the file's rows (heap overflows), and the header's datasets
+// were allocated at the size they claimed before anything was read (2^40 ids: 8 TB).
+TEST(H5mdFile, RefusesSeriesWhoseRowsDisagreeWithTheHeader) {
+  test::TempDir dir;
+  const auto h = make_header(2);
+  {
+    TrajectoryWriter w(dir / "s.h5", h);
+    w.append(make_frame(h, 0));
+  }
+  replace_dataset(dir / "s.h5", "/particles/clumps/velocity/value", {1, 2, 4}, true, true);
+  const std::string e = reader_error(dir / "s.h5");
+  EXPECT_NE(e.find("s.h5: /particles/clumps/velocity/value has shape (T, 2, 4), expected (T, 2, 3)"), std::string::npos)
+      << e;
+  {
+    TrajectoryWriter w(dir / "w.h5", h);
+    w.append(make_frame(h, 0));
+  }
+  replace_dataset(dir / "w.h5", "/walls/side_lo/force/value", {1, 9}, true, true);
+  const std::string ew = reader_error(dir / "w.h5");
+  EXPECT_NE(ew.find("/walls/side_lo/force/value has shape (T, 9), expected (T, 3)"), std::string::npos) << ew;
+}
+
+TEST(H5mdFile, RefusesSeriesShorterThanTheCommittedFrames) {
+  test::TempDir dir;
+  const auto h = make_header(2);
+  {
+    TrajectoryWriter w(dir / "c.h5", h);
+    w.append(make_frame(h, 0));
+    w.append(make_frame(h, 1));
+  }
+  replace_dataset(dir / "c.h5", "/observables/max_overlap/time", {1}, true, true);
+  const std::string e = reader_error(dir / "c.h5");
+  EXPECT_NE(e.find("/observables/max_overlap/time holds 1 frames; frames_committed is 2"), std::string::npos) << e;
+}
+
+TEST(H5mdFile, RefusesCountsTheFileDoesNotStore) {
+  test::TempDir dir;
+  const auto h = make_header(2);
+  {
+    TrajectoryWriter w(dir / "n.h5", h);
+    w.append(make_frame(h, 0));
+  }
+  replace_dataset(dir / "n.h5", "/particles/clumps/id", {hsize_t{1} << 40}, true, false);
+  const std::string e = reader_error(dir / "n.h5");
+  EXPECT_NE(e.find("/particles/clumps/id claims 1099511627776 values in 1099511627776 chunks but stores 0"),
+            std::string::npos)
+      << e;
+  replace_dataset(dir / "n.h5", "/particles/clumps/mass", {2}, false, false);  // contiguous, never written
+  replace_dataset(dir / "n.h5", "/particles/clumps/id", {2}, false, true);
+  const std::string em = reader_error(dir / "n.h5");
+  EXPECT_NE(em.find("/particles/clumps/mass claims 2 values but stores none"), std::string::npos) << em;
+}
+
 TEST(H5mdFile, AppendRejectsBadFrames) {
   test::TempDir dir;
   const auto h = make_header(4);

@@ -2,7 +2,9 @@
 #include "rodflow/common/hdf5_io.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "rodflow/common/error.h"
@@ -325,9 +327,56 @@ void write_scalar_dataset(const std::string& file, hid_t loc, const std::string&
         "cannot write dataset " + name);
 }
 
+namespace {
+// A count kept in a double (crafted shapes may overflow hsize_t): whole digits while exact.
+std::string count_text(double x) {
+  if (x < 9e15) return std::to_string(static_cast<std::uint64_t>(x));
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+}  // namespace
+
+void require_stored(const std::string& file, hid_t set, const std::string& name, hsize_t rows) {
+  Handle dcpl = check(H5Dget_create_plist(set), H5Pclose, file, "H5Dget_create_plist");
+  const H5D_layout_t layout = H5Pget_layout(dcpl.get());
+  if (layout == H5D_VIRTUAL || H5Pget_external_count(dcpl.get()) > 0)
+    fail(file, name + " keeps its values outside the file (external storage or a virtual dataset): not read");
+  Handle space = check(H5Dget_space(set), H5Sclose, file, "H5Dget_space");
+  if (H5Sget_simple_extent_type(space.get()) == H5S_NULL) return;
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 0) fail(file, "cannot read the shape of " + name);
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
+  if (rank > 0) {
+    H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+    dims[0] = std::min(dims[0], rows);
+  }
+  double claimed = 1;  // in double: a crafted shape may overflow hsize_t
+  for (hsize_t d : dims) claimed *= static_cast<double>(d);
+  if (claimed == 0) return;
+  if (layout == H5D_COMPACT) return;  // the values are in the object header
+  if (layout == H5D_CONTIGUOUS) {
+    H5D_space_status_t status = H5D_SPACE_STATUS_ERROR;
+    if (H5Dget_space_status(set, &status) < 0 || status != H5D_SPACE_STATUS_ALLOCATED)
+      fail(file, name + " claims " + count_text(claimed) + " values but stores none");
+    return;
+  }
+  if (layout != H5D_CHUNKED) fail(file, name + " has a storage layout rodflow does not read");
+  std::vector<hsize_t> chunk(static_cast<std::size_t>(rank));
+  if (H5Pget_chunk(dcpl.get(), rank, chunk.data()) != rank) fail(file, "cannot read the chunk shape of " + name);
+  double needed = 1;
+  for (int i = 0; i < rank; ++i) needed *= std::ceil(static_cast<double>(dims[i]) / static_cast<double>(std::max<hsize_t>(chunk[i], 1)));
+  hsize_t stored = 0;  // every allocated chunk (the whole dataspace is selected; H5S_ALL is refused by 1.10)
+  check(H5Dget_num_chunks(set, space.get(), &stored), file, "cannot count the chunks of " + name);
+  if (static_cast<double>(stored) < needed)
+    fail(file, name + " claims " + count_text(claimed) + " values in " + count_text(needed) + " chunks but stores " +
+                   std::to_string(stored));
+}
+
 template <class T>
 std::vector<T> read_dataset(const std::string& file, hid_t loc, const std::string& name) {
   Handle set = check(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose, file, "missing dataset " + name);
+  require_stored(file, set.get(), object_name(set.get()), std::numeric_limits<hsize_t>::max());
   Handle space = check(H5Dget_space(set.get()), H5Sclose, file, "H5Dget_space");
   const hssize_t n = H5Sget_simple_extent_npoints(space.get());
   std::vector<T> out(static_cast<std::size_t>(std::max<hssize_t>(n, 0)));
@@ -406,6 +455,7 @@ ExtendibleDataset ExtendibleDataset::open(const std::string& file, hid_t loc, co
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   d.row_dims_.assign(dims.begin() + 1, dims.end());
   d.rows_ = dims[0];
+  require_stored(file, d.set_.get(), d.name(), 0);  // refuses values kept outside the file
   return d;
 }
 
@@ -433,8 +483,12 @@ void ExtendibleDataset::write_row(hsize_t index, const void* data) {
   check(H5Dwrite(set_.get(), type_, mem.get(), file_space.get(), H5P_DEFAULT, data), file_, "cannot write frame");
 }
 
+std::string ExtendibleDataset::name() const { return object_name(set_.get()); }
+
 void ExtendibleDataset::read_row(hsize_t index, void* data) const {
   silence_errors();
+  if (index >= rows_)
+    fail(file_, "frame " + std::to_string(index) + " is beyond the " + std::to_string(rows_) + " rows of " + name());
   if (row_values() == 0) return;
   std::vector<hsize_t> start{index}, count{1};
   for (hsize_t d : row_dims_) {
@@ -442,7 +496,8 @@ void ExtendibleDataset::read_row(hsize_t index, void* data) const {
     count.push_back(d);
   }
   Handle file_space = check(H5Dget_space(set_.get()), H5Sclose, file_, "H5Dget_space");
-  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr), file_,
+        "cannot select frame " + std::to_string(index) + " of " + name());
   Handle mem = check(H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr), H5Sclose, file_,
                      "H5Screate");
   check(H5Dread(set_.get(), type_, mem.get(), file_space.get(), H5P_DEFAULT, data), file_,
@@ -451,11 +506,15 @@ void ExtendibleDataset::read_row(hsize_t index, void* data) const {
 
 template <class T>
 std::vector<T> ExtendibleDataset::read_first(std::size_t rows) const {
+  if (!row_dims_.empty()) fail(file_, name() + " is not one value per frame");
+  if (rows > rows_) fail(file_, name() + " holds " + std::to_string(rows_) + " frames, not " + std::to_string(rows));
+  if (rows == 0) return {};
+  require_stored(file_, set_.get(), name(), rows);
   std::vector<T> out(rows);
-  if (rows == 0) return out;
   hsize_t start[1] = {0}, count[1] = {rows};
   Handle file_space = check(H5Dget_space(set_.get()), H5Sclose, file_, "H5Dget_space");
-  H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+  check(H5Sselect_hyperslab(file_space.get(), H5S_SELECT_SET, start, nullptr, count, nullptr), file_,
+        "cannot select the first " + std::to_string(rows) + " frames of " + name());
   Handle mem = check(H5Screate_simple(1, count, nullptr), H5Sclose, file_, "H5Screate");
   check(H5Dread(set_.get(), native_type<T>(), mem.get(), file_space.get(), H5P_DEFAULT, out.data()), file_,
         "cannot read " + object_name(set_.get()));

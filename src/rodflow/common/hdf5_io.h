@@ -113,9 +113,16 @@ void write_dataset(const std::string& file, hid_t loc, const std::string& name, 
 template <class T>
 void write_scalar_dataset(const std::string& file, hid_t loc, const std::string& name, T value);
 // Every value, converted to T by HDF5 (integers, floats; enums such as h5py booleans as their
-// integer values).
+// integer values), after require_stored.
 template <class T>
 std::vector<T> read_dataset(const std::string& file, hid_t loc, const std::string& name);
+// Fails unless the file itself stores the values of the dataset's first `rows` rows (along its
+// first axis; every value of a scalar): nothing is allocated for a size a file claims before
+// its values are known to be there. A contiguous dataset must have its storage allocated, a
+// chunked one as many chunks as those rows span. Values kept outside the file (external
+// storage, virtual datasets: other files a crafted file could name) are refused whatever
+// `rows`, since rodflow writes neither. `name` is for messages.
+void require_stored(const std::string& file, hid_t dataset, const std::string& name, hsize_t rows);
 // The stored element class and size of a dataset.
 struct ElementType {
   H5T_class_t type_class = H5T_NO_CLASS;
@@ -133,15 +140,23 @@ class ExtendibleDataset {
   ExtendibleDataset() = default;
   static ExtendibleDataset create(const std::string& file, hid_t loc, const std::string& name, hid_t type,
                                   std::vector<hsize_t> row_dims, int gzip);
+  // Opens a dataset of rank >= 1 stored in the file (require_stored).
   static ExtendibleDataset open(const std::string& file, hid_t loc, const std::string& name, hid_t type);
   // Sets the extent to index + 1 rows and writes row index.
   void write_row(hsize_t index, const void* data);
+  // Reads row index (< rows()) into data, which holds row_values() values of the type given to
+  // open or create.
   void read_row(hsize_t index, void* data) const;
-  // The first rows values (scalar rows only).
+  // The first rows values (scalar rows only; rows <= rows(), stored: require_stored).
   template <class T>
   std::vector<T> read_first(std::size_t rows) const;
   hsize_t rows() const { return rows_; }
+  // The shape of one row (empty for scalar rows) and its number of values.
+  const std::vector<hsize_t>& row_dims() const { return row_dims_; }
   std::size_t row_values() const;
+  // The dataset's path in its file and the file's name, for messages.
+  std::string name() const;
+  const std::string& file() const { return file_; }
   bool valid() const { return set_.valid(); }
 
  private:

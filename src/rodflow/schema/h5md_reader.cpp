@@ -37,6 +37,7 @@ TrajectoryReader::TrajectoryReader(const std::filesystem::path& path) : impl_(st
   m.header = h5md::read_header(m.file, m.file_id.get());
   m.series = h5md::open_series(m.file, m.file_id.get(), m.header);
   m.frames = std::min<std::size_t>(h5md::read_frames_committed(m.file, m.file_id.get()), m.series.position.extent());
+  m.series.require_frames(m.frames);
   m.times = m.series.position.read_times(m.frames);
   m.steps = m.series.position.read_steps(m.frames);
 }

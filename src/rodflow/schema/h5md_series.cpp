@@ -17,12 +17,32 @@ TimeSeries TimeSeries::create(const std::string& file, hid_t group, hid_t type, 
   return ts;
 }
 
-TimeSeries TimeSeries::open(const std::string& file, hid_t group, hid_t type) {
+namespace {
+std::string shape_text(const std::vector<hsize_t>& dims) {
+  std::string out = "(T";
+  for (hsize_t d : dims) out += ", " + std::to_string(d);
+  return out + ")";
+}
+}  // namespace
+
+TimeSeries TimeSeries::open(const std::string& file, hid_t group, hid_t type, const std::vector<hsize_t>& frame_dims) {
   TimeSeries ts;
   ts.step_ = hdf5::ExtendibleDataset::open(file, group, kStep, H5T_NATIVE_INT64);
   ts.time_ = hdf5::ExtendibleDataset::open(file, group, kTime, H5T_NATIVE_DOUBLE);
   ts.value_ = hdf5::ExtendibleDataset::open(file, group, kValue, type);
+  for (const auto* d : {&ts.step_, &ts.time_})
+    if (!d->row_dims().empty()) hdf5::fail(file, d->name() + " has shape " + shape_text(d->row_dims()) + ", expected (T)");
+  if (ts.value_.row_dims() != frame_dims)
+    hdf5::fail(file, ts.value_.name() + " has shape " + shape_text(ts.value_.row_dims()) + ", expected " +
+                         shape_text(frame_dims));
   return ts;
+}
+
+void TimeSeries::require_frames(std::size_t frames) const {
+  for (const auto* d : {&step_, &time_, &value_})
+    if (d->rows() < frames)
+      hdf5::fail(d->file(), d->name() + " holds " + std::to_string(d->rows()) + " frames; frames_committed is " +
+                                  std::to_string(frames));
 }
 
 void TimeSeries::write(hsize_t index, std::int64_t step, double time, const void* data) {
@@ -95,34 +115,39 @@ Series create_series(const std::string& file, hid_t file_id, const TrajectoryHea
 
 Series open_series(const std::string& file, hid_t file_id, const TrajectoryHeader& h) {
   Series s;
+  const hsize_t n = h.bodies();
   Handle clumps = hdf5::open_group(file, file_id, kClumps);
   Handle edges = hdf5::open_group(file, clumps.get(), kBoxEdges);
-  s.edges = TimeSeries::open(file, edges.get(), H5T_NATIVE_DOUBLE);
-  auto element = [&](const char* name, hid_t type) {
+  s.edges = TimeSeries::open(file, edges.get(), H5T_NATIVE_DOUBLE, {3, 3});
+  auto element = [&](const char* name, hid_t type, hsize_t k) {
     Handle g = hdf5::open_group(file, clumps.get(), name);
-    return TimeSeries::open(file, g.get(), type);
+    return TimeSeries::open(file, g.get(), type, {n, k});
   };
-  s.position = element(kPosition, H5T_NATIVE_DOUBLE);
-  s.velocity = element(kVelocity, H5T_NATIVE_DOUBLE);
-  s.orientation = element(kOrientation, H5T_NATIVE_DOUBLE);
-  s.angular_velocity = element(kAngularVelocity, H5T_NATIVE_DOUBLE);
-  if (h.any_periodic()) s.image = element(kImage, H5T_NATIVE_INT32);
-  const std::size_t n = h.bodies();
-  if (s.position.frame_values() != 3 * n || s.orientation.frame_values() != 4 * n)
-    hdf5::fail(file, "per-body datasets disagree with the number of bodies (" + std::to_string(n) + ")");
+  s.position = element(kPosition, H5T_NATIVE_DOUBLE, 3);
+  s.velocity = element(kVelocity, H5T_NATIVE_DOUBLE, 3);
+  s.orientation = element(kOrientation, H5T_NATIVE_DOUBLE, 4);
+  s.angular_velocity = element(kAngularVelocity, H5T_NATIVE_DOUBLE, 3);
+  if (h.any_periodic()) s.image = element(kImage, H5T_NATIVE_INT32, 3);
   for (const auto& w : h.walls) {
     Handle g = hdf5::open_group(file, file_id, std::string(kWalls) + "/" + w.name);
     Handle p = hdf5::open_group(file, g.get(), kPosition), v = hdf5::open_group(file, g.get(), kVelocity),
            f = hdf5::open_group(file, g.get(), kForce);
-    s.wall_position.push_back(TimeSeries::open(file, p.get(), H5T_NATIVE_DOUBLE));
-    s.wall_velocity.push_back(TimeSeries::open(file, v.get(), H5T_NATIVE_DOUBLE));
-    s.wall_force.push_back(TimeSeries::open(file, f.get(), H5T_NATIVE_DOUBLE));
+    s.wall_position.push_back(TimeSeries::open(file, p.get(), H5T_NATIVE_DOUBLE, {3}));
+    s.wall_velocity.push_back(TimeSeries::open(file, v.get(), H5T_NATIVE_DOUBLE, {3}));
+    s.wall_force.push_back(TimeSeries::open(file, f.get(), H5T_NATIVE_DOUBLE, {3}));
   }
   for (const auto& name : h.observables) {
     Handle g = hdf5::open_group(file, file_id, std::string(kObservables) + "/" + name);
-    s.observables.push_back(TimeSeries::open(file, g.get(), H5T_NATIVE_DOUBLE));
+    s.observables.push_back(TimeSeries::open(file, g.get(), H5T_NATIVE_DOUBLE, {}));
   }
   return s;
+}
+
+void Series::require_frames(std::size_t frames) const {
+  for (const auto* t : {&edges, &position, &velocity, &orientation, &angular_velocity}) t->require_frames(frames);
+  if (image) image->require_frames(frames);
+  for (const auto* list : {&wall_position, &wall_velocity, &wall_force, &observables})
+    for (const auto& t : *list) t.require_frames(frames);
 }
 
 }  // namespace rodflow::schema::h5md

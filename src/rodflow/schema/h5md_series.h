@@ -19,9 +19,13 @@ class TimeSeries {
   TimeSeries() = default;
   // Creates the step/time/value datasets in group, values of per-frame shape frame_dims.
   static TimeSeries create(const std::string& file, hid_t group, hid_t type, std::vector<hsize_t> frame_dims, int gzip);
-  static TimeSeries open(const std::string& file, hid_t group, hid_t type);
+  // Opens the step/time/value datasets of group; fails unless value's frames have the shape
+  // frame_dims (the buffers read() fills are sized from the header, not from the file).
+  static TimeSeries open(const std::string& file, hid_t group, hid_t type, const std::vector<hsize_t>& frame_dims);
   std::size_t frame_values() const { return value_.row_values(); }
   hsize_t extent() const { return value_.rows(); }
+  // Fails unless step, time and value each hold at least `frames` frames.
+  void require_frames(std::size_t frames) const;
   void write(hsize_t index, std::int64_t step, double time, const void* data);
   void read(hsize_t index, void* data) const { value_.read_row(index, data); }
   std::vector<double> read_times(std::size_t n) const { return time_.read_first<double>(n); }
@@ -41,6 +45,9 @@ struct Series {
   // Writes frame index of every series.
   void write(hsize_t index, const Frame& frame, std::vector<double>& edges_buffer);
   void read(hsize_t index, Frame& frame, std::vector<double>& edges_buffer) const;
+  // Fails unless every series holds at least `frames` frames (a file whose frames_committed
+  // counts frames some series lacks is damaged).
+  void require_frames(std::size_t frames) const;
 };
 
 Series create_series(const std::string& file, hid_t file_id, const TrajectoryHeader& header, int gzip);

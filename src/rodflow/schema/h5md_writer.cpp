@@ -75,6 +75,7 @@ TrajectoryWriter TrajectoryWriter::reopen(const std::filesystem::path& path, std
     if (keep_frames > committed)
       throw DataError(m->file + ": cannot keep " + std::to_string(keep_frames) + " frames: only " +
                       std::to_string(committed) + " are complete");
+    m->series.require_frames(keep_frames);
     m->frames = keep_frames;
     m->module = hdf5::open_group(m->file, m->file_id.get(), h5md::kModule);
     h5md::write_frames_committed(m->file, m->module.get(), keep_frames);

@@ -1,6 +1,9 @@
 // Fuzz target: the trajectory reader (schema/h5md_file.h) on corrupted HDF5 files: the input is
 // the file's bytes; its header and up to three frames are read. Any input must end in a
-// rodflow::Error or frames. (A crash inside libhdf5 itself is reported as such.)
+// rodflow::Error or frames. Mutated bytes mostly exercise libhdf5's own decoders (its object
+// headers, messages and B-trees), which rodflow cannot check first: findings inside libhdf5 are
+// kept apart (regressions/trajectory_bytes/libhdf5/, README.md). What rodflow's reader does with
+// what HDF5 decodes is fuzz_trajectory_schema's job.
 #include <algorithm>
 #include <cstdint>
 
