@@ -49,6 +49,22 @@ TEST(DemSpeed, RatiosAndCostReferences) {
   EXPECT_EQ(r.base_cost(r.rows[3]), r.rows[2].cost());  // the first clump count's, same engine and workers
 }
 
+TEST(DemSpeed, CacheTakesTheMostThreadsThatRanAndOneForATeamThatStayedSingle) {
+  DemSpeedResult r;
+  r.rows = {row("minimal_dem", 500, 1, 4e-4), row("minimal_dem", 500, 2, 2.5e-4), row("liggghts", 500, 1, 8e-4)};
+  r.rows[1].parallel_fraction = 1.0;
+  DemSpeed c = cached_speed(r);
+  EXPECT_EQ(c.threads, 2);
+  EXPECT_EQ(c.rate, r.rows[1].rate());
+  EXPECT_EQ(c.liggghts_ranks, 1);
+  // The 2-thread row ran 10% of its steps on both threads (the engine's timed choice): a
+  // one-thread rate, the faster of the two one-thread rows.
+  r.rows[1].parallel_fraction = 0.1;
+  c = cached_speed(r);
+  EXPECT_EQ(c.threads, 1);
+  EXPECT_EQ(c.rate, r.rows[1].rate());
+}
+
 TEST(DemSpeed, OptionsNameTheField) {
   DemSpeedOptions o;
   std::string why;

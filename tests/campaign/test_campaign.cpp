@@ -303,6 +303,8 @@ TEST(CampaignRunner, SeveralJobsStartTheCostliestSimulationsFirst) {
   const std::vector<bool> to_simulate = {true, true, false, false, true};  // the fourth is reused
   EXPECT_EQ(launch_order(all, to_simulate, 1), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
   EXPECT_EQ(launch_order(all, to_simulate, 2), (std::vector<std::size_t>{1, 4, 0, 2, 3}));
+  // The Slurm executor's submission order (equal-priority jobs start in it).
+  EXPECT_EQ(costliest_first(all, {true, true, false, true, true}), (std::vector<std::size_t>{1, 4, 3, 0, 2}));
 }
 
 TEST(CampaignManifest, ShippedCampaignsParse) {
@@ -470,6 +472,15 @@ TEST(Reproduce, TinyCampaignEndToEndReusesTrajectoriesAndResimulatesAChangedScen
     EXPECT_EQ(a.angular_velocity, b.angular_velocity) << name;
   }
   EXPECT_NE(read(dir / "report_work2" / "report.md").find("2 at a time, 1 thread(s) each"), std::string::npos);
+  // --report-only on that work directory: the same numbers, and the page says that only the fit
+  // and report ran (its wall time is not the campaign's).
+  const nlohmann::json again = run_campaign(dir, &out, "work2", " --report-only");
+  ASSERT_TRUE(again.is_object()) << out;
+  EXPECT_EQ(again["fit_line"], first["fit_line"]);
+  EXPECT_EQ(read(dir / "report_work2" / "cases.csv"), cases);
+  const std::string page = read(dir / "report_work2" / "report.md");
+  EXPECT_NE(page.find("s for the fit and report alone (`--report-only`"), std::string::npos) << page;
+  EXPECT_NE(page.find("simulated before this run (which only fitted and reported)"), std::string::npos) << page;
 
   // A changed scene key (R2's seed) re-simulates that case's realisations only.
   write(dir / "tiny.toml", tiny_manifest(2));

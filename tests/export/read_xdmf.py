@@ -52,7 +52,7 @@ display.RescaleTransferFunctionToDataRange(True, False)
 view.CameraPosition = [0, -60, 10]
 view.CameraViewUp = [0, 0, 1]
 ResetCamera(view)
-GetActiveCamera().Dolly(1.3)
+GetActiveCamera().Dolly(0.95)  # the whole cell, walls included
 display.SetScalarBarVisibility(view, True)
 Render(view)
 SaveScreenshot(png, view, ImageResolution=[1600, 1000])

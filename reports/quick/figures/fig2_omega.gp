@@ -1,4 +1,6 @@
 # rodflow figure 'fig2_omega': data inline; render with gnuplot 5
+set encoding utf8
+set minussign
 $data0 << EOD
 1 -0.09979082025 0.01397656208
 3 -0.08645272723 0.0111367757
@@ -419,42 +421,51 @@ $data33 << EOD
 3 -0.06480793129
 5 -0.1963128577
 EOD
-set title "Rotation rate omega_paper(z) and -gdot/2 (spheres) (paper Fig. 2)" noenhanced
-set xlabel "z [d]" noenhanced
-set ylabel "omega_paper [sqrt(g/d)]" noenhanced
-set key outside right top box
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set title "Rotation-rate profiles ω(z) (paper Fig. 2)" enhanced
+set xlabel "height z [d]" enhanced
+set ylabel "rotation rate ω [√(g/d)]" enhanced
+set key outside right top vertical maxrows 8 Left reverse samplen 2 spacing 1.1 noenhanced
 set grid
-plot $data0 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.r1 (R = 1)" noenhanced, \
-     $data1 using 1:2 with lines lw 2 title "cs_R1.r1: -gdot/2" noenhanced, \
-     $data2 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.r2 (R = 1)" noenhanced, \
-     $data3 using 1:2 with lines lw 2 title "cs_R1.r2: -gdot/2" noenhanced, \
-     $data4 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.r3 (R = 1)" noenhanced, \
-     $data5 using 1:2 with lines lw 2 title "cs_R1.r3: -gdot/2" noenhanced, \
-     $data6 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r1 (R = 1.5)" noenhanced, \
-     $data7 using 1:2 with lines lw 2 title "cs_R1.5.r1: -gdot/2" noenhanced, \
-     $data8 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r2 (R = 1.5)" noenhanced, \
-     $data9 using 1:2 with lines lw 2 title "cs_R1.5.r2: -gdot/2" noenhanced, \
-     $data10 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r3 (R = 1.5)" noenhanced, \
-     $data11 using 1:2 with lines lw 2 title "cs_R1.5.r3: -gdot/2" noenhanced, \
-     $data12 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r1 (R = 1.8)" noenhanced, \
-     $data13 using 1:2 with lines lw 2 title "cs_R1.8.r1: -gdot/2" noenhanced, \
-     $data14 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r2 (R = 1.8)" noenhanced, \
-     $data15 using 1:2 with lines lw 2 title "cs_R1.8.r2: -gdot/2" noenhanced, \
-     $data16 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r3 (R = 1.8)" noenhanced, \
-     $data17 using 1:2 with lines lw 2 title "cs_R1.8.r3: -gdot/2" noenhanced, \
-     $data18 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r1 (R = 2)" noenhanced, \
-     $data19 using 1:2 with lines lw 2 title "cs_R2.r1: -gdot/2" noenhanced, \
-     $data20 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r2 (R = 2)" noenhanced, \
-     $data21 using 1:2 with lines lw 2 title "cs_R2.r2: -gdot/2" noenhanced, \
-     $data22 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r3 (R = 2)" noenhanced, \
-     $data23 using 1:2 with lines lw 2 title "cs_R2.r3: -gdot/2" noenhanced, \
-     $data24 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r1 (R = 3)" noenhanced, \
-     $data25 using 1:2 with lines lw 2 title "cs_R3.r1: -gdot/2" noenhanced, \
-     $data26 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r2 (R = 3)" noenhanced, \
-     $data27 using 1:2 with lines lw 2 title "cs_R3.r2: -gdot/2" noenhanced, \
-     $data28 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r3 (R = 3)" noenhanced, \
-     $data29 using 1:2 with lines lw 2 title "cs_R3.r3: -gdot/2" noenhanced, \
-     $data30 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "liggghts_cs_R2 (R = 2)" noenhanced, \
-     $data31 using 1:2 with lines lw 2 title "liggghts_cs_R2: -gdot/2" noenhanced, \
-     $data32 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "liggghts_ss_R2 (R = 2)" noenhanced, \
-     $data33 using 1:2 with lines lw 2 title "liggghts_ss_R2: -gdot/2" noenhanced
+set xrange [-0.1:24.1]
+set xtics 5
+set yrange [-0.2063053931:0.01353038608]
+set ytics 0.05
+plot $data0 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#0072B2" title "cs_R1 (R = 1)" noenhanced, \
+     $data1 using 1:2 with lines lw 3 dt 2 lc rgb "#0072B2" notitle, \
+     $data2 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#0072B2" notitle, \
+     $data3 using 1:2 with lines lw 3 dt 2 lc rgb "#0072B2" notitle, \
+     $data4 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#0072B2" notitle, \
+     $data5 using 1:2 with lines lw 3 dt 2 lc rgb "#0072B2" notitle, \
+     $data6 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" title "cs_R1.5 (R = 1.5)" noenhanced, \
+     $data7 using 1:2 with lines lw 3 dt 2 lc rgb "#D55E00" notitle, \
+     $data8 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" notitle, \
+     $data9 using 1:2 with lines lw 3 dt 2 lc rgb "#D55E00" notitle, \
+     $data10 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" notitle, \
+     $data11 using 1:2 with lines lw 3 dt 2 lc rgb "#D55E00" notitle, \
+     $data12 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" title "cs_R1.8 (R = 1.8)" noenhanced, \
+     $data13 using 1:2 with lines lw 3 dt 2 lc rgb "#009E73" notitle, \
+     $data14 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" notitle, \
+     $data15 using 1:2 with lines lw 3 dt 2 lc rgb "#009E73" notitle, \
+     $data16 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" notitle, \
+     $data17 using 1:2 with lines lw 3 dt 2 lc rgb "#009E73" notitle, \
+     $data18 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" title "cs_R2 (R = 2)" noenhanced, \
+     $data19 using 1:2 with lines lw 3 dt 2 lc rgb "#CC79A7" notitle, \
+     $data20 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" notitle, \
+     $data21 using 1:2 with lines lw 3 dt 2 lc rgb "#CC79A7" notitle, \
+     $data22 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" notitle, \
+     $data23 using 1:2 with lines lw 3 dt 2 lc rgb "#CC79A7" notitle, \
+     $data24 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" title "cs_R3 (R = 3)" noenhanced, \
+     $data25 using 1:2 with lines lw 3 dt 2 lc rgb "#E69F00" notitle, \
+     $data26 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" notitle, \
+     $data27 using 1:2 with lines lw 3 dt 2 lc rgb "#E69F00" notitle, \
+     $data28 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" notitle, \
+     $data29 using 1:2 with lines lw 3 dt 2 lc rgb "#E69F00" notitle, \
+     $data30 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#56B4E9" title "liggghts_cs_R2 (R = 2)" noenhanced, \
+     $data31 using 1:2 with lines lw 3 dt 2 lc rgb "#56B4E9" notitle, \
+     $data32 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#000000" title "liggghts_ss_R2 (R = 2)" noenhanced, \
+     $data33 using 1:2 with lines lw 3 dt 2 lc rgb "#000000" notitle, \
+     keyentry with lines lw 3 dt 2 lc rgb "#000000" title "dashed: −γ̇/2 (spheres)" noenhanced

@@ -1,4 +1,6 @@
 # rodflow figure 'fig2_velocity': data inline; render with gnuplot 5
+set encoding utf8
+set minussign
 $data0 << EOD
 1 0.8919622269 0.008078168504
 3 0.5565956164 0.02879832501
@@ -209,25 +211,33 @@ $data16 << EOD
 3 0.1739450639 0.02004508369
 5 0.465658991 0.03542976941
 EOD
-set title "Velocity profiles (paper Fig. 2)" noenhanced
-set xlabel "z [d]" noenhanced
-set ylabel "v_x [sqrt(g d)]" noenhanced
-set key outside right top box
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set title "Velocity profiles (paper Fig. 2)" enhanced
+set xlabel "height z [d]" enhanced
+set ylabel "velocity v_x [√(g d)]" enhanced
+set key outside right top vertical maxrows 7 Left reverse samplen 2 spacing 1.1 noenhanced
 set grid
-plot $data0 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.r1 (R = 1)" noenhanced, \
-     $data1 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.r2 (R = 1)" noenhanced, \
-     $data2 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.r3 (R = 1)" noenhanced, \
-     $data3 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r1 (R = 1.5)" noenhanced, \
-     $data4 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r2 (R = 1.5)" noenhanced, \
-     $data5 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r3 (R = 1.5)" noenhanced, \
-     $data6 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r1 (R = 1.8)" noenhanced, \
-     $data7 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r2 (R = 1.8)" noenhanced, \
-     $data8 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r3 (R = 1.8)" noenhanced, \
-     $data9 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r1 (R = 2)" noenhanced, \
-     $data10 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r2 (R = 2)" noenhanced, \
-     $data11 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r3 (R = 2)" noenhanced, \
-     $data12 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r1 (R = 3)" noenhanced, \
-     $data13 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r2 (R = 3)" noenhanced, \
-     $data14 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r3 (R = 3)" noenhanced, \
-     $data15 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "liggghts_cs_R2 (R = 2)" noenhanced, \
-     $data16 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "liggghts_ss_R2 (R = 2)" noenhanced
+set xrange [-0.1:24.1]
+set xtics 5
+set yrange [-0.0494574457:1.007516264]
+set ytics 0.2
+plot $data0 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#0072B2" title "cs_R1 (R = 1)" noenhanced, \
+     $data1 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#0072B2" notitle, \
+     $data2 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#0072B2" notitle, \
+     $data3 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" title "cs_R1.5 (R = 1.5)" noenhanced, \
+     $data4 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" notitle, \
+     $data5 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" notitle, \
+     $data6 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" title "cs_R1.8 (R = 1.8)" noenhanced, \
+     $data7 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" notitle, \
+     $data8 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" notitle, \
+     $data9 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" title "cs_R2 (R = 2)" noenhanced, \
+     $data10 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" notitle, \
+     $data11 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" notitle, \
+     $data12 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" title "cs_R3 (R = 3)" noenhanced, \
+     $data13 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" notitle, \
+     $data14 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" notitle, \
+     $data15 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#56B4E9" title "liggghts_cs_R2 (R = 2)" noenhanced, \
+     $data16 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#000000" title "liggghts_ss_R2 (R = 2)" noenhanced

@@ -1,4 +1,6 @@
 # rodflow figure 'fig3_pdf_theta': data inline; render with gnuplot 5
+set encoding utf8
+set minussign
 $data0 << EOD
 -87.5 0.00264833206 0.000674301584
 -82.5 0.003615991851 0.0009749439864
@@ -531,22 +533,30 @@ $data13 << EOD
 82.5 0.0033 0.0002699206233
 87.5 0.003575 0.0003574462997
 EOD
-set title "Orientation distribution pdf(theta) (paper Fig. 3a)" noenhanced
-set xlabel "theta [deg]" noenhanced
-set ylabel "pdf(theta) [1/deg]" noenhanced
-set key outside right top box
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set title "Orientation distribution pdf(θ) (paper Fig. 3a)" enhanced
+set xlabel "orientation θ [°]" enhanced
+set ylabel "pdf(θ) [1/°]" enhanced
+set key outside right top vertical maxrows 6 Left reverse samplen 2 spacing 1.1 noenhanced
 set grid
-plot $data0 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r1 (R = 1.5)" noenhanced, \
-     $data1 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r2 (R = 1.5)" noenhanced, \
-     $data2 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.5.r3 (R = 1.5)" noenhanced, \
-     $data3 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r1 (R = 1.8)" noenhanced, \
-     $data4 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r2 (R = 1.8)" noenhanced, \
-     $data5 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R1.8.r3 (R = 1.8)" noenhanced, \
-     $data6 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r1 (R = 2)" noenhanced, \
-     $data7 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r2 (R = 2)" noenhanced, \
-     $data8 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R2.r3 (R = 2)" noenhanced, \
-     $data9 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r1 (R = 3)" noenhanced, \
-     $data10 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r2 (R = 3)" noenhanced, \
-     $data11 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "cs_R3.r3 (R = 3)" noenhanced, \
-     $data12 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "liggghts_cs_R2 (R = 2)" noenhanced, \
-     $data13 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "liggghts_ss_R2 (R = 2)" noenhanced
+set xrange [-96.25:96.25]
+set xtics 30
+set yrange [-0.001615558891:0.03834080494]
+set ytics 0.005
+plot $data0 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" title "cs_R1.5 (R = 1.5)" noenhanced, \
+     $data1 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" notitle, \
+     $data2 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#D55E00" notitle, \
+     $data3 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" title "cs_R1.8 (R = 1.8)" noenhanced, \
+     $data4 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" notitle, \
+     $data5 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#009E73" notitle, \
+     $data6 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" title "cs_R2 (R = 2)" noenhanced, \
+     $data7 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" notitle, \
+     $data8 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#CC79A7" notitle, \
+     $data9 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" title "cs_R3 (R = 3)" noenhanced, \
+     $data10 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" notitle, \
+     $data11 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#E69F00" notitle, \
+     $data12 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#56B4E9" title "liggghts_cs_R2 (R = 2)" noenhanced, \
+     $data13 using 1:2:3 with yerrorlines pt 7 ps 1.6 lw 2 dt 1 lc rgb "#000000" title "liggghts_ss_R2 (R = 2)" noenhanced

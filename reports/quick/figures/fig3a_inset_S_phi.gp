@@ -1,43 +1,163 @@
 # rodflow figure 'fig3a_inset_S_phi': data inline; render with gnuplot 5
+set encoding utf8
+set minussign
 $data0 << EOD
 1.5 0.5799377374 0.01167707476
-1.5 0.5272611471 0.02353841438
-1.5 0.5731134135 0.01737889707
-1.8 0.6484341425 0.008546019912
-1.8 0.646002891 0.01228613481
-1.8 0.6383491884 0.01284905907
-2 0.686769767 0.01894257687
-2 0.6740021933 0.02451298156
-2 0.720264439 0.01447902875
-2 0.5387729545 0.00188257622
-2 0.4545512673 0.002111212934
-3 0.7222511256 0.03938446188
-3 0.7533382505 0.01973732112
-3 0.7399325702 0.02722141488
 EOD
 $data1 << EOD
-1 0.5654695063
-1 0.5572517762
-1 0.5213085526
-1.5 0.5445731021
-1.5 0.5394688184
-1.5 0.5439138287
-1.8 0.5279196854
-1.8 0.5311930776
-1.8 0.5243186737
-2 0.5194049276
-2 0.518865638
-2 0.5199533382
-2 0.4934701426
-2 0.4748429782
-3 0.4248512476
-3 0.4334999889
-3 0.4290971198
+1.5 0.5272611471 0.02353841438
 EOD
-set title "S (planar) and phi vs aspect ratio (paper Fig. 3a inset)" noenhanced
-set xlabel "R" noenhanced
-set ylabel "S, phi" noenhanced
-set key outside right top box
+$data2 << EOD
+1.5 0.5731134135 0.01737889707
+EOD
+$data3 << EOD
+1.8 0.6383491884 0.01284905907
+EOD
+$data4 << EOD
+1.8 0.646002891 0.01228613481
+EOD
+$data5 << EOD
+1.8 0.6484341425 0.008546019912
+EOD
+$data6 << EOD
+2 0.686769767 0.01894257687
+EOD
+$data7 << EOD
+2 0.6740021933 0.02451298156
+EOD
+$data8 << EOD
+2 0.720264439 0.01447902875
+EOD
+$data9 << EOD
+3 0.7222511256 0.03938446188
+EOD
+$data10 << EOD
+3 0.7533382505 0.01973732112
+EOD
+$data11 << EOD
+3 0.7399325702 0.02722141488
+EOD
+$data12 << EOD
+2 0.5387729545 0.00188257622
+EOD
+$data13 << EOD
+2 0.4545512673 0.002111212934
+EOD
+$data14 << EOD
+1 0.5213085526 0.001669861267
+EOD
+$data15 << EOD
+1 0.5654695063 0.001777867411
+EOD
+$data16 << EOD
+1 0.5572517762 0.002181028653
+EOD
+$data17 << EOD
+1.5 0.5445731021 0.00223077527
+EOD
+$data18 << EOD
+1.5 0.5394688184 0.002480798156
+EOD
+$data19 << EOD
+1.5 0.5439138287 0.002176734534
+EOD
+$data20 << EOD
+1.8 0.5243186737 0.001816732442
+EOD
+$data21 << EOD
+1.8 0.5311930776 0.002437150362
+EOD
+$data22 << EOD
+1.8 0.5279196854 0.001710735582
+EOD
+$data23 << EOD
+2 0.5194049276 0.002144453018
+EOD
+$data24 << EOD
+2 0.518865638 0.002697122171
+EOD
+$data25 << EOD
+2 0.5199533382 0.001838790352
+EOD
+$data26 << EOD
+3 0.4248512476 0.002864730815
+EOD
+$data27 << EOD
+3 0.4334999889 0.001782187433
+EOD
+$data28 << EOD
+3 0.4290971198 0.003370714626
+EOD
+$data29 << EOD
+2 0.4934701426 0.0006075168181
+EOD
+$data30 << EOD
+2 0.4748429782 0.0001864423537
+EOD
+set multiplot title "Order parameter S and solid fraction φ against R (paper Fig. 3a inset)" enhanced
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set lmargin at screen 0.1
+set rmargin at screen 0.3715
+set bmargin at screen 0.12
+set tmargin at screen 0.9
+unset title
+set xlabel "aspect ratio R" enhanced
+set ylabel "order parameter S (planar)" enhanced
+unset key
 set grid
-plot $data0 using 1:2:3 with yerrorbars pt 7 ps 0.8 title "S" noenhanced, \
-     $data1 using 1:2 with points pt 7 ps 0.8 title "phi" noenhanced
+set xrange [1.425:3.075]
+set xtics 0.5
+set yrange [0.4364082785:0.7891073475]
+set ytics 0.05
+plot $data0 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#D55E00" title "cs_R1.5 (R = 1.5)" noenhanced, \
+     $data1 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#D55E00" notitle, \
+     $data2 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#D55E00" notitle, \
+     $data3 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#009E73" title "cs_R1.8 (R = 1.8)" noenhanced, \
+     $data4 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#009E73" notitle, \
+     $data5 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#009E73" notitle, \
+     $data6 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#CC79A7" title "cs_R2 (R = 2)" noenhanced, \
+     $data7 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#CC79A7" notitle, \
+     $data8 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#CC79A7" notitle, \
+     $data9 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#E69F00" title "cs_R3 (R = 3)" noenhanced, \
+     $data10 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#E69F00" notitle, \
+     $data11 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#E69F00" notitle, \
+     $data12 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#56B4E9" title "liggghts_cs_R2 (R = 2)" noenhanced, \
+     $data13 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#000000" title "liggghts_ss_R2 (R = 2)" noenhanced
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set lmargin at screen 0.4615
+set rmargin at screen 0.733
+set bmargin at screen 0.12
+set tmargin at screen 0.9
+unset title
+set xlabel "aspect ratio R" enhanced
+set ylabel "solid fraction φ" enhanced
+set key at screen 0.753000,0.900000 left top vertical maxrows 7 Left reverse samplen 2 spacing 1.1 noenhanced
+set grid
+set xrange [0.9:3.1]
+set xtics 0.5
+set yrange [0.4147234739:0.5745104166]
+set ytics 0.02
+plot $data14 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#0072B2" title "cs_R1 (R = 1)" noenhanced, \
+     $data15 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#0072B2" notitle, \
+     $data16 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#0072B2" notitle, \
+     $data17 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#D55E00" title "cs_R1.5 (R = 1.5)" noenhanced, \
+     $data18 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#D55E00" notitle, \
+     $data19 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#D55E00" notitle, \
+     $data20 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#009E73" title "cs_R1.8 (R = 1.8)" noenhanced, \
+     $data21 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#009E73" notitle, \
+     $data22 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#009E73" notitle, \
+     $data23 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#CC79A7" title "cs_R2 (R = 2)" noenhanced, \
+     $data24 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#CC79A7" notitle, \
+     $data25 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#CC79A7" notitle, \
+     $data26 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#E69F00" title "cs_R3 (R = 3)" noenhanced, \
+     $data27 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#E69F00" notitle, \
+     $data28 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#E69F00" notitle, \
+     $data29 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#56B4E9" title "liggghts_cs_R2 (R = 2)" noenhanced, \
+     $data30 using 1:2:3 with yerrorbars pt 7 ps 1.6 lw 2 lc rgb "#000000" title "liggghts_ss_R2 (R = 2)" noenhanced
+unset multiplot

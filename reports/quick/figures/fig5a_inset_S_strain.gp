@@ -1,4 +1,6 @@
 # rodflow figure 'fig5a_inset_S_strain': data inline; render with gnuplot 5
+set encoding utf8
+set minussign
 $data0 << EOD
 1.871620597e-05 0.3485338499
 0.02033895543 0.3542613735
@@ -1448,25 +1450,33 @@ $data16 << EOD
 0.5111375101 0.4623124954
 0.5291546578 0.4650772779
 EOD
-set title "Order parameter S of the bulk vs global strain (paper Fig. 5a inset)" noenhanced
-set xlabel "gamma_g" noenhanced
-set ylabel "S" noenhanced
-set key outside right top box
+unset logscale
+set autoscale
+set xtics autofreq
+set ytics autofreq
+set title "S of the bulk against the global strain (paper Fig. 5a inset)" enhanced
+set xlabel "global strain γ_g = V t / L_z" enhanced
+set ylabel "order parameter S" enhanced
+set key outside right top vertical maxrows 7 Left reverse samplen 2 spacing 1.1 noenhanced
 set grid
-plot $data0 using 1:2 with lines lw 2 title "cs_R1.r1 (R = 1)" noenhanced, \
-     $data1 using 1:2 with lines lw 2 title "cs_R1.r2 (R = 1)" noenhanced, \
-     $data2 using 1:2 with lines lw 2 title "cs_R1.r3 (R = 1)" noenhanced, \
-     $data3 using 1:2 with lines lw 2 title "cs_R1.5.r1 (R = 1.5)" noenhanced, \
-     $data4 using 1:2 with lines lw 2 title "cs_R1.5.r2 (R = 1.5)" noenhanced, \
-     $data5 using 1:2 with lines lw 2 title "cs_R1.5.r3 (R = 1.5)" noenhanced, \
-     $data6 using 1:2 with lines lw 2 title "cs_R1.8.r1 (R = 1.8)" noenhanced, \
-     $data7 using 1:2 with lines lw 2 title "cs_R1.8.r2 (R = 1.8)" noenhanced, \
-     $data8 using 1:2 with lines lw 2 title "cs_R1.8.r3 (R = 1.8)" noenhanced, \
-     $data9 using 1:2 with lines lw 2 title "cs_R2.r1 (R = 2)" noenhanced, \
-     $data10 using 1:2 with lines lw 2 title "cs_R2.r2 (R = 2)" noenhanced, \
-     $data11 using 1:2 with lines lw 2 title "cs_R2.r3 (R = 2)" noenhanced, \
-     $data12 using 1:2 with lines lw 2 title "cs_R3.r1 (R = 3)" noenhanced, \
-     $data13 using 1:2 with lines lw 2 title "cs_R3.r2 (R = 3)" noenhanced, \
-     $data14 using 1:2 with lines lw 2 title "cs_R3.r3 (R = 3)" noenhanced, \
-     $data15 using 1:2 with lines lw 2 title "liggghts_cs_R2 (R = 2)" noenhanced, \
-     $data16 using 1:2 with lines lw 2 title "liggghts_ss_R2 (R = 2)" noenhanced
+set xrange [-0.1170039629:2.457222356]
+set xtics 0.5
+set yrange [0.2225490587:1.035246404]
+set ytics 0.2
+plot $data0 using 1:2 with lines lw 3 dt 1 lc rgb "#0072B2" title "cs_R1 (R = 1)" noenhanced, \
+     $data1 using 1:2 with lines lw 3 dt 1 lc rgb "#0072B2" notitle, \
+     $data2 using 1:2 with lines lw 3 dt 1 lc rgb "#0072B2" notitle, \
+     $data3 using 1:2 with lines lw 3 dt 1 lc rgb "#D55E00" title "cs_R1.5 (R = 1.5)" noenhanced, \
+     $data4 using 1:2 with lines lw 3 dt 1 lc rgb "#D55E00" notitle, \
+     $data5 using 1:2 with lines lw 3 dt 1 lc rgb "#D55E00" notitle, \
+     $data6 using 1:2 with lines lw 3 dt 1 lc rgb "#009E73" title "cs_R1.8 (R = 1.8)" noenhanced, \
+     $data7 using 1:2 with lines lw 3 dt 1 lc rgb "#009E73" notitle, \
+     $data8 using 1:2 with lines lw 3 dt 1 lc rgb "#009E73" notitle, \
+     $data9 using 1:2 with lines lw 3 dt 1 lc rgb "#CC79A7" title "cs_R2 (R = 2)" noenhanced, \
+     $data10 using 1:2 with lines lw 3 dt 1 lc rgb "#CC79A7" notitle, \
+     $data11 using 1:2 with lines lw 3 dt 1 lc rgb "#CC79A7" notitle, \
+     $data12 using 1:2 with lines lw 3 dt 1 lc rgb "#E69F00" title "cs_R3 (R = 3)" noenhanced, \
+     $data13 using 1:2 with lines lw 3 dt 1 lc rgb "#E69F00" notitle, \
+     $data14 using 1:2 with lines lw 3 dt 1 lc rgb "#E69F00" notitle, \
+     $data15 using 1:2 with lines lw 3 dt 1 lc rgb "#56B4E9" title "liggghts_cs_R2 (R = 2)" noenhanced, \
+     $data16 using 1:2 with lines lw 3 dt 1 lc rgb "#000000" title "liggghts_ss_R2 (R = 2)" noenhanced

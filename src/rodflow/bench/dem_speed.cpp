@@ -262,8 +262,11 @@ DemSpeed cached_speed(const DemSpeedResult& result) {
       continue;
     }
     if (r.engine != "minimal_dem") continue;
-    if (r.workers > best.threads || (r.workers == best.threads && r.rate() > best.rate)) {
-      best.threads = r.workers;
+    // A row whose engine ran most steps on one thread (its timed team choice) is a one-thread
+    // rate: the dry run divides a rate by its threads to get the rate per core.
+    const int used = r.workers > 1 && r.parallel_fraction >= 0 && r.parallel_fraction < 0.5 ? 1 : r.workers;
+    if (used > best.threads || (used == best.threads && r.rate() > best.rate)) {
+      best.threads = used;
       best.rate = r.rate();
       best.clumps = r.clumps;
     }

@@ -73,15 +73,20 @@ std::string campaign_section(const CampaignRecord& rec, const std::string& manif
   md << "- manifest: `" << rec.manifest_path.string() << "`, sha256 `" << m.sha256 << "`\n";
   md << "- work directory: `" << rec.work.string() << "`\n";
   md << "- command line: `" << rec.command_line << "`\n";
-  md << "- wall time: " << fmt("%.1f", rec.wall_seconds) << " s in all (fit " << fmt("%.1f", rec.fit_seconds)
-     << " s, report " << fmt("%.1f", rec.report_seconds) << " s)\n";
+  if (rec.report_only)
+    md << "- wall time: " << fmt("%.1f", rec.wall_seconds) << " s for the fit and report alone (`--report-only`: fit "
+       << fmt("%.1f", rec.fit_seconds) << " s, report " << fmt("%.1f", rec.report_seconds)
+       << " s); the realisations ran before it (earlier runs, or the batch jobs this one followed), their run seconds below\n";
+  else
+    md << "- wall time: " << fmt("%.1f", rec.wall_seconds) << " s in all (fit " << fmt("%.1f", rec.fit_seconds)
+       << " s, report " << fmt("%.1f", rec.report_seconds) << " s)\n";
   md << "- realisations: " << plans.size() << " of " << m.cases.size() << " cases, " << rec.jobs << " at a time, "
      << (rec.threads ? std::to_string(*rec.threads) + " thread(s) each" : std::string("the scene's threads"))
      << "\n";
   double sum_cost = 0;
   for (const auto& p : plans) sum_cost += p.cost;
   md << "- cost: " << fmt("%.4g", sum_cost) << " grain-sphere steps in the campaign, " << fmt("%.4g", simulated_cost(rec))
-     << " simulated at this run\n\n";
+     << (rec.report_only ? " simulated before this run (which only fitted and reported)\n\n" : " simulated at this run\n\n");
   md << "| realisation | case | replica | seed | kind | engine | in fit | trajectory | R | N_p | steps | grain-sphere "
         "steps | cores | run s | core-s | import s | analyze s | grain-sphere steps/s |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

@@ -47,6 +47,7 @@ struct CampaignRecord {
   std::optional<int> threads;          // of each simulation (unset: the scene's)
   const std::vector<CasePlan>* plans = nullptr;  // one per realisation
   const std::vector<CaseRun>* runs = nullptr;
+  bool report_only = false;  // --report-only: the realisations ran before (earlier runs, batch jobs)
 };
 
 // "H:MM:SS" (negative or non-finite: 0:00:00).

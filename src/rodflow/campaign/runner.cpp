@@ -276,12 +276,19 @@ std::size_t CampaignSummary::count(Source source) const {
   return static_cast<std::size_t>(std::count_if(runs.begin(), runs.end(), [&](const CaseRun& r) { return r.source == source; }));
 }
 
-std::vector<std::size_t> launch_order(const std::vector<CasePlan>& realisations, const std::vector<bool>& to_simulate,
-                                      int jobs) {
+std::vector<std::size_t> costliest_first(const std::vector<CasePlan>& realisations, const std::vector<bool>& to_simulate) {
   std::vector<std::size_t> order(realisations.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   auto cost = [&](std::size_t i) { return to_simulate[i] ? realisations[i].cost : 0.0; };
-  if (jobs > 1) std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  return order;
+}
+
+std::vector<std::size_t> launch_order(const std::vector<CasePlan>& realisations, const std::vector<bool>& to_simulate,
+                                      int jobs) {
+  if (jobs > 1) return costliest_first(realisations, to_simulate);
+  std::vector<std::size_t> order(realisations.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
   return order;
 }
 
@@ -434,8 +441,9 @@ CampaignSummary reproduce(const CampaignPlan& plan, const RunnerOptions& o) {
   s.wall_seconds = clock.seconds();
   const CampaignRecord record{&m,           plan.manifest_path, work,    o.command_line,       s.wall_seconds,
                               fit_seconds,  report_seconds,     o.jobs,  threads,              &plan.realisations,
-                              &s.runs};
+                              &s.runs,      o.report_only};
   s.simulated_cost = simulated_cost(record);
+  s.report_only = o.report_only;
   report::DirectoryOutput out(plan.output);
   fs::copy(staged, out.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
   write_text_atomically(out.path() / "report.md",

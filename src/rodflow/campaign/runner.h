@@ -85,10 +85,12 @@ inline constexpr int kMaxJobs = 256;
 // The threads each simulation gets: options.threads when set; else, with jobs > 1, cores / jobs
 // (at least 1, so that jobs x threads <= cores); else unset (the scene's threads).
 std::optional<int> simulation_threads(const RunnerOptions& options, int cores);
-// The order in which the local executor starts the realisations: plan order with one job; with
-// several, the costliest simulations first (longest processing time first: the campaign does not
-// end with one long realisation running alone on one job's cores), ties and the realisations that
-// need no simulation (reused, imported) in plan order after them.
+// The costliest simulations first (longest processing time first: a campaign does not end with
+// one long realisation running alone), ties and the realisations that need no simulation
+// (reused, imported) in plan order after them. The Slurm executor submits in this order.
+std::vector<std::size_t> costliest_first(const std::vector<CasePlan>& realisations, const std::vector<bool>& to_simulate);
+// The order in which the local executor starts the realisations: plan order with one job,
+// costliest_first with several.
 std::vector<std::size_t> launch_order(const std::vector<CasePlan>& realisations, const std::vector<bool>& to_simulate,
                                       int jobs);
 // The cores this process may run on (its CPU affinity mask).
@@ -138,6 +140,7 @@ struct CampaignSummary {
   nlohmann::json report;      // what `rodflow report --json` printed
   double wall_seconds = 0;
   double simulated_cost = 0;
+  bool report_only = false;  // nothing ran but the fit and report (--report-only)
   std::size_t count(Source source) const;
 };
 // Throws DataError naming the manifest and case when a stage fails (with report_only: when a

@@ -178,10 +178,11 @@ void print_summary(const CampaignPlan& plan, const CampaignSummary& s, std::ostr
   }
   print_aligned(cost, os);
   os << format("reproduce %s: %zu cases, %zu realisations (%zu simulated, %zu reused, %zu imported), %.4g "
-               "grain-sphere steps simulated, %d figures (%d rendered), %.1f s -> %s\n",
+               "grain-sphere steps simulated%s, %d figures (%d rendered), %.1f s -> %s\n",
                plan.manifest.name.c_str(), plan.manifest.cases.size(), plan.realisations.size(),
                s.count(Source::kSimulated), s.count(Source::kReused),
-               s.count(Source::kImported), s.simulated_cost, s.report.value("figures", 0),
+               s.count(Source::kImported), s.simulated_cost, s.report_only ? " before this run (report only)" : "",
+               s.report.value("figures", 0),
                s.report.value("figures_rendered", 0), s.wall_seconds, plan.output.c_str());
 }
 

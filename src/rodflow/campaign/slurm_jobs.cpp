@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "rodflow/campaign/realisation_commands.h"
+#include "rodflow/campaign/runner.h"
 #include "rodflow/campaign/slurm_executor.h"
 #include "rodflow/common/atomic_output.h"
 #include "rodflow/common/child_process.h"
@@ -143,7 +144,10 @@ Submission submit_campaign(const CampaignPlan& plan, const RunnerOptions& o) {
   const CampaignState state = campaign_state(plan);
   Submission s;
   std::vector<std::string> wait_for;  // job ids the report job depends on
-  for (std::size_t i = 0; i < plan.realisations.size(); ++i) {
+  std::vector<bool> simulated(plan.realisations.size());
+  for (std::size_t i = 0; i < simulated.size(); ++i) simulated[i] = plan.realisations[i].spec->simulated;
+  // Costliest first: the scheduler starts equal-priority jobs in submission order.
+  for (std::size_t i : costliest_first(plan.realisations, simulated)) {
     const CasePlan& p = plan.realisations[i];
     const JobStatus& st = state.realisations[i];
     if (st.state == JobState::kPending || st.state == JobState::kRunning) {

@@ -32,7 +32,7 @@ double eq2_ratio(double S, double b) { return -(1 - (S > 0 ? std::pow(S, b) : 0.
 std::vector<RelationSummary> compare_relations(const std::vector<CaseProfile>& cases,
                                                const CollapseFitOptions& options, double b) {
   const std::vector<CollapsePoint> points = collapse_points(cases, options, nullptr, nullptr);
-  const int planar = static_cast<int>(OrderParameter::kPlanar);
+  constexpr int planar = static_cast<int>(OrderParameter::kPlanar);
 
   using Predictor = std::function<Prediction(const CollapsePoint&, const CaseProfile&)>;
   struct Relation {
@@ -52,7 +52,7 @@ std::vector<RelationSummary> compare_relations(const std::vector<CaseProfile>& c
          return Prediction{jeffery_orbit_ratio(c.aspect_ratio), 0, 0};
        }},
       {"talbot",
-       [planar](const CollapsePoint& p, const CaseProfile& c) {
+       [](const CollapsePoint& p, const CaseProfile& c) {
          if (c.aspect_ratio == 1.0) return Prediction{-0.5, 0, 0};  // beta = 0 for spheres
          if (std::isnan(c.aspect_ratio) || c.theta_bar.empty()) return Prediction{};
          const std::vector<double>* S = nullptr;

@@ -66,7 +66,8 @@ struct Span {
   }
   // Tick marks that fit: at most `most` on a linear axis (steps of 1, 2 or 5 x 10^k); on a log
   // axis the decades, with 2 and 5 between them when it spans fewer than kTickDecades decades,
-  // and every 1..9 x 10^k within one decade.
+  // every 1..9 x 10^k within one decade, and 1.2, 1.4, ... between them within half a decade
+  // (a range of 0.07 to 0.15 gets labels above 0.1 too).
   std::string tics(const char* axis, std::size_t most) const {
     const auto [a, b] = ends();
     std::ostringstream o;
@@ -84,7 +85,8 @@ struct Span {
       return o.str();
     }
     const double decades = std::log10(b / a);
-    const std::vector<double> mantissas = decades < 1.0           ? std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}
+    const std::vector<double> mantissas = decades < 0.5   ? std::vector<double>{1, 1.2, 1.4, 1.6, 1.8, 2, 2.5, 3, 3.5, 4, 5, 6, 7, 8, 9}
+                                          : decades < 1.0 ? std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}
                                           : decades < kTickDecades ? std::vector<double>{1, 2, 5}
                                                                    : std::vector<double>{1};
     o << "set " << axis << "tics (";
@@ -148,7 +150,7 @@ std::string using_clause(const Series& s) {
 // does not squeeze it: plot areas between kPanelLeft and kPanelRight (kPanelRightWithKey when a
 // panel has its key outside, which then starts at kPanelRightWithKey + kPanelKeyGap), kPanelGap
 // apart (room for the next panel's tick labels and y label), from kPanelBottom to kPanelTop.
-constexpr double kPanelLeft = 0.08, kPanelRight = 0.97, kPanelKeyGap = 0.02;
+constexpr double kPanelLeft = 0.10, kPanelRight = 0.97, kPanelKeyGap = 0.02;
 // The key beside the panels: its width from its longest entry, at kKeyCharWidth of the page per
 // character of kFontPoints type and kKeySampleWidth for the line sample, within
 // [kKeyMinWidth, kKeyMaxWidth]; the panels end kPanelKeyGap before it.
