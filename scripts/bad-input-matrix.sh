@@ -25,7 +25,7 @@ dump="$root/datasets/liggghts/cs_clump_R2/dump.cs_clump.txt.gz"
 "$rodflow" import liggghts "$dump" -o good.h5 --dt 1e-5 >/dev/null 2>err.txt || { cat err.txt >&2; exit 1; }
 "$rodflow" analyze good.h5 -o good.analysis.h5 --strain-kinematic 0 --strain-orientation 0 --window-start 0 >/dev/null 2>&1 ||
   { echo "analyze failed" >&2; exit 1; }
-"$rodflow" fit good.analysis.h5 -o good.fit.json --bootstrap 0 >/dev/null 2>&1 || { echo "fit failed" >&2; exit 1; }
+"$rodflow" fit good.analysis.h5 -o good.fit.json --bootstrap 0 --keep-drifting >/dev/null 2>&1 || { echo "fit failed" >&2; exit 1; }
 scene_ok='[scene]
 kind = "cs"
 n_particles = 40

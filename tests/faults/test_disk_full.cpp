@@ -67,6 +67,9 @@ TEST(DiskFull, Report) {
   EXPECT_EQ(o.exit_code, 1) << o.err;
   EXPECT_EQ(o.lines(), 1u) << o.err;
   EXPECT_NE(o.err.find("No space left on device"), std::string::npos) << o.err;
+  // The file that failed, under the user's output (not the hidden staging directory).
+  EXPECT_NE(o.err.find((disk / "report").string() + "/"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find(".report.tmp"), std::string::npos) << o.err;
   EXPECT_EQ(read_text(disk / "report" / "report.md"), "old report");
   EXPECT_EQ(listing(disk / "report"), std::set<std::string>{"report.md"});
   EXPECT_EQ(listing(disk.path()), (std::set<std::string>{"filler", "report"})) << "temporary report directory left";

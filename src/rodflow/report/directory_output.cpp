@@ -59,4 +59,11 @@ void DirectoryOutput::commit() {
   if (!old.empty()) fs::remove_all(old, ec);
 }
 
+std::string DirectoryOutput::in_user_terms(std::string message) const {
+  const std::string from = temporary_.string(), to = final_.string();
+  for (auto at = message.find(from); at != std::string::npos; at = message.find(from, at + to.size()))
+    message.replace(at, from.size(), to);
+  return message;
+}
+
 }  // namespace rodflow::report

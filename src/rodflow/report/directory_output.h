@@ -6,6 +6,7 @@
 // The two renames are each atomic on POSIX; between them the final path is briefly absent.
 #pragma once
 #include <filesystem>
+#include <string>
 
 namespace rodflow::report {
 
@@ -19,6 +20,9 @@ class DirectoryOutput {
   // Where to write now.
   const std::filesystem::path& path() const { return temporary_; }
   const std::filesystem::path& final_path() const { return final_; }
+  // message with the temporary directory's path replaced by the final one (errors of writes
+  // into path() name the user's output).
+  std::string in_user_terms(std::string message) const;
   // Throws DataError naming the final path when a rename fails (the old directory is restored).
   void commit();
 

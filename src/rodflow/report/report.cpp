@@ -247,116 +247,121 @@ ReportSummary write_report(const ReportOptions& options) {
                              count_cell(static_cast<std::int64_t>(in.bytes))});
 
   DirectoryOutput out(output);
-  const fs::path dir = out.path();
-  auto write = [&](const std::string& name, const std::string& text) {
-    write_text_atomically(dir / name, text);
-    summary.files.push_back(name);
-  };
-  // Each CSV with its units sidecar NAME.units.csv (data_table.h; docs/report.md "CSV files").
-  auto write_table = [&](const std::string& stem, const DataTable& t) {
-    write(stem + ".csv", to_csv(t));
-    write(stem + ".units.csv", units_csv(t));
-  };
-  write_table("cases", t_cases);
-  write_table("case_spread", t_spread);
-  write_table("b_vs_paper", t_paper);
-  write_table("b_by_definition", t_b);
-  if (systematic) write_table("b_by_derivative", t_deriv);
-  write_table("relations", t_rel);
-  write_table("claims", t_claims);
-  write_table("claim_values", t_claim_values);
-  const DataTable t_forms = functional_forms_table(fit);
-  if (!t_forms.rows.empty()) write_table("functional_forms", t_forms);
-  write_table("inputs", t_inputs);
-  write_table("steadiness", steadiness_csv_table(steadiness));
-  std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
-                    utc_timestamp() + "\n";
-  tex += to_latex(t_paper.display(), "tab:b-paper") + "\n" + to_latex(t_cases.display(), "tab:cases") + "\n" +
-         to_latex(t_spread.display(), "tab:case-spread") + "\n" + to_latex(t_b.display(), "tab:b") + "\n";
-  if (systematic) tex += to_latex(t_deriv.display(), "tab:b-derivative") + "\n";
-  tex += to_latex(t_rel.display(), "tab:relations") + "\n" + to_latex(t_claims.display(), "tab:claims");
-  write("tables.tex", tex);
+  // An error inside the staging directory names the user's output, not the hidden temporary one.
+  try {
+    const fs::path dir = out.path();
+    auto write = [&](const std::string& name, const std::string& text) {
+      write_text_atomically(dir / name, text);
+      summary.files.push_back(name);
+    };
+    // Each CSV with its units sidecar NAME.units.csv (data_table.h; docs/report.md "CSV files").
+    auto write_table = [&](const std::string& stem, const DataTable& t) {
+      write(stem + ".csv", to_csv(t));
+      write(stem + ".units.csv", units_csv(t));
+    };
+    write_table("cases", t_cases);
+    write_table("case_spread", t_spread);
+    write_table("b_vs_paper", t_paper);
+    write_table("b_by_definition", t_b);
+    if (systematic) write_table("b_by_derivative", t_deriv);
+    write_table("relations", t_rel);
+    write_table("claims", t_claims);
+    write_table("claim_values", t_claim_values);
+    const DataTable t_forms = functional_forms_table(fit);
+    if (!t_forms.rows.empty()) write_table("functional_forms", t_forms);
+    write_table("inputs", t_inputs);
+    write_table("steadiness", steadiness_csv_table(steadiness));
+    std::string tex = "% rodflow " + std::string(kVersion) + " report tables (\\usepackage{booktabs}); generated " +
+                      utc_timestamp() + "\n";
+    tex += to_latex(t_paper.display(), "tab:b-paper") + "\n" + to_latex(t_cases.display(), "tab:cases") + "\n" +
+           to_latex(t_spread.display(), "tab:case-spread") + "\n" + to_latex(t_b.display(), "tab:b") + "\n";
+    if (systematic) tex += to_latex(t_deriv.display(), "tab:b-derivative") + "\n";
+    tex += to_latex(t_rel.display(), "tab:relations") + "\n" + to_latex(t_claims.display(), "tab:claims");
+    write("tables.tex", tex);
 
-  // Figures.
-  std::ostringstream figs;
-  bool said_gnuplot = false;
-  for (Figure f : paper_figures(cases, fit)) {
-    prune_empty_series(f);
-    const FigureText text = figure_text(f.name);
-    figs << "### " << text.heading << part_of(f.name) << "\n\n";
-    if (!has_data(f)) {
-      figs << "*No data for this figure in these cases.*\n\n";
-      summary.notices.push_back("figure " + f.name + ": no data");
-      continue;
-    }
-    const RenderResult rr = render(f, dir / "figures");
-    ++summary.figures;
-    for (const auto& file : rr.files) summary.files.push_back("figures/" + file.filename().string());
-    if (rr.rendered) {
-      ++summary.figures_rendered;
-      figs << "![" << text.heading << "](figures/" << f.name << ".png)\n\n" << text.caption << " ([SVG](figures/"
-           << f.name << ".svg), [PDF](figures/" << f.name << ".pdf), [gnuplot script](figures/" << f.name << ".gp))\n\n";
-    } else {
-      const bool no_gnuplot = rr.message.rfind("gnuplot not installed", 0) == 0;
-      figs << "*" << (no_gnuplot ? "gnuplot is not installed" : "gnuplot failed") << ": only the script [figures/"
-           << f.name << ".gp](figures/" << f.name << ".gp) was written; render it with `gnuplot`.* " << text.caption
-           << "\n\n";
-      if (!no_gnuplot) summary.notices.push_back("figure " + f.name + ": gnuplot failed on its script");
-      else if (!said_gnuplot) {
-        summary.notices.push_back("gnuplot is not installed: figures written as gnuplot scripts only");
-        said_gnuplot = true;
+    // Figures.
+    std::ostringstream figs;
+    bool said_gnuplot = false;
+    for (Figure f : paper_figures(cases, fit)) {
+      prune_empty_series(f);
+      const FigureText text = figure_text(f.name);
+      figs << "### " << text.heading << part_of(f.name) << "\n\n";
+      if (!has_data(f)) {
+        figs << "*No data for this figure in these cases.*\n\n";
+        summary.notices.push_back("figure " + f.name + ": no data");
+        continue;
+      }
+      const RenderResult rr = render(f, dir / "figures");
+      ++summary.figures;
+      for (const auto& file : rr.files) summary.files.push_back("figures/" + file.filename().string());
+      if (rr.rendered) {
+        ++summary.figures_rendered;
+        figs << "![" << text.heading << "](figures/" << f.name << ".png)\n\n" << text.caption << " ([SVG](figures/"
+             << f.name << ".svg), [PDF](figures/" << f.name << ".pdf), [gnuplot script](figures/" << f.name << ".gp))\n\n";
+      } else {
+        const bool no_gnuplot = rr.message.rfind("gnuplot not installed", 0) == 0;
+        figs << "*" << (no_gnuplot ? "gnuplot is not installed" : "gnuplot failed") << ": only the script [figures/"
+             << f.name << ".gp](figures/" << f.name << ".gp) was written; render it with `gnuplot`.* " << text.caption
+             << "\n\n";
+        if (!no_gnuplot) summary.notices.push_back("figure " + f.name + ": gnuplot failed on its script");
+        else if (!said_gnuplot) {
+          summary.notices.push_back("gnuplot is not installed: figures written as gnuplot scripts only");
+          said_gnuplot = true;
+        }
       }
     }
-  }
 
-  // The main page.
-  const std::string title = options.title.empty() ? "rodflow report: " + output.filename().string() : options.title;
-  std::ostringstream md;
-  md << "# " << title << "\n\n";
-  md << "Report of " << cases.size() << " case" << (cases.size() == 1 ? "" : "s") << " written by rodflow " << kVersion
-     << " on " << utc_timestamp()
-     << ". Every number below is computed at this run from the fit result and the case analysis files listed under "
-        "Provenance (paper: Pol, Artoni, Richard, \"Collective alignment controls rotation frustration in granular "
-        "flows of elongated particles\").\n\n";
-  md << "## Collapse fit (paper Eq. 2: omega = -(alpha/2) gdot, alpha = 1 - S^b)\n\n";
-  md << md_table(t_paper);
-  md << "The fit line, as `rodflow fit` printed it:\n\n```\n" << fit.summary << "\n```\n\n";
-  md << "Statistical and systematic parts, combined, beside the paper's values:\n\n```\n"
-     << fit_line_with_systematics(fit, main_method, derivative_fits) << "\n```\n\n";
-  if (fit.spheres.available) md << "Spheres (R = 1, no information on b): " << fit.spheres.summary << ".\n\n";
-  md << md_table(t_b);
-  if (!t_forms.rows.empty()) md << md_table(t_forms) << functional_forms_sentence(fit) << "\n\n";
-  if (systematic) md << md_table(t_deriv);
-  md << "### Comparison relations (paper Sec. III: spheres, Jeffery, Talbot et al.)\n\n" << md_table(t_rel);
-  md << "## The paper's claims, one by one\n\n" << md_table(t_claims);
-  md << "## Cases\n\n" << md_table(t_cases);
-  md << "## Realisation spread\n\n" << md_table(t_spread);
-  md << steadiness_section(steadiness);
-  md << "## Figures\n\n" << figs.str();
-  if (!summary.notices.empty()) {
-    md << "## Notes\n\n";
-    for (const auto& n : summary.notices) md << "- " << n << "\n";
-    md << "\n";
-  }
-  md << "## Provenance\n\n";
-  md << "- rodflow version: " << kVersion << "\n";
-  md << "- date: " << utc_timestamp() << "\n";
-  md << "- command line: " << code(options.command_line.empty() ? "(library call)" : options.command_line) << "\n";
-  md << "- report options: output " << code(output.string()) << ", title " << code(title) << "\n";
-  md << "- fit: rodflow " << fit.rodflow_version << ", " << fit.created << ", " << code(fit.command_line) << "\n";
-  md << "- fit options: " << code(fit.options_json) << "\n";
-  for (const auto& [m, f] : derivative_fits)
-    md << "- fit for --derivative " << m << ": " << code(f.command_line) << "\n";
-  for (const auto& c : cases) {
-    const auto& p = c.analysis.provenance;
-    md << "- analysis of " << c.name << ": rodflow " << p.code_version << ", " << p.created << ", "
-       << code(p.command_line) << " (trajectory " << code(p.trajectory) << ", " << c.analysis.trajectory_source
-       << ")\n";
-  }
-  md << "\n" << md_table(t_inputs);
-  write("report.md", md.str());
+    // The main page.
+    const std::string title = options.title.empty() ? "rodflow report: " + output.filename().string() : options.title;
+    std::ostringstream md;
+    md << "# " << title << "\n\n";
+    md << "Report of " << cases.size() << " case" << (cases.size() == 1 ? "" : "s") << " written by rodflow " << kVersion
+       << " on " << utc_timestamp()
+       << ". Every number below is computed at this run from the fit result and the case analysis files listed under "
+          "Provenance (paper: Pol, Artoni, Richard, \"Collective alignment controls rotation frustration in granular "
+          "flows of elongated particles\").\n\n";
+    md << "## Collapse fit (paper Eq. 2: omega = -(alpha/2) gdot, alpha = 1 - S^b)\n\n";
+    md << md_table(t_paper);
+    md << "The fit line, as `rodflow fit` printed it:\n\n```\n" << fit.summary << "\n```\n\n";
+    md << "Statistical and systematic parts, combined, beside the paper's values:\n\n```\n"
+       << fit_line_with_systematics(fit, main_method, derivative_fits) << "\n```\n\n";
+    if (fit.spheres.available) md << "Spheres (R = 1, no information on b): " << fit.spheres.summary << ".\n\n";
+    md << md_table(t_b);
+    if (!t_forms.rows.empty()) md << md_table(t_forms) << functional_forms_sentence(fit) << "\n\n";
+    if (systematic) md << md_table(t_deriv);
+    md << "### Comparison relations (paper Sec. III: spheres, Jeffery, Talbot et al.)\n\n" << md_table(t_rel);
+    md << "## The paper's claims, one by one\n\n" << md_table(t_claims);
+    md << "## Cases\n\n" << md_table(t_cases);
+    md << "## Realisation spread\n\n" << md_table(t_spread);
+    md << steadiness_section(steadiness);
+    md << "## Figures\n\n" << figs.str();
+    if (!summary.notices.empty()) {
+      md << "## Notes\n\n";
+      for (const auto& n : summary.notices) md << "- " << n << "\n";
+      md << "\n";
+    }
+    md << "## Provenance\n\n";
+    md << "- rodflow version: " << kVersion << "\n";
+    md << "- date: " << utc_timestamp() << "\n";
+    md << "- command line: " << code(options.command_line.empty() ? "(library call)" : options.command_line) << "\n";
+    md << "- report options: output " << code(output.string()) << ", title " << code(title) << "\n";
+    md << "- fit: rodflow " << fit.rodflow_version << ", " << fit.created << ", " << code(fit.command_line) << "\n";
+    md << "- fit options: " << code(fit.options_json) << "\n";
+    for (const auto& [m, f] : derivative_fits)
+      md << "- fit for --derivative " << m << ": " << code(f.command_line) << "\n";
+    for (const auto& c : cases) {
+      const auto& p = c.analysis.provenance;
+      md << "- analysis of " << c.name << ": rodflow " << p.code_version << ", " << p.created << ", "
+         << code(p.command_line) << " (trajectory " << code(p.trajectory) << ", " << c.analysis.trajectory_source
+         << ")\n";
+    }
+    md << "\n" << md_table(t_inputs);
+    write("report.md", md.str());
 
-  out.commit();
+    out.commit();
+  } catch (const DataError& e) {
+    throw DataError(out.in_user_terms(e.what()));
+  }
   return summary;
 }
 
