@@ -148,7 +148,7 @@ void System::compute_forces() {
   double maxd = 0;
 #pragma omp parallel if (ns > kParallelMin)
   {
-#pragma omp for schedule(dynamic, kRowChunk) reduction(max : maxd)
+#pragma omp for schedule(static) reduction(max : maxd)
     for (int i = 0; i < ns; ++i) maxd = std::max(maxd, pair_row(i, true));
 #pragma omp for schedule(static) nowait
     for (int b = 0; b < nb; ++b) sum_body(b);

@@ -79,7 +79,7 @@ void System::step() {
     }
     if (finite) {
       const bool fresh = check && moved > limit2;
-#pragma omp for schedule(dynamic, kRowChunk) reduction(max : maxd)
+#pragma omp for schedule(static) reduction(max : maxd)
       for (int i = 0; i < ns; ++i) maxd = std::max(maxd, pair_row(i, fresh));
       // Per-body sums, gravity and the second half-kick.
 #pragma omp for schedule(static) nowait

@@ -9,8 +9,11 @@ namespace rodflow::dem {
 
 // Below this many spheres a step runs on one thread: a parallel region costs more than it saves.
 inline constexpr int kParallelMin = 512;
-// Rows of the pair loop handed out at a time (dynamic: a thread held up by the OS is helped).
-inline constexpr int kRowChunk = 64;
+// The pair loop is split statically, as the body loop is: a thread computes the rows of the
+// spheres whose bodies it has just moved, which stay in its cache. Handing rows out dynamically
+// (64 at a time) made the 2-thread step of a dense 12000-sphere bed no faster than one thread
+// (6.4e-4 against 6.6e-4 s per step, the spheres' cache lines moving between the cores); split
+// statically it takes 3.1e-4 s (`rodflow bench dem --clumps 4000 --threads 2`, 23 Dec 2026).
 
 class ThreadTeam {
  public:
