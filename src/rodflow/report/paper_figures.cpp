@@ -162,6 +162,17 @@ std::vector<Figure> omega_figures(const std::vector<Group>& groups) {
       {key_entry("dashed: −γ̇/2 (spheres)", SeriesStyle::kLines, 2)});
 }
 
+// One member's curve over the orientation bins: with error bars when it has one per bin.
+Series theta_series(const Group& g, const std::vector<double>& theta, const std::vector<double>& y,
+                    const std::vector<double>& y_err) {
+  Series s = styled(g, SeriesStyle::kErrorLines);
+  s.x = theta;
+  s.y = y;
+  if (y_err.size() == y.size()) s.y_err = y_err;
+  else s.style = SeriesStyle::kLinesPoints;
+  return s;
+}
+
 std::vector<Figure> pdf_figures(const std::vector<Group>& groups) {
   Figure fig = base("fig3_pdf_theta", "Orientation distribution pdf(θ) (paper Fig. 3a)", kTheta, "pdf(θ) [1/°]");
   fig.x_tic_step = kThetaTicStep;
@@ -169,12 +180,7 @@ std::vector<Figure> pdf_figures(const std::vector<Group>& groups) {
                [](Figure& f, const Group& g) {
                  for (std::size_t m = 0; m < g.members.size(); ++m) {
                    const auto& o = g.members[m]->analysis.result.orientation;
-                   Series s = styled(g, SeriesStyle::kErrorLines);
-                   s.x = o.theta_centres;
-                   s.y = o.pdf;
-                   if (o.pdf_err.size() == o.pdf.size()) s.y_err = o.pdf_err;
-                   else s.style = SeriesStyle::kLinesPoints;
-                   f.series.push_back(std::move(s));
+                   f.series.push_back(theta_series(g, o.theta_centres, o.pdf, o.pdf_err));
                  }
                });
 }
@@ -192,12 +198,7 @@ std::vector<Figure> omega_theta_figures(const std::vector<Group>& groups) {
         std::vector<Series> data;
         for (std::size_t m = 0; m < g.members.size(); ++m) {
           const auto& o = g.members[m]->analysis.result.orientation;
-          Series s = styled(g, SeriesStyle::kErrorLines);
-          s.x = o.theta_centres;
-          s.y = o.omega_theta;
-          if (o.omega_theta_err.size() == o.omega_theta.size()) s.y_err = o.omega_theta_err;
-          else s.style = SeriesStyle::kLinesPoints;
-          data.push_back(std::move(s));
+          data.push_back(theta_series(g, o.theta_centres, o.omega_theta, o.omega_theta_err));
         }
         f.series.insert(curves, data.begin(), data.end());
         const auto& o = g.members.front()->analysis.result.orientation;
