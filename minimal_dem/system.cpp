@@ -6,6 +6,7 @@
 // (checkpoint state, skin guard, gravity changes).
 #include "minimal_dem/system.h"
 
+#include <algorithm>
 #include <string>
 
 #include "rodflow/common/error.h"
@@ -133,6 +134,22 @@ void System::set_wall_motion(std::size_t w, WallMotion motion, Vec3 velocity) {
 void System::shift_wall(std::size_t w, Vec3 shift) {
   bumpy_.at(w).shift += shift;
   expand_spheres();
+  rebuild_list();
+  guard_x_ = sx_;
+  wall_velocities();
+  compute_forces();
+}
+
+void System::restart_contacts() {
+  nlist_ = NeighborList{};  // the next build carries no history
+  for (Plane& p : planes_) {
+    std::fill(p.history.begin(), p.history.end(), Vec3{});
+    std::fill(p.force.begin(), p.force.end(), Vec3{});
+  }
+  std::fill(sphere_image_.begin(), sphere_image_.end(), std::array<int, 3>{0, 0, 0});
+  std::fill(sphere_shift_.begin(), sphere_shift_.end(), Vec3{});
+  for (int b = 0; b < static_cast<int>(x_.size()); ++b) place_body(b);  // no build yet: not continued
+  wall_spheres();
   rebuild_list();
   guard_x_ = sx_;
   wall_velocities();

@@ -140,6 +140,11 @@ class System {
   void set_wall_motion(std::size_t w, WallMotion motion, Vec3 velocity);
   // Moves a bumpy wall rigidly by dz (placing the top wall); resets its velocity to 0 in z.
   void shift_wall(std::size_t w, Vec3 shift);
+  // Forgets every contact (tangential springs, flat-wall histories) and builds the Verlet list
+  // and the forces afresh from the bodies and walls as they are: for a state assembled from
+  // another run's bodies (a settled bed repeated along x, minimal_dem/tiling.h), whose list and
+  // histories do not belong to these positions.
+  void restart_contacts();
 
  private:
   struct Plane {

@@ -12,7 +12,7 @@ namespace rodflow::tools {
 void register_bench_dem(CLI::App& bench) {
   struct Options {
     bench::DemSpeedOptions run;
-    std::string clumps = "500", threads = "0", ranks = "1";
+    std::string clumps = "500", threads = "0", ranks = "1", scaling = "500,2000,8000,32000";
     bool json = false;
     bool no_cache = false;
   };
@@ -21,6 +21,9 @@ void register_bench_dem(CLI::App& bench) {
   CLI::App* cmd = bench.add_subcommand(
       "dem", "minimal_dem speed on the downscaled CS scene (grain-sphere-steps/s), optionally against LIGGGHTS");
   cmd->add_option("--clumps", opt->clumps, "R = 2 clump counts, e.g. 500,1000,2000 (Lx = 21 per 500 clumps)");
+  cmd->add_option("--scaling", opt->scaling,
+                  "clump counts of the scaling rows, beds tiled along x from the first --clumps bed (none: no scaling rows)")
+      ->capture_default_str();
   cmd->add_option("--settle", o.settle, "settling time before the timed shear segment (LIGGGHTS timing: 7)");
   cmd->add_option("--shear-steps", o.shear_steps, "timed shear steps (LIGGGHTS timing: 50000)");
   cmd->add_option("--threads", opt->threads, "OpenMP thread counts, e.g. 1,2 (0 = all cores)");
@@ -35,6 +38,7 @@ void register_bench_dem(CLI::App& bench) {
     opt->run.clumps = bench::parse_int_list(opt->clumps, "bench dem: --clumps");
     opt->run.threads = bench::parse_int_list(opt->threads, "bench dem: --threads");
     opt->run.ranks = bench::parse_int_list(opt->ranks, "bench dem: --ranks");
+    opt->run.scaling = opt->scaling == "none" ? std::vector<int>{} : bench::parse_int_list(opt->scaling, "bench dem: --scaling");
     if (!opt->no_cache) opt->run.cache = dem_speed_cache_path();
     const bench::DemSpeedResult r = bench::run_dem_speed(opt->run);
     if (!r.cached_to.empty()) notice_line("rate cached in " + r.cached_to.string() + " (rodflow reproduce --dry-run)");

@@ -65,6 +65,13 @@ TEST(DemSpeed, CacheTakesTheMostThreadsThatRanAndOneForATeamThatStayedSingle) {
   EXPECT_EQ(c.rate, r.rows[1].rate());
 }
 
+TEST(DemSpeed, ScalingRowsRunTheSameGrainSphereStepsDownToAFloor) {
+  EXPECT_EQ(scaling_steps(50000, 500, 500), 50000);
+  EXPECT_EQ(scaling_steps(50000, 500, 8000), 3125);
+  EXPECT_EQ(scaling_steps(50000, 500, 32000), 781);
+  EXPECT_EQ(scaling_steps(1000, 500, 32000), 500);  // the floor
+}
+
 TEST(DemSpeed, OptionsNameTheField) {
   DemSpeedOptions o;
   std::string why;
@@ -76,6 +83,15 @@ TEST(DemSpeed, OptionsNameTheField) {
   o.shear_steps = 5;
   EXPECT_FALSE(o.IsValid(&why));
   EXPECT_EQ(why, "shear_steps must be >= 10");
+  o = {};
+  o.scaling = {500, 1200};  // 1200 is not whole copies of the 500-clump bed
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why.substr(0, 37), "scaling clump counts must be multiple");
+  o.clumps = {1000};
+  o.scaling = {2000, 4000};
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  o.scaling = {500};  // smaller than the bed it would be tiled from
+  EXPECT_FALSE(o.IsValid(&why));
 }
 
 TEST(DemSpeed, SceneGrowsInWholeBumpPeriods) {

@@ -57,5 +57,61 @@ TEST(DemSpeedReport, Json) {
   EXPECT_EQ(j["wall_seconds"], 100.0);
 }
 
+// Two rounds of LIGGGHTS and of minimal_dem on 1 and 2 threads, and two scaling rows.
+DemSpeedResult with_rounds() {
+  DemSpeedResult r = result();
+  SpeedRow l = r.rows[0];
+  l.engine = "liggghts";
+  l.workers = 1;
+  l.round_s_per_step = {2e-4, 3e-4};
+  l.s_per_step = 2e-4;
+  l.peak_memory = 30e6;
+  SpeedRow one = r.rows[0];
+  one.workers = 1;
+  one.round_s_per_step = {5e-5, 6e-5};
+  one.s_per_step = 5e-5;
+  one.peak_memory = 15e6;
+  SpeedRow two = one;
+  two.workers = 2;
+  two.round_s_per_step = {4e-5, 2.5e-5};
+  two.s_per_step = 2.5e-5;
+  r.rows = {l, one, two};
+  SpeedRow big = one;
+  big.clumps = 2000;
+  big.grain_spheres = 6000;
+  big.s_per_step = 2.2e-4;  // 10% above 4 x 5e-5
+  big.peak_memory = 21e6;
+  big.tiled = true;
+  big.shear_steps = 12500;
+  r.scaling = {one, big};
+  return r;
+}
+
+TEST(DemSpeedReport, EveryRoundAgainstLiggghtsTheScalingTableAndTheMemory) {
+  const DemSpeedResult r = with_rounds();
+  const std::vector<RoundRatio> q = round_ratios(r);
+  ASSERT_EQ(q.size(), 4u);  // 2 rounds x 2 thread counts, by round
+  EXPECT_EQ(q[0].round, 0);
+  EXPECT_EQ(q[1].round, 0);
+  EXPECT_EQ(q[3].round, 1);
+  EXPECT_EQ(q[3].threads, 2);
+  EXPECT_EQ(q[3].liggghts / q[3].minimal_dem, 3e-4 / 2.5e-5);  // that round's, not the best rows'
+  const std::string text = dem_speed_table(r);
+  EXPECT_NE(text.find("\n   500      2        3.000e-04        2        2.500e-05    12.00\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("\n  2000     6000       1   12500    2.200e-04       3.667e-08       1.100          3500 B\n"),
+            std::string::npos)
+      << text;
+  // 15e6 / 1500 at 500 clumps; 21e6 / 6000 at 2000; (21e6 - 15e6) / 4500 per sphere added; LIGGGHTS 30e6 / 1500.
+  EXPECT_NE(text.find("memory (peak resident set / grain spheres): minimal_dem 10000 B at 500 clumps, 3500 B at 2000 "
+                      "clumps (1333 B per sphere added); LIGGGHTS 20000 B at 500 clumps (largest process)\n"),
+            std::string::npos)
+      << text;
+  const nlohmann::json j = nlohmann::json::parse(dem_speed_json(r));
+  ASSERT_EQ(j["rounds"].size(), 4u);
+  EXPECT_EQ(j["rounds"][3]["ratio_vs_liggghts_1_rank"], 3e-4 / 2.5e-5);
+  ASSERT_EQ(j["scaling"].size(), 2u);
+  EXPECT_EQ(j["scaling"][1]["peak_memory_bytes_per_grain_sphere"], 3500.0);
+}
+
 }  // namespace
 }  // namespace rodflow::bench

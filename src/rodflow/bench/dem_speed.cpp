@@ -7,9 +7,11 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "minimal_dem/preparation.h"
+#include "minimal_dem/tiling.h"
 #include "rodflow/io/liggghts_run.h"
 #include "rodflow/bench/host.h"
 #include "rodflow/bench/work_directory.h"
@@ -52,6 +54,22 @@ double standard_error(const std::vector<double>& x) {
   return std::sqrt(v / static_cast<double>(x.size() - 1) / static_cast<double>(x.size()));
 }
 
+// The settled bed of `small` repeated along x to `clumps`, run kTiledWarmUp steps.
+constexpr std::int64_t kTiledWarmUp = 200;
+SettledBed tiled_bed(SettledBed& small, int first, int clumps, std::int64_t shear_steps) {
+  small.run->restore(small.settled);  // the rows have run it on
+  SettledBed bed;
+  bed.scene = speed_scene(clumps, small.scene.settle_time, kTiledWarmUp + shear_steps);
+  Stopwatch clock;
+  bed.run = std::make_unique<dem::Run>(bed.scene);
+  dem::tile_along_x(*small.run, *bed.run, clumps / first);
+  bed.run->advance(kTiledWarmUp);
+  bed.settled = bed.run->state();
+  bed.settle_steps = small.settle_steps;
+  bed.settle_seconds = clock.seconds();
+  return bed;
+}
+
 SpeedRow time_minimal_dem(SettledBed& bed, int clumps, std::int64_t shear_steps, int threads) {
   dem::Run& run = *bed.run;
   omp_set_num_threads(threads);
@@ -85,6 +103,7 @@ SpeedRow time_minimal_dem(SettledBed& bed, int clumps, std::int64_t shear_steps,
   r.wall_seconds = seconds;
   r.parallel_fraction = static_cast<double>(run.system().parallel_steps() - par0) / static_cast<double>(shear_steps);
   r.builds = static_cast<std::int64_t>(run.system().neighbor_builds()) - builds0;
+  r.peak_memory = peak_memory_bytes();
   return r;
 }
 
@@ -132,6 +151,7 @@ SpeedRow time_liggghts(int clumps, double settle, std::int64_t shear_steps, int 
   // CPU share of the whole run (settling included), applied to the shear loop: an estimate.
   r.cpu_share = run.wall_seconds > 0 ? cpu / run.wall_seconds : 0;
   r.cpu_s_per_step = r.s_per_step * r.cpu_share;
+  r.peak_memory = ranks == 1 ? children_peak_memory_bytes() : 0;  // one process holds the whole bed
   return r;
 }
 
@@ -152,6 +172,10 @@ bool DemSpeedOptions::IsValid(std::string* why) const {
   if (!(settle > 0)) return fail("settle must be > 0");
   if (shear_steps < kTimingBlocks) return fail("shear_steps must be >= " + std::to_string(kTimingBlocks));
   if (repeat < 1) return fail("repeat must be >= 1");
+  for (int c : scaling)
+    if (c < clumps.front() || c % clumps.front() != 0 || clumps.front() % 500 != 0)
+      return fail("scaling clump counts must be multiples of the first clump count, itself a multiple of 500 (Lx = 21 "
+                  "per 500 clumps: whole copies of its bed)");
   return true;
 }
 
@@ -166,6 +190,16 @@ double DemSpeedResult::base_cost(const SpeedRow& x) const {
   for (const SpeedRow& r : rows)
     if (r.engine == x.engine && r.workers == x.workers) return r.cost();
   return x.cost();
+}
+
+const SpeedRow* DemSpeedResult::liggghts_one_rank(int clumps) const {
+  for (const SpeedRow& r : rows)
+    if (r.engine == "liggghts" && r.clumps == clumps && r.workers == 1) return &r;
+  return nullptr;
+}
+
+std::int64_t scaling_steps(std::int64_t shear_steps, int first, int clumps) {
+  return std::max<std::int64_t>(500, shear_steps * first / clumps);
 }
 
 scene::Scene speed_scene(int clumps, double settle, std::int64_t shear_steps) {
@@ -226,18 +260,37 @@ DemSpeedResult run_dem_speed(const DemSpeedOptions& o) {
   result.cores = omp_get_num_procs();
   Stopwatch total;
   result.load_before = load_average();
-  for (int c : o.clumps) {
-    SettledBed bed = settle_bed(c, o.settle, o.shear_steps);
+  // Rounds of minimal_dem rows on a bed (the bed's construction shared by its rows).
+  auto time_rounds = [&](SettledBed& bed, int c, std::int64_t steps, std::vector<SpeedRow>& rows, bool with_liggghts) {
     for (int round = 0; round < o.repeat; ++round) {
-      if (o.vs_liggghts)
-        for (int r : o.ranks) add_round(result.rows, time_liggghts(c, o.settle, o.shear_steps, r, o.keep));
+      if (with_liggghts)
+        for (int r : o.ranks) add_round(rows, time_liggghts(c, o.settle, o.shear_steps, r, o.keep));
       for (int t : threads) {
-        SpeedRow r = time_minimal_dem(bed, c, o.shear_steps, t);
-        // The settling is shared by the rows of this size: each carries its share once.
+        SpeedRow r = time_minimal_dem(bed, c, steps, t);
         if (round == 0) r.wall_seconds += bed.settle_seconds / static_cast<double>(threads.size());
-        add_round(result.rows, r);
+        add_round(rows, r);
       }
     }
+  };
+  const int first = o.clumps.front();
+  std::optional<SettledBed> first_bed;
+  for (int c : o.clumps) {
+    reset_peak_memory();  // the peak of this bed, not of an earlier one
+    SettledBed bed = settle_bed(c, o.settle, o.shear_steps);
+    time_rounds(bed, c, o.shear_steps, result.rows, o.vs_liggghts);
+    if (c == first) first_bed = std::move(bed);
+  }
+  for (int c : o.scaling) {
+    if (c == first) {
+      for (const SpeedRow& r : result.rows)
+        if (r.engine == "minimal_dem" && r.clumps == first) result.scaling.push_back(r);
+      continue;
+    }
+    reset_peak_memory();
+    SettledBed bed = tiled_bed(*first_bed, first, c, scaling_steps(o.shear_steps, first, c));
+    const std::size_t before = result.scaling.size();
+    time_rounds(bed, c, scaling_steps(o.shear_steps, first, c), result.scaling, false);
+    for (std::size_t k = before; k < result.scaling.size(); ++k) result.scaling[k].tiled = true;
   }
   result.load_after = load_average();
   result.wall_seconds = total.seconds();

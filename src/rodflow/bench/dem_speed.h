@@ -12,6 +12,14 @@
 // repeat N runs N rounds (each: the LIGGGHTS run, then every minimal_dem row from the same settled
 // state), so that both engines sample the same spells of a noisy host; each row keeps its best
 // round (noise only ever slows a run down) and every round's s/step.
+//
+// Scaling rows: the settled bed of the first clump count repeated along x (minimal_dem/tiling.h)
+// to each of the scaling clump counts, run 200 steps (the contacts' springs build up again),
+// then timed as the other rows for shear_steps x (first count / count) steps (at least 500): the
+// same grain-sphere steps at every size, so the cost per grain-sphere step compares the sizes.
+// Memory: the process's peak resident set while a bed exists (reset before it is built; the
+// process's own libraries included) over its grain spheres; LIGGGHTS: the peak resident set of
+// its largest process (one rank) over its grain spheres.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -34,6 +42,7 @@ struct DemSpeedOptions {
   std::vector<int> ranks = {1};  // LIGGGHTS MPI ranks, 1 or 2
   bool keep = false;             // keep the LIGGGHTS run folder
   int repeat = 1;
+  std::vector<int> scaling = {500, 2000, 8000, 32000};  // tiled clump counts (empty: no scaling rows)
   // Where the fastest minimal_dem rate at the most threads is cached for `rodflow reproduce
   // --dry-run` (common/speed_cache.h); empty: not cached.
   std::filesystem::path cache;
@@ -53,6 +62,8 @@ struct SpeedRow {
   double cpu_share = 0;                        // CPU seconds over wall seconds (below the workers: a loaded machine)
   std::int64_t builds = 0;
   std::vector<double> round_s_per_step;  // every round's s/step (repeat); the row is the best
+  double peak_memory = 0;                 // bytes (see the header); 0: not measured
+  bool tiled = false;                     // a scaling row (a tiled bed)
   double rate() const { return grain_spheres / s_per_step; }
   double cost() const { return s_per_step / grain_spheres; }  // s per grain-sphere step
 };
@@ -60,6 +71,7 @@ struct SpeedRow {
 struct DemSpeedResult {
   DemSpeedOptions options;
   std::vector<SpeedRow> rows;
+  std::vector<SpeedRow> scaling;  // minimal_dem on the tiled beds (the first clump count's rows first)
   std::string load_before, load_after;
   int cores = 0;
   double wall_seconds = 0;
@@ -68,10 +80,15 @@ struct DemSpeedResult {
   double liggghts_rate(int clumps) const;
   // The cost of the first row with the same engine and workers (the first clump count's).
   double base_cost(const SpeedRow& row) const;
+  // The LIGGGHTS row of one rank at a clump count (nullptr: none).
+  const SpeedRow* liggghts_one_rank(int clumps) const;
 };
 
 // The timed scene: CS, R = 2, Lx = 21 per 500 clumps, Ly = 10, kn = 5e6, dt = 2e-5, mu = 0.3.
 scene::Scene speed_scene(int clumps, double settle, std::int64_t shear_steps);
+
+// The timed steps of a scaling row of `clumps` tiled from a bed of `first` clumps.
+std::int64_t scaling_steps(std::int64_t shear_steps, int first, int clumps);
 
 // Adds one round of a row: a new row, or the best of it and the row already there.
 void add_round(std::vector<SpeedRow>& rows, SpeedRow r);
