@@ -200,8 +200,12 @@ void Run::apply(const Change& c) {
 
 void Run::advance(std::int64_t n) {
   System& sys = *system_;
-  for (std::int64_t k = 0; k < n; ++k) {
-    sys.step();
+  const std::int64_t end = sys.steps_done() + n;
+  while (sys.steps_done() < end) {
+    // Up to the next stage change, in one call (the engine's runs of steps share a parallel region).
+    std::int64_t to = end;
+    if (next_ < changes_.size() && changes_[next_].step > sys.steps_done()) to = std::min(to, changes_[next_].step);
+    sys.run(to - sys.steps_done());
     while (next_ < changes_.size() && changes_[next_].step == sys.steps_done()) apply(changes_[next_++]);
   }
 }

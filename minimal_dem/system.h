@@ -84,9 +84,8 @@ class System {
   explicit System(const Setup& setup);
 
   void step();
-  void run(std::int64_t steps) {
-    for (std::int64_t i = 0; i < steps; ++i) step();
-  }
+  // `steps` steps, in runs of up to kTeamSteps in one parallel region each (step.cpp).
+  void run(std::int64_t steps);
 
   // State (bodies: centre of mass, velocity, orientation, space-frame angular momentum).
   std::size_t bodies() const { return x_.size(); }
@@ -190,6 +189,8 @@ class System {
     // has a component along a periodic axis sees the wrapped position.
     return dot((pl.wrap ? setup_.domain.wrap(x) : x) - pl.spec.point, pl.spec.normal);
   }
+  std::int64_t run_team(std::int64_t count, int threads);  // `count` steps on a team of `threads`
+  void split_rows(int threads);  // row_split_: the grain rows in `threads` ranges of equal work
   double pair_row(int i, bool fresh);  // forces of the pairs of row i and the planes; max overlap
   void sum_body(int b);
   void sum_walls();
@@ -229,6 +230,7 @@ class System {
   NeighborList nlist_;
   ThreadTeam team_;  // team size of the steps (not state: results do not depend on it)
   std::int64_t parallel_steps_ = 0;
+  std::vector<int> row_split_;  // thread t computes rows [row_split_[t], row_split_[t + 1]) (not state)
   std::vector<SphereKin> kin_;  // per sphere
   // Per pair, its j side (force on j, torque on j about its centre; i's side is summed at once),
   // stored in the transposed order of the list (NeighborList::tr_slot) so that each sphere reads

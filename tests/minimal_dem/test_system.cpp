@@ -248,6 +248,7 @@ TEST(System, ResultsDoNotDependOnThreadCount) {
   }
   EXPECT_EQ(same, static_cast<std::int64_t>(a.bodies()));
   EXPECT_GT(a.contacts(), 0);
+  EXPECT_GT(b.parallel_steps(), 0);  // the team of two ran (the first runs of steps use all threads)
 }
 
 // Two spheres crossing an open box at 10 sqrt(gd), no gravity, no contacts: 5e-4 d per step.
