@@ -21,8 +21,9 @@ inline constexpr std::int64_t kMaxParticles = 1'000'000;
 // neighbour pairs, so 1e7 spheres need about 10 GB.
 inline constexpr std::int64_t kMaxGrainSpheres = 10'000'000;
 // [scene] lx, ly and every edge of a custom [box], in d: the paper's cells are at most 80 d
-// long; 1000 d by 1000 d bumpy walls already hold about 5e5 spheres each.
-inline constexpr double kMaxCellLength = 1000.0;
+// long and `rodflow bench dem`'s 32000-clump bed is 1344 d long; 2000 d by 2000 d bumpy walls
+// already hold about 2e6 spheres each.
+inline constexpr double kMaxCellLength = 2000.0;
 // [[body]] entries of a custom scene: verification scenes list a few bodies by hand, and the
 // insertion check compares every pair of them.
 inline constexpr std::int64_t kMaxCustomBodies = 10'000;
