@@ -260,7 +260,7 @@ TEST(Scene, CustomBodyAndWallLimits) {
   std::string walls = "[scene]\nkind = \"custom\"\n";
   for (int i = 0; i < 33; ++i) walls += "[[wall]]\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 0.0, 1.0]\n";
   EXPECT_THROW(from_toml(walls, "walls.toml"), DataError);
-  EXPECT_THROW(from_toml("[scene]\nkind = \"custom\"\n[box]\nhi = [2000.0, 10.0, 10.0]\n", "box.toml"), DataError);
+  EXPECT_THROW(from_toml("[scene]\nkind = \"custom\"\n[box]\nhi = [2500.0, 10.0, 10.0]\n", "box.toml"), DataError);
 }
 
 // [top_wall]: the default weight load leaves every scene's text as it was (no section written),
