@@ -44,10 +44,6 @@ double System::pair_row(int i, bool fresh) {
   const SphereKin ki = kin[i];
   Vec3 F, T;
   double maxd = 0;
-  // The dashpot coefficient of the last contact's inverse mass: with translational masses the
-  // contacts of a row mostly share one (one species), so its sqrt and division run once per
-  // row, not per contact (the same function of the same value: results unchanged).
-  DampingMemo damping(law.normal);
   for (int p = nlist_.row_start()[i]; p < p_end; ++p) {
     const int j = col[p];
     Vec3 d = xi - x[j];
@@ -62,7 +58,7 @@ double System::pair_row(int i, bool fresh) {
         double inv_m = ki.inv_m + kj.inv_m;
         if (point_mass) inv_m += rot(i, lever_[i] - ai * n, n) + rot(j, lever_[j] + aj * n, n);
         // Normal: the rotation adds nothing to the normal relative velocity of two spheres.
-        const double fn = law.normal.force_with(delta, dot(ki.vp - kj.vp, n), damping.gamma(inv_m));
+        const double fn = law.normal.force(delta, dot(ki.vp - kj.vp, n), 1.0 / inv_m);
         // Relative velocity of the contact points: v_i + w_i x (-a_i n) - v_j - w_j x (a_j n).
         const Vec3 vh = (ki.vh - kj.vh) - cross(ai * ki.wh + aj * kj.wh, n);
         const Vec3 vt = vh - dot(vh, n) * n;
@@ -99,7 +95,7 @@ double System::pair_row(int i, bool fresh) {
       const Vec3 n = pl.spec.normal;  // from the wall to the sphere
       double inv_m = ki.inv_m;
       if (point_mass) inv_m += rot(i, lever_[i] - h * n, n);
-      const double fn = law.normal.force_with(delta, dot(ki.vp, n), damping.gamma(inv_m));
+      const double fn = law.normal.force(delta, dot(ki.vp, n), 1.0 / inv_m);
       const Vec3 vh = ki.vh - h * cross(ki.wh, n);
       const Vec3 vt = vh - dot(vh, n) * n;
       const Vec3 ft = law.tangential.update(pl.history[i], n, vt, dt, pl.spec.mu, std::abs(fn));

@@ -26,27 +26,7 @@ struct NormalSpringDashpot {
   double gamma(double m_eff) const { return physics::normal_damping(m_eff, kn, zeta, rate); }
   // Scalar normal force along n (positive = repulsive); delta > 0 overlap, vn = relative
   // normal velocity (v_i - v_j) . n with n pointing from j to i (vn < 0 approaching).
-  double force(double delta, double vn, double m_eff) const { return force_with(delta, vn, gamma(m_eff)); }
-  double force_with(double delta, double vn, double gamma_n) const { return kn * delta - gamma_n * vn; }
-};
-
-// gamma_n of the last inverse effective mass asked for, kept: the contacts of one sphere mostly
-// share their inverse mass (one species, translational masses), so the sqrt and the division
-// of gamma run once, not per contact. The value is the same function of the same number.
-class DampingMemo {
- public:
-  explicit DampingMemo(const NormalSpringDashpot& law) : law_(law) {}
-  double gamma(double inv_m) {
-    if (inv_m != inv_m_) {
-      inv_m_ = inv_m;
-      gamma_ = law_.gamma(1.0 / inv_m);
-    }
-    return gamma_;
-  }
-
- private:
-  const NormalSpringDashpot& law_;
-  double inv_m_ = -1, gamma_ = 0;
+  double force(double delta, double vn, double m_eff) const { return kn * delta - gamma(m_eff) * vn; }
 };
 
 struct TangentialHistorySpring {
