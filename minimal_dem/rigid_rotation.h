@@ -2,7 +2,8 @@
 // sub-step of the engine's kick - free rotor - kick splitting (NO_SQUISH, Miller et al.,
 // J. Chem. Phys. 116 (2002) 8649, with its sub-steps replaced by the closed form that holds for
 // a symmetric top). Quaternions as in vec3.h; every factor is a unit quaternion, so |q| = 1 is
-// kept up to round-off, which renormalised() removes. Header only: called once per body and step.
+// kept up to round-off, which renormalised() removes. Header only: called once per body and step
+// (free_rotor_block: a block of bodies at once).
 #pragma once
 #include <cmath>
 
@@ -64,6 +65,40 @@ inline Quat free_rotor(Quat q, Vec3 L, double inv_ia, double inv_ip, double dt) 
   const Quat space{c, s_over_l * L.x, s_over_l * L.y, s_over_l * L.z};
   const Vec3 a = body_x(q);
   return renormalised(times_x_rotation(space * q, (inv_ia - inv_ip) * dot(L, a) * dt));
+}
+
+// free_rotor for n <= kRotorBlock bodies at once, q[k] <- free_rotor(q[k], L[k], ...): the
+// series branch for all of them as one loop over lanes of plain arrays (which the compiler
+// turns into vector instructions), then the scalar free_rotor again for every body that needs
+// another branch (L = 0, or an angle beyond the series' range). Each lane does the scalar
+// code's operations in the same order: the same results, bit for bit.
+inline constexpr int kRotorBlock = 16;
+inline void free_rotor_block(Quat* q, const Vec3* L, const double* inv_ia, const double* inv_ip, int n, double dt) {
+  alignas(64) double w[kRotorBlock], x[kRotorBlock], y[kRotorBlock], z[kRotorBlock];
+  alignas(64) double lx[kRotorBlock], ly[kRotorBlock], lz[kRotorBlock], ia[kRotorBlock], ip[kRotorBlock];
+  alignas(64) double ow[kRotorBlock], ox[kRotorBlock], oy[kRotorBlock], oz[kRotorBlock];
+  alignas(64) int other[kRotorBlock];
+  for (int k = 0; k < n; ++k) {
+    w[k] = q[k].w, x[k] = q[k].x, y[k] = q[k].y, z[k] = q[k].z;
+    lx[k] = L[k].x, ly[k] = L[k].y, lz[k] = L[k].z, ia[k] = inv_ia[k], ip[k] = inv_ip[k];
+  }
+#pragma omp simd
+  for (int k = 0; k < n; ++k) {
+    const Quat qk{w[k], x[k], y[k], z[k]};
+    const Vec3 Lk{lx[k], ly[k], lz[k]};
+    const double l2 = dot(Lk, Lk);
+    const double hdt = 0.5 * ip[k] * dt, h2 = l2 * hdt * hdt;
+    const Quat space{cos_series(h2), hdt * sinc_series(h2) * Lk.x, hdt * sinc_series(h2) * Lk.y, hdt * sinc_series(h2) * Lk.z};
+    const Vec3 a = body_x(qk);
+    const double angle = (ia[k] - ip[k]) * dot(Lk, a) * dt, ha = 0.5 * angle, ha2 = ha * ha;
+    const double sa = ha * sinc_series(ha2), ca = cos_series(ha2);
+    const Quat p = space * qk;
+    const Quat r{p.w * ca - p.x * sa, p.w * sa + p.x * ca, p.y * ca + p.z * sa, p.z * ca - p.y * sa};
+    const Quat o = renormalised(r);
+    ow[k] = o.w, ox[k] = o.x, oy[k] = o.y, oz[k] = o.z;
+    other[k] = l2 == 0 || !(h2 < kSeriesMaxH2) || !(ha2 < kSeriesMaxH2);
+  }
+  for (int k = 0; k < n; ++k) q[k] = other[k] ? free_rotor(q[k], L[k], inv_ia[k], inv_ip[k], dt) : Quat{ow[k], ox[k], oy[k], oz[k]};
 }
 
 }  // namespace rodflow::dem

@@ -33,7 +33,7 @@ struct alignas(64) ThreadMax {
   double moved2 = 0, overlap = 0;
 };
 
-constexpr int kBodyBlock = 16;
+constexpr int kBodyBlock = kRotorBlock;
 constexpr double kRowCost = 4;  // a row's own work in pair-equivalents (split_rows)
 
 // Thread t's contiguous share [first, second) of n items split into `threads` parts.
@@ -134,7 +134,7 @@ std::int64_t System::run_team(std::int64_t count, int threads) {
           const std::array<int, 3>& image = image_[b];  // compared by component: no memcmp call per body
           if (image[0] != image_before[0] || image[1] != image_before[1] || image[2] != image_before[2]) follow_wrap(b, image_before);
         }
-        for (int b = b0; b < b1; ++b) q_[b] = free_rotor(q_[b], L_[b], inv_ia_[b], inv_ip_[b], dt);
+        free_rotor_block(&q_[b0], &L_[b0], &inv_ia_[b0], &inv_ip_[b0], b1 - b0, dt);
         for (int b = b0; b < b1; ++b) moved2 = std::max(moved2, finite_or_huge(place_body(b)));
       }
       slot[me].moved2 = moved2;
