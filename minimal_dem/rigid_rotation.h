@@ -78,12 +78,16 @@ inline void free_rotor_block(Quat* q, const Vec3* L, const double* inv_ia, const
   alignas(64) double lx[kRotorBlock], ly[kRotorBlock], lz[kRotorBlock], ia[kRotorBlock], ip[kRotorBlock];
   alignas(64) double ow[kRotorBlock], ox[kRotorBlock], oy[kRotorBlock], oz[kRotorBlock];
   alignas(64) int other[kRotorBlock];
-  for (int k = 0; k < n; ++k) {
-    w[k] = q[k].w, x[k] = q[k].x, y[k] = q[k].y, z[k] = q[k].z;
-    lx[k] = L[k].x, ly[k] = L[k].y, lz[k] = L[k].z, ia[k] = inv_ia[k], ip[k] = inv_ip[k];
+  for (int k = 0; k < kRotorBlock; ++k) {  // lanes beyond n: a body at rest, not used
+    const bool used = k < n;
+    w[k] = used ? q[k].w : 1, x[k] = used ? q[k].x : 0, y[k] = used ? q[k].y : 0, z[k] = used ? q[k].z : 0;
+    lx[k] = used ? L[k].x : 0, ly[k] = used ? L[k].y : 0, lz[k] = used ? L[k].z : 0;
+    ia[k] = used ? inv_ia[k] : 1, ip[k] = used ? inv_ip[k] : 1;
   }
+  // Always every lane: each body goes through the same vector instructions whatever n is (a
+  // loop of n iterations would leave a remainder to other code, which may fuse differently).
 #pragma omp simd
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k < kRotorBlock; ++k) {
     const Quat qk{w[k], x[k], y[k], z[k]};
     const Vec3 Lk{lx[k], ly[k], lz[k]};
     const double l2 = dot(Lk, Lk);
