@@ -110,9 +110,9 @@ class System {
   const Domain& domain() const { return setup_.domain; }
   std::size_t neighbor_builds() const { return nlist_.builds(); }
   std::size_t grain_spheres() const { return n_grain_spheres_; }
-  // Steps run by more than one thread. The team of each step is one thread or all of
-  // omp_get_max_threads(), whichever the timing of recent steps found faster (results do not
-  // depend on it: an oversubscribed machine makes every barrier cost a time slice).
+  // Steps run by more than one thread. The team of each run of kTeamSteps steps is one thread
+  // or all of omp_get_max_threads(), whichever the timing of recent runs found faster (results
+  // do not depend on it: an oversubscribed machine makes every barrier cost a time slice).
   std::int64_t parallel_steps() const { return parallel_steps_; }
 
   // Observables (computed on call).
