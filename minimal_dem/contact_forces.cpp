@@ -41,7 +41,7 @@ double System::pair_row(int i, bool fresh) {
   };
   const Vec3 xi = x[i];
   const double ri = radius[i];
-  const SphereKin ki = kin[i];
+  const SphereKin& ki = kin[i];  // read as needed: a row without contacts uses its velocities not at all
   Vec3 F, T;
   double maxd = 0;
   for (int p = nlist_.row_start()[i]; p < p_end; ++p) {
