@@ -248,24 +248,24 @@ ClumpBuilder::ClumpBuilder(ClumpLayout layout, geometry::ClumpTemplate clump, Cl
     throw DataError("atom ids span " + std::to_string(range) + " values for " + std::to_string(layout_.atoms) +
                     " atoms: too sparse for the importer's id index");
   min_id_ = lo;
-  row_of_.assign(range, -1);
+  id_range_ = static_cast<std::size_t>(range);
   unwrapped_.assign(3 * layout_.bodies(), 0.0);
 }
 
-void ClumpBuilder::index_rows(const DumpFrame& f) {
+void ClumpBuilder::index_rows(const DumpFrame& f, std::vector<std::int32_t>& row_of) const {
   const std::size_t expected = layout_.atoms + layout_.ignored_atoms;
   if (f.atoms() != expected)
     throw DataError(f.file + ":" + std::to_string(f.line) + ": the frame of timestep " + std::to_string(f.step) + " has " +
                     std::to_string(f.atoms()) + " atoms, the first frame had " + std::to_string(expected) +
                     ": rodflow needs the same bodies in every frame");
-  std::fill(row_of_.begin(), row_of_.end(), -1);
-  const std::uint64_t range = row_of_.size();
+  row_of.assign(id_range_, -1);
+  const std::uint64_t range = row_of.size();
   for (std::size_t r = 0; r < f.atoms(); ++r) {
     const std::uint64_t k = static_cast<std::uint64_t>(f.id[r] - min_id_);
     if (k >= range) continue;  // an ignored atom
-    if (row_of_[k] >= 0)
+    if (row_of[k] >= 0)
       throw DataError(f.where(r) + ": atom id " + std::to_string(f.id[r]) + " appears twice in the frame");
-    row_of_[k] = static_cast<std::int32_t>(r);
+    row_of[k] = static_cast<std::int32_t>(r);
   }
 }
 
@@ -276,11 +276,14 @@ std::array<double, 3> ClumpBuilder::sphere_position(const DumpFrame& f, std::siz
   return p;
 }
 
-void ClumpBuilder::compute_body(const DumpFrame& f, std::size_t b, schema::Frame& out, double& ke, double& re) {
+void ClumpBuilder::compute_body(const DumpFrame& f, std::size_t b, schema::Frame& out, FrameWork& work, double& ke,
+                               double& re) const {
+  const std::vector<std::int32_t>& row_of = work.row_of;
+  const std::array<bool, 3>& track = work.track;
   const int n = layout_.spheres_per_body;
   const std::int64_t* ids = &layout_.sphere_ids[b * n];
   auto row = [&](int k) {
-    const std::int32_t r = row_of_[static_cast<std::size_t>(ids[k] - min_id_)];
+    const std::int32_t r = row_of[static_cast<std::size_t>(ids[k] - min_id_)];
     if (r < 0)
       throw DataError(f.file + ":" + std::to_string(f.line) + ": atom " + std::to_string(ids[k]) + " of clump " +
                       std::to_string(layout_.body_id[b]) + " is missing from the frame of timestep " +
@@ -296,10 +299,10 @@ void ClumpBuilder::compute_body(const DumpFrame& f, std::size_t b, schema::Frame
     const std::size_t r = row(k);
     Vec3 p = sphere_position(f, r);
     for (int a = 0; a < 3; ++a)
-      if (track_[a]) p[a] = first[a] + min_image(p[a] - first[a], f.length(a));
+      if (track[a]) p[a] = first[a] + min_image(p[a] - first[a], f.length(a));
     const double gap = norm({p[0] - prev[0], p[1] - prev[1], p[2] - prev[2]});
     const double deviation = std::abs(gap - spacing_);
-    worst_rigidity_ = std::max(worst_rigidity_, deviation);
+    work.worst_rigidity = std::max(work.worst_rigidity, deviation);
     if (deviation > options_.rigidity_tolerance)
       throw DataError(f.where(r) + ": clump " + std::to_string(layout_.body_id[b]) + " is not rigid: atoms " +
                       std::to_string(ids[k - 1]) + " and " + std::to_string(ids[k]) + " are " + fmt(gap) +
@@ -308,7 +311,7 @@ void ClumpBuilder::compute_body(const DumpFrame& f, std::size_t b, schema::Frame
     for (int a = 0; a < 3; ++a) {
       sum[a] += p[a];
       if (f.has_velocity) vel[a] += f.v[3 * r + a];
-      if (f.has_omega) worst_omega_ = std::max(worst_omega_, std::abs(f.omega[3 * r + a] - w[a]));
+      if (f.has_omega) work.worst_omega = std::max(work.worst_omega, std::abs(f.omega[3 * r + a] - w[a]));
     }
     prev = p;
   }
@@ -322,11 +325,7 @@ void ClumpBuilder::compute_body(const DumpFrame& f, std::size_t b, schema::Frame
   const bool has_image = !out.image.empty();
   for (int a = 0; a < 3; ++a) {
     double c = sum[a] / n;
-    if (track_[a]) {  // no image flags: follow the centre between frames by minimum image
-      if (!first_frame_) c = unwrapped_[3 * b + a] + min_image(c - unwrapped_[3 * b + a], f.length(a));
-      unwrapped_[3 * b + a] = c;
-    }
-    if (f.periodic(a)) {
+    if (f.periodic(a) && !track[a]) {  // a tracked centre (no image flags) is wrapped by finish
       const double image = std::floor((c - f.lo[a]) / f.length(a));
       c -= image * f.length(a);
       if (has_image) out.image[3 * b + a] = static_cast<std::int32_t>(image);
@@ -344,12 +343,13 @@ void ClumpBuilder::compute_body(const DumpFrame& f, std::size_t b, schema::Frame
   re += 0.5 * (template_.inertia[0] * wu * wu + template_.inertia[1] * (w2 - wu * wu));
 }
 
-void ClumpBuilder::compute_walls(const DumpFrame& f, schema::Frame& out) const {
+void ClumpBuilder::compute_walls(const DumpFrame& f, const std::vector<std::int32_t>& row_of,
+                                 schema::Frame& out) const {
   for (std::size_t g = 0; g < layout_.walls.size(); ++g) {
     const auto& ids = layout_.walls[g].atom_ids;
     schema::WallState s;
     for (auto id : ids) {
-      const std::int32_t r = row_of_[static_cast<std::size_t>(id - min_id_)];
+      const std::int32_t r = row_of[static_cast<std::size_t>(id - min_id_)];
       if (r < 0)
         throw DataError(f.file + ":" + std::to_string(f.line) + ": wall atom " + std::to_string(id) +
                         " is missing from the frame of timestep " + std::to_string(f.step));
@@ -366,22 +366,53 @@ void ClumpBuilder::compute_walls(const DumpFrame& f, schema::Frame& out) const {
   }
 }
 
-void ClumpBuilder::compute(const DumpFrame& f, schema::Frame& out) {
-  index_rows(f);
-  for (int a = 0; a < 3; ++a) track_[a] = f.periodic(a) && !f.unwrapped[a] && !f.has_image[a];
+void ClumpBuilder::compute_bodies(const DumpFrame& f, schema::Frame& out, FrameWork& work) const {
+  index_rows(f, work.row_of);
+  work.worst_rigidity = work.worst_omega = 0.0;
+  work.mass_column.reset();
+  for (int a = 0; a < 3; ++a) {
+    work.track[a] = f.periodic(a) && !f.unwrapped[a] && !f.has_image[a];
+    work.lo[a] = f.lo[a];
+    work.length[a] = f.length(a);
+  }
   double ke = 0.0, re = 0.0;
-  for (std::size_t b = 0; b < layout_.bodies(); ++b) compute_body(f, b, out, ke, re);
-  if (first_frame_ && f.has_mass) {  // every row was found by compute_body
+  for (std::size_t b = 0; b < layout_.bodies(); ++b) compute_body(f, b, out, work, ke, re);
+  if (f.has_mass) {  // every row was found by compute_body
     double m = 0.0;
     const std::size_t n = static_cast<std::size_t>(layout_.spheres_per_body);
     for (std::size_t b = 0; b < layout_.bodies(); ++b)
-      m += f.mass[static_cast<std::size_t>(row_of_[static_cast<std::size_t>(layout_.sphere_ids[b * n] - min_id_)])];
-    mass_column_ = m / static_cast<double>(layout_.bodies());
+      m += f.mass[static_cast<std::size_t>(work.row_of[static_cast<std::size_t>(layout_.sphere_ids[b * n] - min_id_)])];
+    work.mass_column = m / static_cast<double>(layout_.bodies());
   }
-  compute_walls(f, out);
+  compute_walls(f, work.row_of, out);
   for (int a = 0; a < 3; ++a) out.box_edges[a] = f.length(a);
   if (out.observables.size() >= 2) out.observables[0] = ke, out.observables[1] = re;
+}
+
+void ClumpBuilder::finish(schema::Frame& out, const FrameWork& work) {
+  const bool has_image = !out.image.empty();
+  for (int a = 0; a < 3; ++a) {
+    if (!work.track[a]) continue;  // no image flags: follow the centre between frames by minimum image
+    const double length = work.length[a];
+    for (std::size_t b = 0; b < layout_.bodies(); ++b) {
+      double c = out.position[3 * b + a];
+      if (!first_frame_) c = unwrapped_[3 * b + a] + min_image(c - unwrapped_[3 * b + a], length);
+      unwrapped_[3 * b + a] = c;
+      const double image = std::floor((c - work.lo[a]) / length);
+      c -= image * length;
+      if (has_image) out.image[3 * b + a] = static_cast<std::int32_t>(image);
+      out.position[3 * b + a] = c;
+    }
+  }
+  worst_rigidity_ = std::max(worst_rigidity_, work.worst_rigidity);
+  worst_omega_ = std::max(worst_omega_, work.worst_omega);
+  if (first_frame_ && work.mass_column) mass_column_ = work.mass_column;
   first_frame_ = false;
+}
+
+void ClumpBuilder::compute(const DumpFrame& f, schema::Frame& out) {
+  compute_bodies(f, out, work_);
+  finish(out, work_);
 }
 
 }  // namespace rodflow::io

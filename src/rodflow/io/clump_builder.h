@@ -84,8 +84,24 @@ class ClumpBuilder {
 
   // Fills out's bodies, walls and the two energy observables (in that order) from a dump frame;
   // out must be sized for the header (Frame::resize). Throws DataError for missing atoms or a
-  // clump that is not rigid.
+  // clump that is not rigid. compute = compute_bodies + finish.
   void compute(const DumpFrame& frame, schema::Frame& out);
+
+  // What compute_bodies leaves for finish, and its scratch (one per frame in flight).
+  struct FrameWork {
+    std::vector<std::int32_t> row_of;  // atom id - min id -> row in the frame, -1 if absent
+    double worst_rigidity = 0.0, worst_omega = 0.0;
+    std::optional<double> mass_column;
+    std::array<bool, 3> track{false, false, false};  // axes whose centres finish follows between frames
+    std::array<double, 3> lo{}, length{};
+  };
+  // The part of compute that needs this frame only: safe to run for several frames at once (on
+  // other threads) as it changes nothing in the builder. The centres along tracked axes are left
+  // unwrapped for finish.
+  void compute_bodies(const DumpFrame& frame, schema::Frame& out, FrameWork& work) const;
+  // The rest, frame after frame in order: the centres along tracked axes followed from the
+  // previous frame and wrapped; the worst deviations and the mass column recorded.
+  void finish(schema::Frame& out, const FrameWork& work);
 
   const ClumpLayout& layout() const { return layout_; }
   double worst_rigidity_deviation() const { return worst_rigidity_; }
@@ -95,9 +111,10 @@ class ClumpBuilder {
   std::optional<double> mass_column() const { return mass_column_; }
 
  private:
-  void index_rows(const DumpFrame& frame);
-  void compute_body(const DumpFrame& frame, std::size_t b, schema::Frame& out, double& ke, double& re);
-  void compute_walls(const DumpFrame& frame, schema::Frame& out) const;
+  void index_rows(const DumpFrame& frame, std::vector<std::int32_t>& row_of) const;
+  void compute_body(const DumpFrame& frame, std::size_t b, schema::Frame& out, FrameWork& work, double& ke,
+                    double& re) const;
+  void compute_walls(const DumpFrame& frame, const std::vector<std::int32_t>& row_of, schema::Frame& out) const;
   std::array<double, 3> sphere_position(const DumpFrame& frame, std::size_t row) const;
 
   ClumpLayout layout_;
@@ -105,13 +122,13 @@ class ClumpBuilder {
   ClumpOptions options_;
   double spacing_ = 0.0;
   std::int64_t min_id_ = 0;
-  std::vector<std::int32_t> row_of_;    // atom id - min_id_ -> row in the current frame, -1 if absent
+  std::size_t id_range_ = 0;            // ids min_id_ .. min_id_ + id_range_ - 1
+  FrameWork work_;                      // compute()'s
   std::vector<double> unwrapped_;       // 3 per body: last centre, for axes tracked without image flags
   bool first_frame_ = true;
   double worst_rigidity_ = 0.0;
   double worst_omega_ = 0.0;
   std::optional<double> mass_column_;
-  std::array<bool, 3> track_{false, false, false};  // periodic, wrapped, no image flags
 };
 
 // The minimal rotation taking body x = (1,0,0) to the unit vector u, as (w, x, y, z).

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include "rodflow/common/error.h"
 
@@ -94,7 +95,7 @@ bool parse_int(const char* p, const char* q, Int& value) {
 }  // namespace
 
 // The column layout of an ATOMS header: where each label goes.
-struct DumpReader::Columns {
+struct DumpColumns {
   std::string header;  // the labels as written, to reuse the layout across frames
   std::vector<Slot> slots;
   std::vector<std::string> labels;
@@ -116,7 +117,7 @@ struct Labels {
 }  // namespace
 
 DumpReader::DumpReader(const std::filesystem::path& path, WarningSink warn)
-    : lines_(path), warn_(std::move(warn)), columns_(std::make_unique<Columns>()) {}
+    : lines_(path), warn_(std::move(warn)), columns_(std::make_shared<DumpColumns>()) {}
 
 DumpReader::~DumpReader() = default;
 
@@ -287,17 +288,19 @@ bool DumpReader::read_header(DumpFrame& frame) {
       if (!seen_box) fail("ITEM: ATOMS before ITEM: BOX BOUNDS");
       frame.atoms_line = lines_.line_number();
       const std::string_view labels = trim(item.substr(5));
-      Columns& c = *columns_;
-      if (labels != c.header) {
+      if (labels != columns_->header) {  // a new layout; frames in flight keep theirs
+        auto fresh = std::make_shared<DumpColumns>();
         Labels l{split(labels)};
-        const std::string why = layout_columns(l, c.slots, c.scaled, c.unwrapped);
+        const std::string why = layout_columns(l, fresh->slots, fresh->scaled, fresh->unwrapped);
         if (!why.empty()) {
-          c.header.clear();
+          columns_ = std::make_shared<DumpColumns>();
           fail(why);
         }
-        c.header = std::string(labels);
-        c.labels.assign(l.names.begin(), l.names.end());
+        fresh->header = std::string(labels);
+        fresh->labels.assign(l.names.begin(), l.names.end());
+        columns_ = std::move(fresh);
       }
+      const DumpColumns& c = *columns_;
       frame.unwrapped = c.unwrapped;
       frame.has_mol = has_slot(c.slots, Slot::kMol);
       frame.has_image = {has_slot(c.slots, Slot::kIx), has_slot(c.slots, Slot::kIy), has_slot(c.slots, Slot::kIz)};
@@ -340,34 +343,47 @@ bool DumpReader::rows_fit(const DumpFrame& frame, std::uint64_t natoms, std::int
   return false;
 }
 
-// Reads n rows. Returns false when the file ends first (truncated frame, warned).
-bool DumpReader::read_rows(DumpFrame& frame, std::size_t n) {
-  const Columns& c = *columns_;
+namespace {
+
+// "FILE:LINE: warning: the last frame (...) is truncated (WHAT): dropped".
+std::string truncation_warning(const DumpFrame& frame, std::int64_t line, const std::string& what) {
+  return frame.file + ":" + std::to_string(line) + ": warning: the last frame (timestep " + std::to_string(frame.step) +
+         ", line " + std::to_string(frame.line) + ") is truncated (" + what + "): dropped";
+}
+
+}  // namespace
+
+std::string parse_rows(const FrameRows& rows, DumpFrame& frame) {
+  const DumpColumns& c = *rows.columns;
   const std::size_t ncol = c.slots.size();
   const Slot* slots = c.slots.data();
+  const std::size_t n = frame.id.size();
   std::array<double, 3> scale{}, offset{};
   for (int a = 0; a < 3; ++a) {
     scale[a] = c.scaled[a] ? frame.hi[a] - frame.lo[a] : 1.0;
     offset[a] = c.scaled[a] ? frame.lo[a] : 0.0;
   }
-  std::string_view line;
-  for (std::size_t row = 0; row < n; ++row) {
-    if (!read_line(line)) {
-      truncated(&frame, std::to_string(row) + " of " + std::to_string(n) + " rows");
-      return false;
-    }
-    if (starts_with(line, "ITEM:"))
+  const char* text = rows.text.data();
+  const char* text_end = text + rows.text.size();
+  std::int64_t line_number = frame.atoms_line;
+  auto fail = [&](const std::string& what) {
+    throw DataError(frame.file + ":" + std::to_string(line_number) + ": " + what);
+  };
+  for (std::size_t row = 0; row < rows.lines; ++row) {
+    ++line_number;
+    const char* p = text;
+    const char* nl = static_cast<const char*>(std::memchr(text, '\n', static_cast<std::size_t>(text_end - text)));
+    const char* e = nl ? nl : text_end;
+    text = nl ? nl + 1 : text_end;
+    if (nl && e > p && e[-1] == '\r') --e;  // as LineReader::next hands out lines
+    const bool cut = row + 1 == rows.lines && rows.last_without_newline;  // the file ends inside this row
+    if (starts_with(std::string_view(p, static_cast<std::size_t>(e - p)), "ITEM:"))
       fail("atom count disagrees with the rows: NUMBER OF ATOMS is " + std::to_string(n) + " but the ATOMS block has " +
            std::to_string(row) + " rows");
-    const char* p = line.data();
-    const char* e = p + line.size();
     for (std::size_t col = 0; col < ncol; ++col) {
       while (p < e && is_blank(*p)) ++p;
       if (p == e) {
-        if (!lines_.ended_with_newline()) {
-          truncated(&frame, "the last row is cut short");
-          return false;
-        }
+        if (cut) return truncation_warning(frame, line_number, "the last row is cut short");
         fail("row has " + std::to_string(col) + " fields, the ATOMS header names " + std::to_string(ncol));
       }
       const char* q = p;
@@ -415,10 +431,7 @@ bool DumpReader::read_rows(DumpFrame& frame, std::size_t n) {
         }
       }
       if (!ok) {
-        if (q == e && !lines_.ended_with_newline()) {
-          truncated(&frame, "the last row is cut short");
-          return false;
-        }
+        if (q == e && cut) return truncation_warning(frame, line_number, "the last row is cut short");
         fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") '" + std::string(p, q).substr(0, 40) +
              "' is not a number of the expected kind");
       }
@@ -427,22 +440,41 @@ bool DumpReader::read_rows(DumpFrame& frame, std::size_t n) {
     while (p < e && is_blank(*p)) ++p;
     if (p != e) fail("row has more fields than the " + std::to_string(ncol) + " the ATOMS header names");
   }
-  return true;
+  if (rows.lines < n)
+    return truncation_warning(frame, rows.end_line, std::to_string(rows.lines) + " of " + std::to_string(n) + " rows");
+  return "";
 }
 
-bool DumpReader::next(DumpFrame& frame) {
+bool DumpReader::next_rows(DumpFrame& frame, FrameRows& rows) {
   if (!read_header(frame)) {
     if (frames_ == 0 && dropped_ == 0 && lines_.bytes() == 0) throw DataError(lines_.path() + ":1: empty file");
     if (frames_ == 0 && dropped_ == 0)
       fail("no frame: the file holds no 'ITEM: TIMESTEP'");
     return false;
   }
-  if (!read_rows(frame, frame.id.size())) return false;
-  ++frames_;
-  last_atoms_ = frame.atoms();
-  last_step_ = frame.step;
-  last_line_ = frame.line;
+  rows.text.clear();
+  rows.columns = columns_;
+  rows.lines = lines_.take_lines(frame.id.size(), rows.text);
+  rows.last_without_newline = rows.lines > 0 && !lines_.ended_with_newline();
+  rows.end_line = lines_.line_number();
+  if (rows.lines == frame.id.size()) {
+    ++frames_;
+    last_atoms_ = frame.atoms();
+    last_step_ = frame.step;
+    last_line_ = frame.line;
+  }
   return true;
+}
+
+bool DumpReader::next(DumpFrame& frame) {
+  for (;;) {
+    if (!next_rows(frame, rows_)) return false;
+    const std::string truncated = parse_rows(rows_, frame);
+    if (truncated.empty()) return true;
+    ++dropped_;
+    if (warn_) warn_(truncated);
+    // The file ended inside the frame: nothing follows.
+  }
 }
 
 std::int64_t read_first_timestep(const std::filesystem::path& path) {

@@ -64,6 +64,24 @@ struct DumpFrame {
   std::string where(std::size_t row) const { return file + ":" + std::to_string(row_line(row)); }
 };
 
+// The column layout of an ATOMS header (which label goes where); shared by the frames that use it.
+struct DumpColumns;
+
+// The rows of one frame as text, taken from the file by DumpReader::next_rows, to be parsed by
+// parse_rows (on another thread: the layout is shared, never changed).
+struct FrameRows {
+  std::string text;                    // the rows, each with its '\n' (the last one may lack it)
+  std::size_t lines = 0;               // rows taken: fewer than the frame's atoms when the file ended
+  bool last_without_newline = false;   // the file ended inside the last row taken
+  std::int64_t end_line = 0;           // line number of the last row taken
+  std::shared_ptr<const DumpColumns> columns;
+};
+
+// Parses the rows taken for frame (sized by next_rows) into it. Returns an empty string when every
+// row was read, else the warning that the frame is truncated (it is to be dropped). Throws
+// DataError "FILE:LINE: ..." for a bad row, as DumpReader::next does.
+std::string parse_rows(const FrameRows& rows, DumpFrame& frame);
+
 class DumpReader {
  public:
   DumpReader(const std::filesystem::path& path, WarningSink warn);
@@ -74,6 +92,10 @@ class DumpReader {
   // Reads the next complete frame into frame (buffers reused). Returns false at end of file
   // (a truncated last frame is dropped with a warning). Throws DataError on bad input.
   bool next(DumpFrame& frame);
+  // next() in two halves: the header parsed into frame (sized for its atoms) and the rows taken
+  // as text, not parsed (parse_rows does that, possibly on another thread). Returns false at end
+  // of file; a frame truncated inside its rows comes out with fewer rows (parse_rows tells).
+  bool next_rows(DumpFrame& frame, FrameRows& rows);
   // Decompressed bytes consumed so far.
   std::uint64_t bytes() const;
   std::size_t frames_read() const { return frames_; }
@@ -81,17 +103,16 @@ class DumpReader {
   const std::string& path() const;
 
  private:
-  struct Columns;
   bool read_line(std::string_view& line);
   bool read_header(DumpFrame& frame);
   bool rows_fit(const DumpFrame& frame, std::uint64_t natoms, std::int64_t natoms_line);
-  bool read_rows(DumpFrame& frame, std::size_t n);
   void truncated(const DumpFrame* frame, const std::string& what);  // frame: null before its TIMESTEP
   [[noreturn]] void fail(const std::string& what) const;
 
   LineReader lines_;
   WarningSink warn_;
-  std::unique_ptr<Columns> columns_;
+  std::shared_ptr<const DumpColumns> columns_;
+  FrameRows rows_;  // next()'s
   bool pending_ = false;  // the current line of lines_ has not been consumed yet
   std::string_view pending_line_;
   std::size_t frames_ = 0;

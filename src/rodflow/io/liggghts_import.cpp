@@ -17,6 +17,7 @@
 #include "rodflow/common/sha256.h"
 #include "rodflow/geometry/clump_template.h"
 #include "rodflow/io/async_appender.h"
+#include "rodflow/io/dump_pipeline.h"
 #include "rodflow/io/scene_hints.h"
 #include "rodflow/version.h"
 
@@ -30,49 +31,6 @@ std::string fmt(double x, int precision = 6) {
   s << x;
   return s.str();
 }
-
-// The frames of several dump files in turn, one file open at a time.
-class FrameSource {
- public:
-  FrameSource(std::vector<fs::path> files, WarningSink warn) : files_(std::move(files)), warn_(std::move(warn)) {}
-
-  // The next frame, converted to reduced units when a scale is set (forces and masses only
-  // once the scale's mass is known).
-  bool next(DumpFrame& frame) {
-    for (;;) {
-      if (!reader_) {
-        if (index_ == files_.size()) return false;
-        reader_ = std::make_unique<DumpReader>(files_[index_++], warn_);
-      }
-      if (reader_->next(frame)) {
-        if (scale_) {
-          kinematics_to_reduced(frame, *scale_);
-          if (scale_->mass > 0) dynamics_to_reduced(frame, *scale_);
-        }
-        return true;
-      }
-      close_current();
-    }
-  }
-  void set_scale(const SiScale& scale) { scale_ = scale; }
-  std::uint64_t bytes() const { return bytes_done_ + (reader_ ? reader_->bytes() : 0); }
-  std::size_t dropped() const { return dropped_ + (reader_ ? reader_->frames_dropped() : 0); }
-
- private:
-  void close_current() {
-    bytes_done_ += reader_->bytes();
-    dropped_ += reader_->frames_dropped();
-    reader_.reset();
-  }
-
-  std::vector<fs::path> files_;
-  WarningSink warn_;
-  std::size_t index_ = 0;
-  std::unique_ptr<DumpReader> reader_;
-  std::uint64_t bytes_done_ = 0;
-  std::size_t dropped_ = 0;
-  std::optional<SiScale> scale_;
-};
 
 std::vector<schema::InputFile> hash_inputs(const std::vector<fs::path>& inputs) {
   std::vector<schema::InputFile> out;
@@ -247,88 +205,6 @@ std::vector<std::string> final_notes(std::vector<std::string> notes, const Impor
   return notes;
 }
 
-// Holds one frame back so that a repeated timestep can replace it (keep the later).
-class FramePipeline {
- public:
-  // writer (null: build only) is fed through appender, on its thread.
-  FramePipeline(ClumpBuilder& builder, schema::TrajectoryWriter* writer, AsyncAppender* appender, fs::path path,
-                const schema::TrajectoryHeader& header, std::optional<double> dt, WarningSink& warn,
-                ImportSummary& summary)
-      : builder_(builder), writer_(writer), appender_(appender), path_(std::move(path)), dt_(dt), warn_(warn),
-        summary_(summary) {
-    out_.resize(header);
-  }
-
-  // Takes the next frame; the previous one is written unless f repeats its timestep.
-  void push(DumpFrame& f) {
-    ++summary_.frames_parsed;
-    if (has_pending_) {
-      if (f.step == pending_.step) {
-        ++summary_.duplicates;
-        if (warn_)
-          warn_(f.file + ":" + std::to_string(f.line) + ": warning: timestep " + std::to_string(f.step) +
-                " repeats the frame at " + pending_.file + ":" + std::to_string(pending_.line) + ": keeping the later");
-      } else if (f.step < pending_.step) {
-        rewind(f);
-      } else {
-        emit();
-      }
-    }
-    std::swap(pending_, f);
-    has_pending_ = true;
-  }
-  void finish() {
-    if (has_pending_) emit();
-    has_pending_ = false;
-  }
-
- private:
-  // The timestep went back (a restarted run appending to its dump, or files overlapping in
-  // time): the later frames win, so the frames written from f.step on are dropped and the
-  // trajectory is reopened after the last earlier frame.
-  void rewind(const DumpFrame& f) {
-    const auto keep = static_cast<std::size_t>(std::lower_bound(steps_.begin(), steps_.end(), f.step) - steps_.begin());
-    const std::size_t replaced = steps_.size() - keep + 1;  // + the pending frame
-    if (warn_)
-      warn_(f.file + ":" + std::to_string(f.line) + ": warning: timestep " + std::to_string(f.step) +
-            " goes back (the previous frame was timestep " + std::to_string(pending_.step) + " at " + pending_.file +
-            ":" + std::to_string(pending_.line) + "): the later frames replace the " + std::to_string(replaced) +
-            " frames from timestep " + std::to_string(f.step) + " on");
-    summary_.duplicates += replaced;
-    steps_.resize(keep);
-    summary_.frames = keep;
-    has_pending_ = false;
-    if (writer_) {
-      appender_->drain();
-      writer_->close();
-      *writer_ = schema::TrajectoryWriter::reopen(path_, keep);
-    }
-  }
-
-  void emit() {
-    builder_.compute(pending_, out_);
-    out_.step = pending_.step;
-    out_.time = dt_ ? static_cast<double>(pending_.step) * *dt_ : static_cast<double>(pending_.step);
-    if (writer_) appender_->push(out_);  // out_ comes back as a recycled buffer
-    steps_.push_back(pending_.step);
-    if (summary_.frames == 0) summary_.first_step = pending_.step;
-    summary_.last_step = pending_.step;
-    ++summary_.frames;
-  }
-
-  ClumpBuilder& builder_;
-  schema::TrajectoryWriter* writer_;
-  AsyncAppender* appender_;
-  fs::path path_;
-  std::optional<double> dt_;
-  WarningSink& warn_;
-  ImportSummary& summary_;
-  schema::Frame out_;
-  std::vector<std::int64_t> steps_;  // of the frames written
-  DumpFrame pending_;
-  bool has_pending_ = false;
-};
-
 }  // namespace
 
 bool ImportOptions::IsValid(std::string* why) const {
@@ -338,6 +214,7 @@ bool ImportOptions::IsValid(std::string* why) const {
   };
   if (inputs.empty()) return no("no dump files given");
   if (dt && !(*dt > 0.0 && std::isfinite(*dt))) return no("--dt must be a positive number");
+  if (threads < 0) return no("--threads must be 0 (the machine's cores) or more");
   auto positive = [](const std::optional<double>& v) { return v && *v > 0.0 && std::isfinite(*v); };
   if (units == DumpUnits::kSi) {
     if (!diameter) return no("--units si needs --diameter D: the grain sphere diameter in metres");
@@ -435,11 +312,11 @@ ImportSummary import_liggghts(const ImportOptions& options) {
   std::future<std::vector<schema::InputFile>> hashes;  // hashed alongside the parsing
   if (write) hashes = std::async(std::launch::async, hash_inputs, options.inputs);
 
-  FrameSource source(files, warn);
-  if (si) source.set_scale(scale);  // lengths and velocities; forces and masses once the mass is known
-  DumpFrame frame;
-  if (!source.next(frame))
-    throw DataError(files.front().string() + ": no complete frame in the dump file(s)");
+  DumpPipeline source(files, warn, options.threads);
+  DumpSlot* slot = source.next();
+  if (!slot) throw DataError(files.front().string() + ": no complete frame in the dump file(s)");
+  DumpFrame& frame = slot->frame;
+  if (si) kinematics_to_reduced(frame, scale);  // forces and masses once the mass is known
   check_sphere_diameter(frame, clump_options, options);
   ClumpLayout layout = make_layout(frame, clump_options);
   std::vector<std::string> notes;
@@ -449,7 +326,6 @@ ImportSummary import_liggghts(const ImportOptions& options) {
   if (si) {
     scale.mass = si_sphere_mass(frame, clump_options, options, clump, mass_notes);
     if (scale.mass > 0) dynamics_to_reduced(frame, scale);
-    source.set_scale(scale);
     physical = {scale.diameter, scale.time(), scale.mass};
   }
   schema::TrajectoryHeader header = make_header(layout, clump, frame, hints, dt, options, physical);
@@ -479,18 +355,42 @@ ImportSummary import_liggghts(const ImportOptions& options) {
     writer.emplace(output->temporary_path(), header, write_options);
   }
   ClumpBuilder builder(std::move(layout), clump, clump_options);
+  if (options.sink) options.sink->start(header);
+  // Every frame after the first: parsed, converted and its bodies built on the workers.
+  auto build = [&builder, &header](DumpSlot& s) {
+    if (s.built.position.size() != 3 * header.bodies()) s.built.resize(header);
+    try {
+      builder.compute_bodies(s.frame, s.built, s.work);
+    } catch (...) {
+      s.job_error = std::current_exception();
+    }
+  };
+  build(*slot);
+  source.start([&build, si, scale](DumpSlot& s) {
+    if (si) {
+      kinematics_to_reduced(s.frame, scale);
+      if (scale.mass > 0) dynamics_to_reduced(s.frame, scale);
+    }
+    build(s);
+  });
+  FrameCounts counts;
   {
     std::optional<AsyncAppender> appender;
     if (writer) appender.emplace(*writer, header);
-    FramePipeline pipeline(builder, writer ? &*writer : nullptr, appender ? &*appender : nullptr,
-                           write ? output->temporary_path() : fs::path(), header, dt, warn, summary);
+    FrameOrder order(builder, writer ? &*writer : nullptr, appender ? &*appender : nullptr, options.sink,
+                     write ? output->temporary_path() : fs::path(), dt, warn, counts);
     do {
-      pipeline.push(frame);
-      if (options.progress) options.progress(summary.frames_parsed, source.bytes());
-    } while (source.next(frame));
-    pipeline.finish();
+      order.push(*slot);
+      if (options.progress) options.progress(counts.frames_parsed, source.bytes());
+    } while ((slot = source.next()));
+    order.finish();
     if (appender) appender->drain();
   }
+  summary.frames = counts.frames;
+  summary.frames_parsed = counts.frames_parsed;
+  summary.duplicates = counts.duplicates;
+  summary.first_step = counts.first_step;
+  summary.last_step = counts.last_step;
   summary.worst_rigidity = builder.worst_rigidity_deviation();
   summary.worst_omega_disagreement = builder.worst_omega_disagreement();
   summary.mass_column = builder.mass_column();

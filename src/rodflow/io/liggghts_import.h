@@ -32,6 +32,7 @@
 #include "rodflow/io/clump_builder.h"
 #include "rodflow/io/dump_reader.h"
 #include "rodflow/io/dump_units.h"
+#include "rodflow/io/frame_order.h"
 #include "rodflow/schema/h5md_file.h"
 
 namespace rodflow::io {
@@ -50,6 +51,8 @@ struct ImportOptions {
   schema::WriteOptions write;
   std::string command_line;  // for the provenance
   WarningSink warn;          // warnings and notices, one line each; empty: standard error
+  int threads = 0;           // workers parsing frames and building their bodies (0: the machine's cores)
+  FrameSink* sink = nullptr;  // also receives the header and every frame kept (output empty: only it)
   // Called after each frame with the frames parsed and the dump text bytes read so far.
   std::function<void(std::size_t frames, std::uint64_t bytes)> progress;
   bool IsValid(std::string* why) const;

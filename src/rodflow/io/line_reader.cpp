@@ -108,4 +108,31 @@ bool LineReader::next(std::string_view& line) {
   }
 }
 
+std::size_t LineReader::take_lines(std::size_t n, std::string& out) {
+  std::size_t taken = 0;
+  last_had_newline_ = true;
+  while (taken < n) {
+    const char* start = buffer_.data() + begin_;
+    const char* stop = buffer_.data() + end_;
+    const char* p = start;
+    for (; taken < n; ++taken) {
+      const void* nl = std::memchr(p, '\n', static_cast<std::size_t>(stop - p));
+      if (!nl) break;
+      p = static_cast<const char*>(nl) + 1;
+    }
+    out.append(start, p);
+    begin_ += static_cast<std::size_t>(p - start);
+    if (taken == n || refill()) continue;
+    if (begin_ < end_) {  // the file ends without a newline: what is left is one more line
+      out.append(buffer_.data() + begin_, buffer_.data() + end_);
+      begin_ = end_;
+      ++taken;
+      last_had_newline_ = false;
+    }
+    break;
+  }
+  line_number_ += static_cast<std::int64_t>(taken);
+  return taken;
+}
+
 }  // namespace rodflow::io

@@ -26,6 +26,10 @@ class LineReader {
   // A last line with no final newline is returned too; ended_with_newline() tells it apart.
   // Throws DataError on a read or decompression error.
   bool next(std::string_view& line);
+  // Appends the next n lines to out, each with its '\n' as in the file (a '\r' before it kept),
+  // copied in blocks rather than line by line. Returns the lines taken: fewer than n when the
+  // file ends first. A last line with no final newline is taken too (ended_with_newline()).
+  std::size_t take_lines(std::size_t n, std::string& out);
   // Number of the line last returned (1-based); 0 before the first.
   std::int64_t line_number() const { return line_number_; }
   // False when the line last returned was cut off by the end of the file (no '\n').
