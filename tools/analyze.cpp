@@ -1,9 +1,11 @@
-// rodflow analyze TRAJ -o OUT.h5: the per-case analysis (analysis/case_analysis.h) of one
-// trajectory into the analysis file of docs/analysis-file.md (atomic), optional CSV tables, and a one-line
+// rodflow analyze TRAJ -o OUT.h5 (or DUMP... -o OUT.h5: LIGGGHTS dumps imported in memory by the
+// importer's pipeline, io/liggghts_import.h, no trajectory file unless --save-trajectory): the
+// per-case analysis (analysis/case_analysis.h) of one trajectory into the analysis file of docs/analysis-file.md (atomic), optional CSV tables, and a one-line
 // summary (or JSON) with the global S, theta_bar, k, the number of usable slices and the drift
 // test's summary (analysis/drift_test.h). Notices
 // (defaults taken because the trajectory lacks a scene key) go to stderr.
 #include <cmath>
+#include <optional>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -15,6 +17,8 @@
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/input_file.h"
+#include "rodflow/io/liggghts_import.h"
+#include "rodflow/io/memory_trajectory.h"
 #include "rodflow/io/scene_hints.h"
 #include "rodflow/scene/scene.h"
 #include "rodflow/schema/h5md_file.h"
@@ -22,6 +26,16 @@
 
 namespace rodflow::tools {
 namespace {
+
+// Dump input: several inputs, a pattern, or one file that reads as a dump (io::is_dump_file);
+// else one trajectory.
+bool is_dump_input(const std::vector<std::string>& inputs) {
+  if (inputs.size() > 1) return true;
+  const std::filesystem::path p = inputs.front();
+  std::error_code ec;
+  if (!std::filesystem::exists(p, ec)) return p.filename().string().find_first_of("*?[") != std::string::npos;
+  return io::is_dump_file(p);
+}
 
 nlohmann::ordered_json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
@@ -31,7 +45,9 @@ nlohmann::ordered_json number_or_null(double v) {
 
 void register_analyze(CLI::App& root) {
   struct Options {
-    std::string trajectory, output, csv, scene, window = "auto", order = "planar", derivative = "inslice";
+    std::vector<std::string> inputs;  // a trajectory, or dump files and patterns
+    std::string output, csv, scene, save_trajectory, window = "auto", order = "planar", derivative = "inslice";
+    DumpFlags dump;
     std::string strain_kinematic = "auto", strain_orientation = "auto";
     double shear_start = std::numeric_limits<double>::quiet_NaN();  // unset
     analysis::AnalysisOptions a;
@@ -39,7 +55,10 @@ void register_analyze(CLI::App& root) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* cmd = root.add_subcommand("analyze", "Slice profiles, orientation statistics, zones and transient of one trajectory");
-  cmd->add_option("trajectory", opt->trajectory, "trajectory .h5 (minimal_dem or an import)")->required();
+  cmd->add_option("input", opt->inputs,
+                  "trajectory .h5 (minimal_dem or an import), or LIGGGHTS dump files (plain or .gz, or quoted "
+                  "patterns such as 'run/dump.cs.*.txt'), read as `rodflow import liggghts` reads them, in memory")
+      ->required();
   cmd->add_option("-o,--output", opt->output, "analysis file (.h5), written atomically")->required();
   cmd->add_option("--slice", opt->a.slice, "slice thickness, d")->capture_default_str();
   cmd->add_option("--bulk", opt->a.bulk, "sidewall margin of the bulk filter, d (ignored without sidewalls)")->capture_default_str();
@@ -48,7 +67,10 @@ void register_analyze(CLI::App& root) {
                   "wall motion: the first frame in which a wall moves along x)");
   cmd->add_option("--scene", opt->scene,
                   "scene TOML supplying keys the trajectory lacks (settle_time, aspect_ratio, ly, v_tilde, mu_p, mu_w, "
-                  "m_tilde, psi_deg, seed, kind)");
+                  "m_tilde, psi_deg, seed, kind); for dump input also as `rodflow import liggghts --scene`");
+  cmd->add_option("--save-trajectory", opt->save_trajectory,
+                  "dump input: also write the trajectory, exactly as `rodflow import liggghts -o` would (atomically)");
+  add_dump_options(cmd, opt->dump);
   cmd->add_option("--window-start", opt->window, "start of the averaging window: a time, or auto")->capture_default_str();
   cmd->add_option("--window-strain", opt->a.auto_window_strain, "auto window: global strain to reach first")->capture_default_str();
   cmd->add_option("--strain-kinematic", opt->strain_kinematic,
@@ -97,26 +119,56 @@ void register_analyze(CLI::App& root) {
     number_or_auto(opt->strain_orientation, "--strain-orientation", &o.strain_orientation);
     std::string why;
     if (!o.IsValid(&why)) throw UsageError(why);
-    require_input_file(opt->trajectory);
+    const bool dumps = is_dump_input(opt->inputs);
+    if (!dumps && (opt->dump.any_given() || !opt->save_trajectory.empty()))
+      throw UsageError("--save-trajectory and the dump options (--dt, --units, --spheres-per-clump, ...) apply to "
+                       "LIGGGHTS dump input; " + opt->inputs.front() + " is a trajectory");
+    std::string input = opt->inputs.front();
+    io::ImportOptions dump_options;
+    if (dumps) {
+      dump_options = opt->dump.import_options(opt->inputs, opt->scene);
+      dump_options.output = opt->save_trajectory;
+      if (!dump_options.IsValid(&why)) throw UsageError(why);
+      for (const auto& p : dump_options.inputs) require_input_file(p);
+      input.clear();
+      for (const auto& p : dump_options.inputs) input += (input.empty() ? "" : " ") + p.string();
+    } else {
+      require_input_file(input);
+    }
     if (!opt->scene.empty()) require_input_file(opt->scene);
     prepare_output_directory(opt->output, notice_line);
+    if (!opt->save_trajectory.empty()) prepare_output_directory(opt->save_trajectory, notice_line);
     const OutputLock lock(opt->output);  // one writer per output, from the start of the run
     if (!opt->scene.empty()) (void)scene::load_file(opt->scene);  // validated exactly as simulate validates it
-    schema::TrajectoryReader reader(opt->trajectory);
-    schema::TrajectoryHeader header = reader.header();
+    // The frames: from the trajectory file, or imported from the dumps in memory.
+    std::optional<schema::TrajectoryReader> reader;
+    io::MemoryTrajectory memory;
+    schema::TrajectoryHeader header;
+    if (dumps) {
+      dump_options.sink = &memory;
+      dump_options.warn = [](const std::string& m) { std::fprintf(stderr, "rodflow: %s\n", m.c_str()); };
+      (void)io::import_liggghts(dump_options);
+      header = memory.header();
+    } else {
+      reader.emplace(input);
+      header = reader->header();
+    }
     if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
-    analysis::CaseAnalysis a(header, reader.times(), o);
-    reader.for_each(0, reader.frames(), [&](const schema::Frame& f) { a.accumulate(f); });
+    analysis::CaseAnalysis a(header, dumps ? memory.times() : reader->times(), o);
+    if (dumps)
+      for (const auto& f : memory.frames()) a.accumulate(f);
+    else
+      reader->for_each(0, reader->frames(), [&](const schema::Frame& f) { a.accumulate(f); });
     const analysis::CaseResult r = a.reduce();
     for (const auto& n : r.setup.notices) std::fprintf(stderr, "rodflow: notice: %s\n", n.c_str());
     analysis::write_analysis_file(opt->output, r, header,
-                                  {opt->trajectory, command_line(), kVersion, utc_timestamp()});
+                                  {input, command_line(), kVersion, utc_timestamp()});
     if (!opt->csv.empty()) analysis::write_analysis_csv(opt->csv, r);
     const auto& g = r.global;
     const double seconds = clock.seconds();
     if (opt->json) {
       nlohmann::ordered_json j;
-      j["trajectory"] = opt->trajectory;
+      j["trajectory"] = input;
       j["output"] = opt->output;
       if (!o.group.empty()) j["group"] = o.group;
       if (o.replica > 0) j["replica"] = o.replica;

@@ -4,8 +4,15 @@
 #pragma once
 #include <CLI/CLI.hpp>
 #include <string>
+#include <vector>
+
+#include "rodflow/io/clump_builder.h"
 
 #include "rodflow/common/progress.h"
+
+namespace rodflow::io {
+struct ImportOptions;
+}
 
 namespace rodflow::tools {
 
@@ -41,6 +48,30 @@ struct ProgressFlags {
   ProgressOptions options() const;  // the mode from --quiet and whether stderr is a terminal
 };
 void add_progress_options(CLI::App* cmd, ProgressFlags& flags);
+
+// The options describing LIGGGHTS dump input (tools/dump_options.cpp), defined once for
+// `rodflow import liggghts` and `rodflow analyze` on dumps: --dt, --units, --diameter, --gravity,
+// --density, --author, --spheres-per-clump, --grain-types, --wall-types, --rigidity-tolerance,
+// --gzip, --threads. (--scene and -o are each command's own.)
+struct DumpFlags {
+  double dt = 0.0;
+  int spheres_per_clump = 0;
+  std::vector<int> grain_types{1};
+  std::vector<int> wall_types;
+  double rigidity_tolerance = io::ClumpOptions{}.rigidity_tolerance;
+  std::string units = "reduced";
+  double diameter = 0.0, gravity = 0.0, density = 0.0;
+  std::string author;
+  int gzip = 1;
+  int threads = 0;
+  std::vector<CLI::Option*> given;
+  CLI::Option *diameter_option = nullptr, *gravity_option = nullptr, *density_option = nullptr;
+
+  bool any_given() const;  // one of them is on the command line
+  // The import's options for these dumps (patterns expanded) and scene ("" : none; validated).
+  io::ImportOptions import_options(const std::vector<std::string>& inputs, const std::string& scene) const;
+};
+void add_dump_options(CLI::App* cmd, DumpFlags& flags);
 
 // Prints "rodflow: notice: MESSAGE" on stderr (one line).
 void notice_line(const std::string& message);

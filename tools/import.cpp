@@ -12,7 +12,6 @@
 #include "rodflow/common/error.h"
 #include "rodflow/common/input_file.h"
 #include "rodflow/io/liggghts_import.h"
-#include "rodflow/scene/scene.h"
 
 namespace rodflow::tools {
 namespace {
@@ -59,16 +58,8 @@ void register_import(CLI::App& root) {
   struct Options {
     std::vector<std::string> inputs;
     std::string output;
-    double dt = 0.0;
     std::string scene;
-    int spheres_per_clump = 0;
-    std::vector<int> grain_types{1};
-    std::vector<int> wall_types;
-    double rigidity_tolerance = io::ClumpOptions{}.rigidity_tolerance;
-    std::string units = "reduced";
-    double diameter = 0.0, gravity = 0.0, density = 0.0;
-    std::string author;
-    int gzip = 1;
+    DumpFlags dump;
     bool json = false;
     ProgressFlags progress;
   };
@@ -79,48 +70,13 @@ void register_import(CLI::App& root) {
                   "'run/dump.cs.*.txt' that rodflow expands")
       ->required();
   cmd->add_option("-o,--output", opt->output, "output trajectory (.h5)")->required();
-  cmd->add_option("--dt", opt->dt,
-                  "time step: time = step * dt, in the dump's units (seconds with --units si; default: the scene's "
-                  "[run] dt, else time = step)");
-  cmd->add_option("--units", opt->units,
-                  "the dump's units: reduced (d = 1, as rodflow's; default) or si (LIGGGHTS `units si`: converted "
-                  "with --diameter and --gravity)");
-  CLI::Option* diameter = cmd->add_option("--diameter", opt->diameter,
-                                          "--units si: the grain sphere diameter d, m (rodflow's unit of length)");
-  CLI::Option* gravity =
-      cmd->add_option("--gravity", opt->gravity, "--units si: the gravitational acceleration g, m/s^2 (default 9.81)");
-  CLI::Option* density = cmd->add_option(
-      "--density", opt->density,
-      "--units si: the grain density, kg/m^3, for the unit of mass m (default: from the dump's mass column)");
-  cmd->add_option("--author", opt->author, "the trajectory's H5MD author (default: $USER)");
   cmd->add_option("--scene", opt->scene, "scene TOML: [scene] aspect_ratio, spheres_per_clump and [run] dt are used");
-  cmd->add_option("--spheres-per-clump", opt->spheres_per_clump,
-                  "without a mol column: N consecutive atom ids per clump (default: the scene's template, else 1)");
-  cmd->add_option("--grain-types", opt->grain_types, "atom types of grains (default 1); others are walls")->delimiter(',');
-  cmd->add_option("--wall-types", opt->wall_types, "atom types of walls (default: every non-grain type)")->delimiter(',');
-  cmd->add_option("--rigidity-tolerance", opt->rigidity_tolerance, "max sphere-spacing deviation from the template, d");
-  cmd->add_option("--gzip", opt->gzip, "HDF5 gzip level (0 = off)")->check(CLI::Range(0, 9));
+  add_dump_options(cmd, opt->dump);
   cmd->add_flag("--json", opt->json, "print the summary as JSON");
   add_progress_options(cmd, opt->progress);
-  cmd->callback([opt, diameter, gravity, density] {
-    io::ImportOptions o;
-    std::vector<std::filesystem::path> given(opt->inputs.begin(), opt->inputs.end());
-    o.inputs = io::expand_inputs(given);  // a quoted 'dump.*.txt' is expanded here
+  cmd->callback([opt] {
+    io::ImportOptions o = opt->dump.import_options(opt->inputs, opt->scene);
     o.output = opt->output;
-    if (opt->dt != 0.0) o.dt = opt->dt;
-    if (!opt->scene.empty()) (void)scene::load_file(opt->scene);  // validated exactly as simulate validates it
-    if (!opt->scene.empty()) o.scene = opt->scene;
-    o.clumps.spheres_per_clump = opt->spheres_per_clump;
-    o.clumps.grain_types = opt->grain_types;
-    o.clumps.wall_types = opt->wall_types;
-    o.clumps.rigidity_tolerance = opt->rigidity_tolerance;
-    o.units = io::dump_units_from_string(opt->units);
-    if (*diameter) o.diameter = opt->diameter;
-    if (*gravity) o.gravity = opt->gravity;
-    if (*density) o.density = opt->density;
-    o.author = opt->author;
-    o.write.gzip_level = opt->gzip;
-    o.command_line = command_line();
     auto meter = std::make_shared<ProgressMeter>(opt->progress.options());
     o.warn = [meter](const std::string& m) { meter->notice("rodflow: " + m); };
     if (meter->mode() != ProgressMode::kQuiet)

@@ -20,7 +20,7 @@ TEST(AnalyzeSpeed, OptionsNameTheField) {
   AnalyzeSpeedOptions o;
   std::string why;
   EXPECT_FALSE(o.IsValid(&why));
-  EXPECT_EQ(why, "trajectory must be given");
+  EXPECT_EQ(why, "trajectory must be given (or dump, for the dump-to-answer time)");
   o.trajectory = "t.h5";
   o.repeat = 0;
   EXPECT_FALSE(o.IsValid(&why));

@@ -477,6 +477,17 @@ bool DumpReader::next(DumpFrame& frame) {
   }
 }
 
+bool is_dump_file(const std::filesystem::path& path) {
+  try {
+    LineReader lines(path, 4096);
+    std::string_view line;
+    while (lines.next(line) && lines.line_number() < 64)
+      if (!trim(line).empty()) return starts_with(trim(line), "ITEM:");
+  } catch (const DataError&) {
+  }
+  return false;
+}
+
 std::int64_t read_first_timestep(const std::filesystem::path& path) {
   LineReader lines(path, 64 * 1024);
   std::string_view line;

@@ -126,4 +126,9 @@ class DumpReader {
 // DataError for an unreadable or empty file or one that does not start like a dump.
 std::int64_t read_first_timestep(const std::filesystem::path& path);
 
+// True when path reads (plain or gzip) as a dump: its first line that is not blank starts with
+// "ITEM:", as read_first_timestep requires. False for anything else (an HDF5 trajectory, a file
+// that cannot be read).
+bool is_dump_file(const std::filesystem::path& path);
+
 }  // namespace rodflow::io
