@@ -17,7 +17,7 @@ function(rodflow_module name)
   set_property(GLOBAL APPEND PROPERTY RODFLOW_MODULES rodflow_${name})  # installed by the rules below
 endfunction()
 
-rodflow_module(common DEPS nlohmann_json::nlohmann_json OpenSSL::Crypto)
+rodflow_module(common DEPS nlohmann_json::nlohmann_json OpenSSL::Crypto ZLIB::ZLIB)
 # common/hdf5_io: the typed HDF5 layer under every file format.
 target_include_directories(rodflow_common PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rodflow_common PUBLIC ${HDF5_LIBRARIES})

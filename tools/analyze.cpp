@@ -156,7 +156,7 @@ void register_analyze(CLI::App& root) {
     if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
     analysis::CaseAnalysis a(header, dumps ? memory.times() : reader->times(), o);
     if (dumps)
-      for (const auto& f : memory.frames()) a.accumulate(f);
+      memory.for_each([&](const schema::Frame& f) { a.accumulate(f); });
     else
       reader->for_each(0, reader->frames(), [&](const schema::Frame& f) { a.accumulate(f); });
     const analysis::CaseResult r = a.reduce();

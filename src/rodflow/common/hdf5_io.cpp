@@ -501,6 +501,19 @@ void ExtendibleDataset::write_row(hsize_t index, const void* data) {
   check(H5Dwrite(set_.get(), type_, mem.get(), file_space.get(), H5P_DEFAULT, data), file_, "cannot write frame");
 }
 
+void ExtendibleDataset::write_packed_row(hsize_t index, const std::vector<unsigned char>& chunk) {
+  silence_errors();
+  std::vector<hsize_t> dims{index + 1}, offset{index};
+  for (hsize_t d : row_dims_) {
+    dims.push_back(d);
+    offset.push_back(0);
+  }
+  check(H5Dset_extent(set_.get(), dims.data()), file_, "cannot extend dataset");
+  rows_ = index + 1;
+  check(H5Dwrite_chunk(set_.get(), H5P_DEFAULT, 0, offset.data(), chunk.size(), chunk.data()), file_,
+        "cannot write frame");
+}
+
 std::string ExtendibleDataset::name() const { return object_name(set_.get()); }
 
 void ExtendibleDataset::read_row(hsize_t index, void* data) const {

@@ -150,6 +150,9 @@ class ExtendibleDataset {
   static ExtendibleDataset open(const std::string& file, hid_t loc, const std::string& name, hid_t type);
   // Sets the extent to index + 1 rows and writes row index.
   void write_row(hsize_t index, const void* data);
+  // The same with the row already packed as the dataset's filters store it (hdf5_chunk.h:
+  // pack_row with the level the dataset was created with), written as its chunk.
+  void write_packed_row(hsize_t index, const std::vector<unsigned char>& chunk);
   // Reads row index (< rows()) into data, which holds row_values() values of the type given to
   // open or create.
   void read_row(hsize_t index, void* data) const;

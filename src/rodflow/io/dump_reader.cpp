@@ -92,6 +92,60 @@ bool parse_int(const char* p, const char* q, Int& value) {
   return r.ec == std::errc() && r.ptr == q;
 }
 
+bool is_digit(char c) { return static_cast<unsigned>(c - '0') < 10; }
+
+// The fused fast paths of parse_rows: a field parsed as it is scanned, ending at a blank or at
+// e. They return the end of the field, or nullptr for a field they do not take (the general
+// path then parses it, with its messages). A decimal takes Clinger's fast path exactly as
+// parse_decimal_fast does (the same correctly rounded value); an integer has at most 9 digits
+// (int32) or 18 (int64), so that it cannot overflow.
+const char* scan_decimal(const char* p, const char* e, double& value) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  bool negative = false;
+  if (*p == '-' || *p == '+') negative = *p++ == '-';
+  std::uint64_t mantissa = 0;
+  const char* start = p;
+  while (p < e && is_digit(*p)) mantissa = 10 * mantissa + static_cast<unsigned>(*p++ - '0');
+  std::ptrdiff_t digits = p - start;
+  int exponent = 0;
+  if (p < e && *p == '.') {
+    const char* fraction = ++p;
+    while (p < e && is_digit(*p)) mantissa = 10 * mantissa + static_cast<unsigned>(*p++ - '0');
+    digits += p - fraction;
+    exponent = -static_cast<int>(p - fraction);
+  }
+  if (digits == 0 || digits > 18) return nullptr;
+  if (p < e && (*p == 'e' || *p == 'E')) {
+    ++p;
+    bool negative_exponent = false;
+    if (p < e && (*p == '-' || *p == '+')) negative_exponent = *p++ == '-';
+    int x = 0, x_digits = 0;
+    for (; p < e && is_digit(*p) && x_digits < 4; ++p, ++x_digits) x = 10 * x + (*p - '0');
+    if (x_digits == 0) return nullptr;
+    exponent += negative_exponent ? -x : x;
+  }
+  if ((p < e && !is_blank(*p)) || mantissa > (std::uint64_t{1} << 53) || exponent < -22 || exponent > 22)
+    return nullptr;
+  const double m = static_cast<double>(mantissa);
+  value = exponent < 0 ? m / kPow10[-exponent] : m * kPow10[exponent];
+  if (negative) value = -value;
+  return p;
+}
+
+template <typename Int>
+const char* scan_int(const char* p, const char* e, Int& value) {
+  constexpr std::ptrdiff_t kMaxDigits = sizeof(Int) >= 8 ? 18 : 9;
+  const bool negative = *p == '-';
+  if (negative) ++p;
+  const char* start = p;
+  std::int64_t v = 0;
+  while (p < e && is_digit(*p)) v = 10 * v + (*p++ - '0');
+  if (p == start || p - start > kMaxDigits || (p < e && !is_blank(*p))) return nullptr;
+  value = static_cast<Int>(negative ? -v : v);
+  return p;
+}
+
 }  // namespace
 
 // The column layout of an ATOMS header: where each label goes.
@@ -345,6 +399,26 @@ bool DumpReader::rows_fit(const DumpFrame& frame, std::uint64_t natoms, std::int
 
 namespace {
 
+// A number into its column of the frame (scaled coordinates converted with the box).
+inline void store_double(DumpFrame& frame, Slot s, std::size_t row, double value, const std::array<double, 3>& scale,
+                         const std::array<double, 3>& offset) {
+  const int k = static_cast<int>(s);
+  if (s <= Slot::kZ) {
+    const int a = k - static_cast<int>(Slot::kX);
+    frame.x[3 * row + a] = offset[a] + scale[a] * value;
+  } else if (s <= Slot::kVz) {
+    frame.v[3 * row + (k - static_cast<int>(Slot::kVx))] = value;
+  } else if (s <= Slot::kOz) {
+    frame.omega[3 * row + (k - static_cast<int>(Slot::kOx))] = value;
+  } else if (s <= Slot::kFz) {
+    frame.f[3 * row + (k - static_cast<int>(Slot::kFx))] = value;
+  } else if (s == Slot::kRadius) {
+    frame.radius[row] = value;
+  } else {
+    frame.mass[row] = value;
+  }
+}
+
 // "FILE:LINE: warning: the last frame (...) is truncated (WHAT): dropped".
 std::string truncation_warning(const DumpFrame& frame, std::int64_t line, const std::string& what) {
   return frame.file + ":" + std::to_string(line) + ": warning: the last frame (timestep " + std::to_string(frame.step) +
@@ -386,11 +460,37 @@ std::string parse_rows(const FrameRows& rows, DumpFrame& frame) {
         if (cut) return truncation_warning(frame, line_number, "the last row is cut short");
         fail("row has " + std::to_string(col) + " fields, the ATOMS header names " + std::to_string(ncol));
       }
+      const Slot s = slots[col];
+      double value = 0.0;
+      const char* fast = nullptr;
+      switch (s) {
+        case Slot::kSkip:
+          break;
+        case Slot::kId:
+          fast = scan_int(p, e, frame.id[row]);
+          break;
+        case Slot::kType:
+          fast = scan_int(p, e, frame.type[row]);
+          break;
+        case Slot::kMol:
+          fast = scan_int(p, e, frame.mol[row]);
+          break;
+        case Slot::kIx:
+        case Slot::kIy:
+        case Slot::kIz:
+          fast = scan_int(p, e, frame.image[3 * row + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
+          break;
+        default:
+          fast = scan_decimal(p, e, value);
+          if (fast) store_double(frame, s, row, value, scale, offset);
+      }
+      if (fast) {
+        p = fast;
+        continue;
+      }
       const char* q = p;
       while (q < e && !is_blank(*q)) ++q;
-      const Slot s = slots[col];
       bool ok = true;
-      double value = 0.0;
       switch (s) {
         case Slot::kSkip:
           break;
@@ -413,21 +513,7 @@ std::string parse_rows(const FrameRows& rows, DumpFrame& frame) {
           if (ok && !std::isfinite(value))
             fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") is " + std::string(p, q) +
                  ": not a finite number");
-          const int k = static_cast<int>(s);
-          if (s <= Slot::kZ) {
-            const int a = k - static_cast<int>(Slot::kX);
-            frame.x[3 * row + a] = offset[a] + scale[a] * value;
-          } else if (s <= Slot::kVz) {
-            frame.v[3 * row + (k - static_cast<int>(Slot::kVx))] = value;
-          } else if (s <= Slot::kOz) {
-            frame.omega[3 * row + (k - static_cast<int>(Slot::kOx))] = value;
-          } else if (s <= Slot::kFz) {
-            frame.f[3 * row + (k - static_cast<int>(Slot::kFx))] = value;
-          } else if (s == Slot::kRadius) {
-            frame.radius[row] = value;
-          } else {
-            frame.mass[row] = value;
-          }
+          store_double(frame, s, row, value, scale, offset);
         }
       }
       if (!ok) {

@@ -376,7 +376,8 @@ ImportSummary import_liggghts(const ImportOptions& options) {
   FrameCounts counts;
   {
     std::optional<AsyncAppender> appender;
-    if (writer) appender.emplace(*writer, header);
+    // The trajectory's compression on as many threads as parse the frames (they wait on each other).
+    if (writer) appender.emplace(*writer, header, 2, source.threads());
     FrameOrder order(builder, writer ? &*writer : nullptr, appender ? &*appender : nullptr, options.sink,
                      write ? output->temporary_path() : fs::path(), dt, warn, counts);
     do {

@@ -38,6 +38,13 @@ struct WriteOptions {
   std::string display_name;  // the file name errors give (the user's, when writing a temporary); "" = the path
 };
 
+// A frame's compressed rows packed ahead of its write (TrajectoryWriter::pack), so that the
+// compression can run on other threads than the writer's (io/async_appender.h).
+struct PackedFrame {
+  std::vector<std::vector<unsigned char>> rows;  // position, velocity, orientation, angular velocity[, image]
+  bool packed = false;                           // false: append compresses as usual
+};
+
 class TrajectoryWriter {
  public:
   // Creates (or truncates) path and writes the header.
@@ -51,6 +58,13 @@ class TrajectoryWriter {
 
   // Validates, writes and flushes one frame.
   void append(const Frame& frame);
+  // The same with its compressed rows packed by pack() with gzip_level() (not packed: as append).
+  void append(const Frame& frame, const PackedFrame& packed);
+  // The gzip level of the frames' arrays (0: uncompressed, or not known after reopen).
+  int gzip_level() const;
+  // Packs the compressed rows of frame as append stores them with that level (none for 0).
+  // Thread-safe: no HDF5 call, the writer is not needed.
+  static void pack(const Frame& frame, int gzip, PackedFrame& out);
   std::size_t frames() const;
   const TrajectoryHeader& header() const;
   // Rewrites /parameters/provenance (for what is known only after the last frame, such as an

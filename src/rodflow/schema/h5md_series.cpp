@@ -75,14 +75,29 @@ void TimeSeries::write(hsize_t index, std::int64_t step, double time, const void
   value_.write_row(index, data);
 }
 
-void Series::write(hsize_t k, const Frame& f, std::vector<double>& edges_buffer) {
+void TimeSeries::write_packed(hsize_t index, std::int64_t step, double time, const std::vector<unsigned char>& chunk) {
+  if (own_clock_) {
+    step_.write_row(index, &step);
+    time_.write_row(index, &time);
+  }
+  value_.write_packed_row(index, chunk);
+}
+
+void Series::write(hsize_t k, const Frame& f, std::vector<double>& edges_buffer, const PackedFrame* packed) {
   for (int i = 0; i < 3; ++i) edges_buffer[4 * i] = f.box_edges[i];
   edges.write(k, f.step, f.time, edges_buffer.data());
-  position.write(k, f.step, f.time, f.position.data());
-  velocity.write(k, f.step, f.time, f.velocity.data());
-  orientation.write(k, f.step, f.time, f.orientation.data());
-  angular_velocity.write(k, f.step, f.time, f.angular_velocity.data());
-  if (image) image->write(k, f.step, f.time, f.image.data());
+  std::size_t row = 0;
+  auto put = [&](TimeSeries& ts, const void* data) {
+    if (packed && packed->packed)
+      ts.write_packed(k, f.step, f.time, packed->rows[row++]);
+    else
+      ts.write(k, f.step, f.time, data);
+  };
+  put(position, f.position.data());
+  put(velocity, f.velocity.data());
+  put(orientation, f.orientation.data());
+  put(angular_velocity, f.angular_velocity.data());
+  if (image) put(*image, f.image.data());
   for (std::size_t w = 0; w < f.walls.size(); ++w) {
     wall_position[w].write(k, f.step, f.time, f.walls[w].position.data());
     wall_velocity[w].write(k, f.step, f.time, f.walls[w].velocity.data());

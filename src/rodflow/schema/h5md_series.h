@@ -16,6 +16,10 @@
 #include "rodflow/common/hdf5_io.h"
 #include "rodflow/schema/trajectory.h"
 
+namespace rodflow::schema {
+struct PackedFrame;  // h5md_file.h
+}
+
 namespace rodflow::schema::h5md {
 
 class TimeSeries {
@@ -36,6 +40,8 @@ class TimeSeries {
   // Fails unless step, time and value each hold at least `frames` frames.
   void require_frames(std::size_t frames) const;
   void write(hsize_t index, std::int64_t step, double time, const void* data);
+  // The same with the value row packed already (hdf5::pack_row).
+  void write_packed(hsize_t index, std::int64_t step, double time, const std::vector<unsigned char>& chunk);
   void read(hsize_t index, void* data) const { value_.read_row(index, data); }
   std::vector<double> read_times(std::size_t n) const { return time_.read_first<double>(n); }
   std::vector<std::int64_t> read_steps(std::size_t n) const { return step_.read_first<std::int64_t>(n); }
@@ -52,8 +58,8 @@ struct Series {
   std::vector<TimeSeries> wall_position, wall_velocity, wall_force;
   std::vector<TimeSeries> observables;
 
-  // Writes frame index of every series.
-  void write(hsize_t index, const Frame& frame, std::vector<double>& edges_buffer);
+  // Writes frame index of every series; the compressed rows from packed when it holds them.
+  void write(hsize_t index, const Frame& frame, std::vector<double>& edges_buffer, const PackedFrame* packed = nullptr);
   void read(hsize_t index, Frame& frame, std::vector<double>& edges_buffer) const;
   // Fails unless every series holds at least `frames` frames (a file whose frames_committed
   // counts frames some series lacks is damaged).

@@ -5,6 +5,7 @@
 #include <hdf5.h>
 
 #include "rodflow/common/error.h"
+#include "rodflow/common/hdf5_chunk.h"
 #include "rodflow/common/hdf5_io.h"
 #include "rodflow/schema/h5md_file.h"
 #include "rodflow/schema/h5md_header.h"
@@ -22,6 +23,7 @@ struct TrajectoryWriter::Impl {
   TrajectoryHeader header;
   h5md::Series series;
   std::size_t frames = 0;
+  int gzip = 0;  // of the arrays, when this writer created the file
   std::vector<double> edges_buffer = std::vector<double>(9, 0.0);
 
   // Closes every identifier of the file, the file last; reports nothing (the caller is already
@@ -53,6 +55,7 @@ TrajectoryWriter::TrajectoryWriter(const std::filesystem::path& path, const Traj
   auto& m = *impl_;
   m.file = options.display_name.empty() ? path.string() : options.display_name;
   m.header = header;
+  m.gzip = options.gzip_level;
   m.file_id = hdf5::create_file(path, m.file);
   m.guarded([&] {
     h5md::write_header(m.file, m.file_id.get(), header);
@@ -93,13 +96,30 @@ TrajectoryWriter::~TrajectoryWriter() {
 TrajectoryWriter::TrajectoryWriter(TrajectoryWriter&&) noexcept = default;
 TrajectoryWriter& TrajectoryWriter::operator=(TrajectoryWriter&&) noexcept = default;
 
-void TrajectoryWriter::append(const Frame& f) {
+void TrajectoryWriter::append(const Frame& f) { append(f, PackedFrame{}); }
+
+int TrajectoryWriter::gzip_level() const { return impl_ ? impl_->gzip : 0; }
+
+void TrajectoryWriter::pack(const Frame& f, int gzip, PackedFrame& out) {
+  out.packed = false;
+  if (gzip <= 0) return;
+  out.rows.resize(f.image.empty() ? 4 : 5);
+  hdf5::pack_row(f.position.data(), f.position.size(), sizeof(double), gzip, out.rows[0]);
+  hdf5::pack_row(f.velocity.data(), f.velocity.size(), sizeof(double), gzip, out.rows[1]);
+  hdf5::pack_row(f.orientation.data(), f.orientation.size(), sizeof(double), gzip, out.rows[2]);
+  hdf5::pack_row(f.angular_velocity.data(), f.angular_velocity.size(), sizeof(double), gzip, out.rows[3]);
+  if (!f.image.empty()) hdf5::pack_row(f.image.data(), f.image.size(), sizeof(std::int32_t), gzip, out.rows[4]);
+  out.packed = true;
+}
+
+void TrajectoryWriter::append(const Frame& f, const PackedFrame& packed) {
   if (!impl_ || !impl_->file_id.valid()) throw DataError("trajectory writer is closed");
   auto& m = *impl_;
   f.validate(m.header, m.file + ": frame " + std::to_string(m.frames));
+  const bool usable = packed.packed && m.gzip > 0 && packed.rows.size() == (m.series.image ? 5u : 4u);
   m.guarded([&] {
     const hsize_t k = m.frames;
-    m.series.write(k, f, m.edges_buffer);
+    m.series.write(k, f, m.edges_buffer, usable ? &packed : nullptr);
     // The frame is complete: commit it, then flush so that a kill from now on keeps it.
     hdf5::flush(m.file_id.get(), m.file);
     m.frames = k + 1;
