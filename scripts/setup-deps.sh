@@ -2,7 +2,7 @@
 # Installs the Debian packages rodflow needs, and only those that are missing.
 # Idempotent and silent when everything is present. Needs root (or sudo) only when installing.
 set -euo pipefail
-packages=(g++ cmake make pkg-config zlib1g-dev libssl-dev libhdf5-dev libeigen3-dev libgsl-dev libceres-dev
+packages=(g++ cmake make pkg-config zlib1g-dev libdeflate-dev libssl-dev libhdf5-dev libeigen3-dev libgsl-dev libceres-dev
           libgtest-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev gnuplot-nox
           liggghts openmpi-bin python3-numpy help2man man-db
           python3-gsd paraview python3-paraview xvfb python3-mdanalysis  # the export readers' tests (docs/export.md)

@@ -21,6 +21,18 @@ rodflow_module(common DEPS nlohmann_json::nlohmann_json OpenSSL::Crypto ZLIB::ZL
 # common/hdf5_io: the typed HDF5 layer under every file format.
 target_include_directories(rodflow_common PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(rodflow_common PUBLIC ${HDF5_LIBRARIES})
+# libdeflate (optional, libdeflate-dev): compresses the trajectory's rows several times faster than
+# zlib at the same level (common/hdf5_chunk.cpp); without it zlib's compress2, as HDF5 does.
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h)
+find_library(LIBDEFLATE_LIBRARY deflate)
+if(LIBDEFLATE_INCLUDE_DIR AND LIBDEFLATE_LIBRARY)
+  target_compile_definitions(rodflow_common PRIVATE RODFLOW_HAVE_LIBDEFLATE=1)
+  target_include_directories(rodflow_common PRIVATE ${LIBDEFLATE_INCLUDE_DIR})
+  target_link_libraries(rodflow_common PUBLIC ${LIBDEFLATE_LIBRARY})
+  message(STATUS "rodflow: trajectory compression with libdeflate (${LIBDEFLATE_LIBRARY})")
+else()
+  message(STATUS "rodflow: libdeflate not found: trajectory compression with zlib")
+endif()
 rodflow_module(geometry DEPS rodflow_common)
 rodflow_module(schema DEPS rodflow_geometry Eigen3::Eigen)
 # physics: the contact law's damping and contact time (used by scene validation and minimal_dem).

@@ -1,8 +1,10 @@
 // Rows packed as HDF5's shuffle and deflate filters store them: the chunk of a gzip-compressed
 // ExtendibleDataset row (hdf5_io.h), so that rows can be compressed on other threads and
-// written with ExtendibleDataset::write_packed_row. The bytes are those HDF5 writes itself (the
-// element bytes shuffled, then zlib's compress2 at the dataset's level); reading them back goes
-// through the dataset's filters as usual.
+// written with ExtendibleDataset::write_packed_row: the element bytes shuffled (as
+// H5Z_filter_shuffle), then a zlib stream at the dataset's level (as H5Z_filter_deflate), made by
+// libdeflate when rodflow is built with it (several times faster than zlib; the same values,
+// compressed bytes of about the same size) else by zlib's compress2 (the bytes HDF5 itself
+// writes). Reading goes through the dataset's filters as usual.
 #pragma once
 #include <cstddef>
 #include <vector>

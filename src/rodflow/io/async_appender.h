@@ -2,7 +2,7 @@
 // dump frame overlaps compressing and writing the previous one (the import's two big costs).
 // With packers > 0 the compression itself runs on that many more threads, several frames at
 // once (TrajectoryWriter::pack), and the writer thread only writes the packed rows in order: the
-// file holds the same values (the same compressed bytes, even).
+// file holds the same values (common/hdf5_chunk.h: compressed by libdeflate when built with it).
 // Only the background thread touches the writer while frames are queued; drain() waits until
 // it is idle, after which the caller may use the writer directly (reopen, update, close).
 // An exception thrown by the writer is rethrown by the next push() or drain().
