@@ -6,6 +6,7 @@
 // (defaults taken because the trajectory lacks a scene key) go to stderr.
 #include <cmath>
 #include <optional>
+#include <span>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/input_file.h"
+#include "rodflow/io/dump_tail.h"
 #include "rodflow/io/liggghts_import.h"
 #include "rodflow/io/memory_trajectory.h"
 #include "rodflow/io/scene_hints.h"
@@ -144,22 +146,47 @@ void register_analyze(CLI::App& root) {
     std::optional<schema::TrajectoryReader> reader;
     io::MemoryTrajectory memory;
     schema::TrajectoryHeader header;
+    std::optional<analysis::CaseAnalysis> a;
     if (dumps) {
-      dump_options.sink = &memory;
       dump_options.warn = [](const std::string& m) { std::fprintf(stderr, "rodflow: %s\n", m.c_str()); };
-      (void)io::import_liggghts(dump_options);
-      header = memory.header();
+      // When the last frame's timestep can be read from the end of the files, the analysis knows
+      // its window before the first frame and takes the frames as the import makes them, on the
+      // threads that parse the next ones; else (or if a timestep goes back) it takes them from memory.
+      const std::optional<std::int64_t> last = io::last_timestep_hint(io::order_by_first_timestep(dump_options.inputs));
+      bool streamed = false;
+      if (last) {
+        io::CallbackSink sink;
+        sink.on_start = [&](const schema::TrajectoryHeader& h) {
+          header = h;
+          const double t_end = h.time_is_step ? static_cast<double>(*last) : static_cast<double>(*last) * h.scene.numbers.at("dt");
+          if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
+          const double times[1] = {t_end};  // infer_case_setup needs the last time only
+          a.emplace(header, std::span<const double>(times, 1), o);
+        };
+        sink.on_frame = [&](const schema::Frame& f) { a->accumulate(f); };
+        dump_options.sink = &sink;
+        (void)io::import_liggghts(dump_options);
+        streamed = !sink.rewound && sink.frames > 0 && sink.last_step == *last;
+        dump_options.output.clear();  // saved already
+        dump_options.warn = [](const std::string&) {};  // shown already
+      }
+      if (!streamed) {
+        a.reset();
+        dump_options.sink = &memory;
+        (void)io::import_liggghts(dump_options);
+        header = memory.header();
+        if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
+        a.emplace(header, memory.times(), o);
+        memory.for_each([&](const schema::Frame& f) { a->accumulate(f); });
+      }
     } else {
       reader.emplace(input);
       header = reader->header();
+      if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
+      a.emplace(header, reader->times(), o);
+      reader->for_each(0, reader->frames(), [&](const schema::Frame& f) { a->accumulate(f); });
     }
-    if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
-    analysis::CaseAnalysis a(header, dumps ? memory.times() : reader->times(), o);
-    if (dumps)
-      memory.for_each([&](const schema::Frame& f) { a.accumulate(f); });
-    else
-      reader->for_each(0, reader->frames(), [&](const schema::Frame& f) { a.accumulate(f); });
-    const analysis::CaseResult r = a.reduce();
+    const analysis::CaseResult r = a->reduce();
     for (const auto& n : r.setup.notices) std::fprintf(stderr, "rodflow: notice: %s\n", n.c_str());
     analysis::write_analysis_file(opt->output, r, header,
                                   {input, command_line(), kVersion, utc_timestamp()});

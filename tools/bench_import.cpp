@@ -15,6 +15,8 @@ void register_bench_import(CLI::App& bench) {
   cmd->add_option("--repeat", opt->repeat, "runs of each measurement (the best is shown)")->check(CLI::PositiveNumber);
   cmd->add_option("--spheres-per-clump", opt->spheres_per_clump, "as for rodflow import liggghts");
   cmd->add_option("--gzip", opt->gzip, "HDF5 gzip level of the full import")->check(CLI::Range(0, 9));
+  cmd->add_option("--threads", opt->threads, "workers, as for rodflow import liggghts (0: one per core)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([opt] { std::fputs(bench::run_import_speed(*opt, command_line()).c_str(), stdout); });
 }
 

@@ -1,6 +1,7 @@
 // `rodflow analyze` on LIGGGHTS dumps: the shipped CS dump analysed directly gives the same analysis
 // file, value for value, as `rodflow import liggghts` then `rodflow analyze` on the trajectory
-// (the frames are the same numbers, in memory instead of through the file); --save-trajectory
+// (the frames are the same numbers, in memory instead of through the file), gzip (frames held)
+// or plain (frames analysed as they come), also when a timestep goes back; --save-trajectory
 // writes the importer's trajectory; a bad dump fails as the import does, leaving no output.
 #include <hdf5.h>
 
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <map>
 
+#include "io/dump_fixtures.h"
 #include "rodflow/common/hdf5_io.h"
 #include "test_util.h"
 
@@ -94,6 +96,42 @@ TEST(AnalyzeDump, ShippedDumpDirectlyEqualsImportThenAnalyze) {
   std::size_t files = 0;
   for (const auto& e : fs::directory_iterator(dir.path())) files += e.is_regular_file() ? 1 : 0;
   EXPECT_EQ(files, 4u);  // no temporary left
+}
+
+std::string read_gz(const fs::path& p) {
+  gzFile f = gzopen(p.c_str(), "rb");
+  std::string text;
+  char buf[1 << 16];
+  for (int n; (n = gzread(f, buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
+  gzclose(f);
+  return text;
+}
+
+// The plain text of the shipped dump: its last frame is read from the end of the file, and the
+// frames are analysed while the rest is parsed; then with its last 10 frames again after it (a
+// restarted run: the timestep goes back, the import replaces those frames) the analysis falls
+// back to the frames held in memory. Both times as import + analyze, exactly.
+TEST(AnalyzeDump, PlainDumpAndATimestepGoingBackEqualImportThenAnalyze) {
+  test::TempDir dir;
+  const std::string text = read_gz(kDump);
+  std::size_t cut = 0;
+  for (int k = 0; k < 40; ++k) cut = text.find("ITEM: TIMESTEP", cut + 1);  // the 41st of 50 frames
+  test::write_file(dir / "plain.txt", text);
+  test::write_file(dir / "restarted.txt", text + text.substr(cut));
+  for (const char* name : {"plain.txt", "restarted.txt"}) {
+    SCOPED_TRACE(name);
+    std::string out;
+    const fs::path dump = dir / name;
+    ASSERT_EQ(test::run_rodflow("import liggghts " + q(dump) + " -o " + q(dir / "t.h5") + " --dt 2e-5", &out), 0) << out;
+    ASSERT_EQ(test::run_rodflow("analyze " + q(dir / "t.h5") + " -o " + q(dir / "via_import.h5"), &out), 0) << out;
+    ASSERT_EQ(test::run_rodflow("analyze " + q(dump) + " --dt 2e-5 -o " + q(dir / "direct.h5"), &out), 0) << out;
+    if (std::string(name) == "restarted.txt") {
+      EXPECT_NE(out.find("goes back"), std::string::npos) << out;  // warned once, not again by the fallback
+      EXPECT_EQ(out.find("goes back"), out.rfind("goes back")) << out;
+    }
+    expect_same_contents(dir / "direct.h5", dir / "via_import.h5");
+    for (const char* f : {"t.h5", "via_import.h5", "direct.h5"}) fs::remove(dir / f);
+  }
 }
 
 TEST(AnalyzeDump, WithoutSaveTrajectoryWritesOnlyTheAnalysis) {

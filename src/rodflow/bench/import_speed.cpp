@@ -38,6 +38,7 @@ bool ImportSpeedOptions::IsValid(std::string* why) const {
   if (inputs.empty()) return fail("inputs must name at least one dump file");
   if (repeat < 1) return fail("repeat must be >= 1");
   if (gzip < 0 || gzip > 9) return fail("gzip must be in 0..9");
+  if (threads < 0) return fail("threads must be >= 0");
   return true;
 }
 
@@ -47,6 +48,7 @@ std::string run_import_speed(const ImportSpeedOptions& opt, const std::string& c
   io::ImportOptions o;
   for (const auto& p : opt.inputs) o.inputs.emplace_back(p);
   o.clumps.spheres_per_clump = opt.spheres_per_clump;
+  o.threads = opt.threads;
   o.dt = 1.0;
   o.warn = [](const std::string&) {};
   o.command_line = command_line;

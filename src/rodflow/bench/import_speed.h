@@ -27,6 +27,7 @@ struct ImportSpeedOptions {
   int repeat = 3;
   int spheres_per_clump = 0;  // as for `rodflow import liggghts`
   int gzip = 1;               // HDF5 gzip level of the full import
+  int threads = 0;            // workers, as `rodflow import liggghts --threads`
   bool IsValid(std::string* why) const;  // the message names the field
 };
 

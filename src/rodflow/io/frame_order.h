@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,28 @@ class FrameSink {
   virtual void start(const schema::TrajectoryHeader& header) = 0;  // before the first frame
   virtual void push(const schema::Frame& frame) = 0;
   virtual void rewind(std::size_t keep) = 0;  // drops the frames from index keep on
+};
+
+// A FrameSink handing the frames to functions as they come (`rodflow analyze` on dumps, analysing
+// while the rest is read); it records a rewind (frames it handed out were replaced) and stops
+// handing frames out from then on.
+class CallbackSink : public FrameSink {
+ public:
+  std::function<void(const schema::TrajectoryHeader&)> on_start;
+  std::function<void(const schema::Frame&)> on_frame;
+  bool rewound = false;
+  std::size_t frames = 0;
+  std::int64_t last_step = 0;
+
+  void start(const schema::TrajectoryHeader& header) override {
+    if (on_start) on_start(header);
+  }
+  void push(const schema::Frame& frame) override {
+    ++frames;
+    last_step = frame.step;
+    if (on_frame && !rewound) on_frame(frame);
+  }
+  void rewind(std::size_t) override { rewound = true; }
 };
 
 // What FrameOrder counts, for the import's summary.
