@@ -12,6 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   rodflow::io::ImportOptions options;
   options.inputs = {input.write(data, size)};
   options.dt = 1e-4;
+  options.threads = 1;  // one worker beside the reader thread: the pipeline's paths, less thread start-up per input
   options.warn = [](const std::string&) {};
   try {
     rodflow::io::import_liggghts(options);
