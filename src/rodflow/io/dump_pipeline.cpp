@@ -42,7 +42,7 @@ DumpPipeline::~DumpPipeline() {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
   }
-  changed_.notify_all();
+  for_workers_.notify_all(), for_reader_.notify_all(), for_consumer_.notify_all();
   reader_.join();
   for (auto& w : workers_) w.join();
 }
@@ -53,12 +53,12 @@ void DumpPipeline::start(Job job) {
     job_ = std::move(job);
     started_ = true;
   }
-  changed_.notify_all();
+  for_workers_.notify_all();
 }
 
 DumpSlot* DumpPipeline::acquire() {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return stopping_ || !free_.empty(); });
+  for_reader_.wait(lock, [&] { return stopping_ || !free_.empty(); });
   if (stopping_) return nullptr;
   DumpSlot* slot = free_.back();
   free_.pop_back();
@@ -77,7 +77,7 @@ void DumpPipeline::publish(DumpSlot* slot) {
     slot->state = slot->end || slot->error ? DumpSlot::State::kDone : DumpSlot::State::kRead;
     order_.push_back(slot);
   }
-  changed_.notify_all();
+  for_workers_.notify_one(), for_consumer_.notify_one();
 }
 
 void DumpPipeline::read_files() {
@@ -120,7 +120,7 @@ void DumpPipeline::work() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     DumpSlot* slot = nullptr;
-    changed_.wait(lock, [&] {
+    for_workers_.wait(lock, [&] {
       if (stopping_) return true;
       if (!started_) return false;
       for (DumpSlot* s : order_)
@@ -136,7 +136,7 @@ void DumpPipeline::work() {
     process(*slot, &job_);
     lock.lock();
     slot->state = DumpSlot::State::kDone;
-    changed_.notify_all();
+    for_consumer_.notify_one();
   }
 }
 
@@ -145,11 +145,11 @@ DumpSlot* DumpPipeline::next() {
   auto release = [&](DumpSlot* s) {
     s->state = DumpSlot::State::kFree;
     free_.push_back(s);
-    changed_.notify_all();
+    for_reader_.notify_one();
   };
   if (held_) release(std::exchange(held_, nullptr));
   for (;;) {
-    changed_.wait(lock, [&] {
+    for_consumer_.wait(lock, [&] {
       if (order_.empty()) return false;
       const DumpSlot::State s = order_.front()->state;
       return s == DumpSlot::State::kDone || (!started_ && s == DumpSlot::State::kRead);

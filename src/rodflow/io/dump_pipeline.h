@@ -82,7 +82,9 @@ class DumpPipeline {
   int threads_ = 1;
   std::vector<std::unique_ptr<DumpSlot>> slots_;
   std::mutex mutex_;
-  std::condition_variable changed_;
+  std::condition_variable for_workers_;   // a frame to parse, start(), stopping
+  std::condition_variable for_reader_;    // a free slot, stopping
+  std::condition_variable for_consumer_;  // the next frame in order is done
   std::deque<DumpSlot*> order_;  // published, in reading order
   std::vector<DumpSlot*> free_;
   DumpSlot* held_ = nullptr;     // handed out by next(), freed at the next call
