@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 #include "rodflow/common/error.h"
 
@@ -91,10 +92,64 @@ bool parse_int(const char* p, const char* q, Int& value) {
   return r.ec == std::errc() && r.ptr == q;
 }
 
+bool is_digit(char c) { return static_cast<unsigned>(c - '0') < 10; }
+
+// The fused fast paths of parse_rows: a field parsed as it is scanned, ending at a blank or at
+// e. They return the end of the field, or nullptr for a field they do not take (the general
+// path then parses it, with its messages). A decimal takes Clinger's fast path exactly as
+// parse_decimal_fast does (the same correctly rounded value); an integer has at most 9 digits
+// (int32) or 18 (int64), so that it cannot overflow.
+const char* scan_decimal(const char* p, const char* e, double& value) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                                      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  bool negative = false;
+  if (*p == '-' || *p == '+') negative = *p++ == '-';
+  std::uint64_t mantissa = 0;
+  const char* start = p;
+  while (p < e && is_digit(*p)) mantissa = 10 * mantissa + static_cast<unsigned>(*p++ - '0');
+  std::ptrdiff_t digits = p - start;
+  int exponent = 0;
+  if (p < e && *p == '.') {
+    const char* fraction = ++p;
+    while (p < e && is_digit(*p)) mantissa = 10 * mantissa + static_cast<unsigned>(*p++ - '0');
+    digits += p - fraction;
+    exponent = -static_cast<int>(p - fraction);
+  }
+  if (digits == 0 || digits > 18) return nullptr;
+  if (p < e && (*p == 'e' || *p == 'E')) {
+    ++p;
+    bool negative_exponent = false;
+    if (p < e && (*p == '-' || *p == '+')) negative_exponent = *p++ == '-';
+    int x = 0, x_digits = 0;
+    for (; p < e && is_digit(*p) && x_digits < 4; ++p, ++x_digits) x = 10 * x + (*p - '0');
+    if (x_digits == 0) return nullptr;
+    exponent += negative_exponent ? -x : x;
+  }
+  if ((p < e && !is_blank(*p)) || mantissa > (std::uint64_t{1} << 53) || exponent < -22 || exponent > 22)
+    return nullptr;
+  const double m = static_cast<double>(mantissa);
+  value = exponent < 0 ? m / kPow10[-exponent] : m * kPow10[exponent];
+  if (negative) value = -value;
+  return p;
+}
+
+template <typename Int>
+const char* scan_int(const char* p, const char* e, Int& value) {
+  constexpr std::ptrdiff_t kMaxDigits = sizeof(Int) >= 8 ? 18 : 9;
+  const bool negative = *p == '-';
+  if (negative) ++p;
+  const char* start = p;
+  std::int64_t v = 0;
+  while (p < e && is_digit(*p)) v = 10 * v + (*p++ - '0');
+  if (p == start || p - start > kMaxDigits || (p < e && !is_blank(*p))) return nullptr;
+  value = static_cast<Int>(negative ? -v : v);
+  return p;
+}
+
 }  // namespace
 
 // The column layout of an ATOMS header: where each label goes.
-struct DumpReader::Columns {
+struct DumpColumns {
   std::string header;  // the labels as written, to reuse the layout across frames
   std::vector<Slot> slots;
   std::vector<std::string> labels;
@@ -116,7 +171,7 @@ struct Labels {
 }  // namespace
 
 DumpReader::DumpReader(const std::filesystem::path& path, WarningSink warn)
-    : lines_(path), warn_(std::move(warn)), columns_(std::make_unique<Columns>()) {}
+    : lines_(path), warn_(std::move(warn)), columns_(std::make_shared<DumpColumns>()) {}
 
 DumpReader::~DumpReader() = default;
 
@@ -287,17 +342,19 @@ bool DumpReader::read_header(DumpFrame& frame) {
       if (!seen_box) fail("ITEM: ATOMS before ITEM: BOX BOUNDS");
       frame.atoms_line = lines_.line_number();
       const std::string_view labels = trim(item.substr(5));
-      Columns& c = *columns_;
-      if (labels != c.header) {
+      if (labels != columns_->header) {  // a new layout; frames in flight keep theirs
+        auto fresh = std::make_shared<DumpColumns>();
         Labels l{split(labels)};
-        const std::string why = layout_columns(l, c.slots, c.scaled, c.unwrapped);
+        const std::string why = layout_columns(l, fresh->slots, fresh->scaled, fresh->unwrapped);
         if (!why.empty()) {
-          c.header.clear();
+          columns_ = std::make_shared<DumpColumns>();
           fail(why);
         }
-        c.header = std::string(labels);
-        c.labels.assign(l.names.begin(), l.names.end());
+        fresh->header = std::string(labels);
+        fresh->labels.assign(l.names.begin(), l.names.end());
+        columns_ = std::move(fresh);
       }
+      const DumpColumns& c = *columns_;
       frame.unwrapped = c.unwrapped;
       frame.has_mol = has_slot(c.slots, Slot::kMol);
       frame.has_image = {has_slot(c.slots, Slot::kIx), has_slot(c.slots, Slot::kIy), has_slot(c.slots, Slot::kIz)};
@@ -340,41 +397,100 @@ bool DumpReader::rows_fit(const DumpFrame& frame, std::uint64_t natoms, std::int
   return false;
 }
 
-// Reads n rows. Returns false when the file ends first (truncated frame, warned).
-bool DumpReader::read_rows(DumpFrame& frame, std::size_t n) {
-  const Columns& c = *columns_;
+namespace {
+
+// A number into its column of the frame (scaled coordinates converted with the box).
+inline void store_double(DumpFrame& frame, Slot s, std::size_t row, double value, const std::array<double, 3>& scale,
+                         const std::array<double, 3>& offset) {
+  const int k = static_cast<int>(s);
+  if (s <= Slot::kZ) {
+    const int a = k - static_cast<int>(Slot::kX);
+    frame.x[3 * row + a] = offset[a] + scale[a] * value;
+  } else if (s <= Slot::kVz) {
+    frame.v[3 * row + (k - static_cast<int>(Slot::kVx))] = value;
+  } else if (s <= Slot::kOz) {
+    frame.omega[3 * row + (k - static_cast<int>(Slot::kOx))] = value;
+  } else if (s <= Slot::kFz) {
+    frame.f[3 * row + (k - static_cast<int>(Slot::kFx))] = value;
+  } else if (s == Slot::kRadius) {
+    frame.radius[row] = value;
+  } else {
+    frame.mass[row] = value;
+  }
+}
+
+// "FILE:LINE: warning: the last frame (...) is truncated (WHAT): dropped".
+std::string truncation_warning(const DumpFrame& frame, std::int64_t line, const std::string& what) {
+  return frame.file + ":" + std::to_string(line) + ": warning: the last frame (timestep " + std::to_string(frame.step) +
+         ", line " + std::to_string(frame.line) + ") is truncated (" + what + "): dropped";
+}
+
+}  // namespace
+
+std::string parse_rows(const FrameRows& rows, DumpFrame& frame) {
+  const DumpColumns& c = *rows.columns;
   const std::size_t ncol = c.slots.size();
   const Slot* slots = c.slots.data();
+  const std::size_t n = frame.id.size();
   std::array<double, 3> scale{}, offset{};
   for (int a = 0; a < 3; ++a) {
     scale[a] = c.scaled[a] ? frame.hi[a] - frame.lo[a] : 1.0;
     offset[a] = c.scaled[a] ? frame.lo[a] : 0.0;
   }
-  std::string_view line;
-  for (std::size_t row = 0; row < n; ++row) {
-    if (!read_line(line)) {
-      truncated(&frame, std::to_string(row) + " of " + std::to_string(n) + " rows");
-      return false;
-    }
-    if (starts_with(line, "ITEM:"))
+  const char* text = rows.text.data();
+  const char* text_end = text + rows.text.size();
+  std::int64_t line_number = frame.atoms_line;
+  auto fail = [&](const std::string& what) {
+    throw DataError(frame.file + ":" + std::to_string(line_number) + ": " + what);
+  };
+  for (std::size_t row = 0; row < rows.lines; ++row) {
+    ++line_number;
+    const char* p = text;
+    const char* nl = static_cast<const char*>(std::memchr(text, '\n', static_cast<std::size_t>(text_end - text)));
+    const char* e = nl ? nl : text_end;
+    text = nl ? nl + 1 : text_end;
+    if (nl && e > p && e[-1] == '\r') --e;  // as LineReader::next hands out lines
+    const bool cut = row + 1 == rows.lines && rows.last_without_newline;  // the file ends inside this row
+    if (starts_with(std::string_view(p, static_cast<std::size_t>(e - p)), "ITEM:"))
       fail("atom count disagrees with the rows: NUMBER OF ATOMS is " + std::to_string(n) + " but the ATOMS block has " +
            std::to_string(row) + " rows");
-    const char* p = line.data();
-    const char* e = p + line.size();
     for (std::size_t col = 0; col < ncol; ++col) {
       while (p < e && is_blank(*p)) ++p;
       if (p == e) {
-        if (!lines_.ended_with_newline()) {
-          truncated(&frame, "the last row is cut short");
-          return false;
-        }
+        if (cut) return truncation_warning(frame, line_number, "the last row is cut short");
         fail("row has " + std::to_string(col) + " fields, the ATOMS header names " + std::to_string(ncol));
+      }
+      const Slot s = slots[col];
+      double value = 0.0;
+      const char* fast = nullptr;
+      switch (s) {
+        case Slot::kSkip:
+          break;
+        case Slot::kId:
+          fast = scan_int(p, e, frame.id[row]);
+          break;
+        case Slot::kType:
+          fast = scan_int(p, e, frame.type[row]);
+          break;
+        case Slot::kMol:
+          fast = scan_int(p, e, frame.mol[row]);
+          break;
+        case Slot::kIx:
+        case Slot::kIy:
+        case Slot::kIz:
+          fast = scan_int(p, e, frame.image[3 * row + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
+          break;
+        default:
+          fast = scan_decimal(p, e, value);
+          if (fast) store_double(frame, s, row, value, scale, offset);
+      }
+      if (fast) {
+        p = fast;
+        continue;
       }
       const char* q = p;
       while (q < e && !is_blank(*q)) ++q;
-      const Slot s = slots[col];
       bool ok = true;
-      double value = 0.0;
       switch (s) {
         case Slot::kSkip:
           break;
@@ -397,28 +513,11 @@ bool DumpReader::read_rows(DumpFrame& frame, std::size_t n) {
           if (ok && !std::isfinite(value))
             fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") is " + std::string(p, q) +
                  ": not a finite number");
-          const int k = static_cast<int>(s);
-          if (s <= Slot::kZ) {
-            const int a = k - static_cast<int>(Slot::kX);
-            frame.x[3 * row + a] = offset[a] + scale[a] * value;
-          } else if (s <= Slot::kVz) {
-            frame.v[3 * row + (k - static_cast<int>(Slot::kVx))] = value;
-          } else if (s <= Slot::kOz) {
-            frame.omega[3 * row + (k - static_cast<int>(Slot::kOx))] = value;
-          } else if (s <= Slot::kFz) {
-            frame.f[3 * row + (k - static_cast<int>(Slot::kFx))] = value;
-          } else if (s == Slot::kRadius) {
-            frame.radius[row] = value;
-          } else {
-            frame.mass[row] = value;
-          }
+          store_double(frame, s, row, value, scale, offset);
         }
       }
       if (!ok) {
-        if (q == e && !lines_.ended_with_newline()) {
-          truncated(&frame, "the last row is cut short");
-          return false;
-        }
+        if (q == e && cut) return truncation_warning(frame, line_number, "the last row is cut short");
         fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") '" + std::string(p, q).substr(0, 40) +
              "' is not a number of the expected kind");
       }
@@ -427,22 +526,52 @@ bool DumpReader::read_rows(DumpFrame& frame, std::size_t n) {
     while (p < e && is_blank(*p)) ++p;
     if (p != e) fail("row has more fields than the " + std::to_string(ncol) + " the ATOMS header names");
   }
-  return true;
+  if (rows.lines < n)
+    return truncation_warning(frame, rows.end_line, std::to_string(rows.lines) + " of " + std::to_string(n) + " rows");
+  return "";
 }
 
-bool DumpReader::next(DumpFrame& frame) {
+bool DumpReader::next_rows(DumpFrame& frame, FrameRows& rows) {
   if (!read_header(frame)) {
     if (frames_ == 0 && dropped_ == 0 && lines_.bytes() == 0) throw DataError(lines_.path() + ":1: empty file");
     if (frames_ == 0 && dropped_ == 0)
       fail("no frame: the file holds no 'ITEM: TIMESTEP'");
     return false;
   }
-  if (!read_rows(frame, frame.id.size())) return false;
-  ++frames_;
-  last_atoms_ = frame.atoms();
-  last_step_ = frame.step;
-  last_line_ = frame.line;
+  rows.text.clear();
+  rows.columns = columns_;
+  rows.lines = lines_.take_lines(frame.id.size(), rows.text);
+  rows.last_without_newline = rows.lines > 0 && !lines_.ended_with_newline();
+  rows.end_line = lines_.line_number();
+  if (rows.lines == frame.id.size()) {
+    ++frames_;
+    last_atoms_ = frame.atoms();
+    last_step_ = frame.step;
+    last_line_ = frame.line;
+  }
   return true;
+}
+
+bool DumpReader::next(DumpFrame& frame) {
+  for (;;) {
+    if (!next_rows(frame, rows_)) return false;
+    const std::string truncated = parse_rows(rows_, frame);
+    if (truncated.empty()) return true;
+    ++dropped_;
+    if (warn_) warn_(truncated);
+    // The file ended inside the frame: nothing follows.
+  }
+}
+
+bool is_dump_file(const std::filesystem::path& path) {
+  try {
+    LineReader lines(path, 4096);
+    std::string_view line;
+    while (lines.next(line) && lines.line_number() < 64)
+      if (!trim(line).empty()) return starts_with(trim(line), "ITEM:");
+  } catch (const DataError&) {
+  }
+  return false;
 }
 
 std::int64_t read_first_timestep(const std::filesystem::path& path) {
