@@ -46,6 +46,27 @@ class TempDir {
   std::filesystem::path path_;
 };
 
+// An environment variable set for a scope (the child processes of run_rodflow inherit it), and
+// its earlier value, or its absence, restored at scope exit.
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) {
+    if (const char* v = std::getenv(name)) saved_ = v, had_ = true;
+    setenv(name, value.c_str(), 1);
+  }
+  ~ScopedEnv() {
+    if (had_) setenv(name_, saved_.c_str(), 1);
+    else unsetenv(name_);
+  }
+  ScopedEnv(const ScopedEnv&) = delete;
+  ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+ private:
+  const char* name_;
+  std::string saved_;
+  bool had_ = false;
+};
+
 // Runs the rodflow binary with arguments; returns its exit code; stdout+stderr in *output.
 inline int run_rodflow(const std::string& args, std::string* output = nullptr) {
   std::string cmd = "'";  // appended piecewise: GCC 12 warns (-Wrestrict, a false positive) on chained +

@@ -537,6 +537,8 @@ TEST(Reproduce, LiggghtsCaseRunsOnTwoRanksUnderMpirunImportsAndReportsItsEngineA
   if (const std::string why = test::why_no_liggghts_on_two_ranks(); !why.empty())
     GTEST_SKIP() << why << ": the LIGGGHTS case of a campaign is not checked";
   TempDir dir;
+  // The stated default rates: not a rate cached by a `rodflow bench dem` run on this machine.
+  const test::ScopedEnv cache("XDG_CACHE_HOME", (dir / "cache").string());
   write(dir / "tiny.toml", liggghts_manifest());
   std::string out;
   // Before it runs: the LIGGGHTS case listed with its engine and ranks, at the stated default rate.
