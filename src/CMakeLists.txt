@@ -53,10 +53,11 @@ rodflow_module(run DEPS rodflow_common rodflow_schema rodflow_scene minimal_dem)
 # export: trajectories for viewers and other codes (XDMF for ParaView, GSD, LAMMPS dump; docs/export.md).
 rodflow_module(export DEPS rodflow_common rodflow_schema rodflow_analysis nlohmann_json::nlohmann_json)
 rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io rodflow_report tomlplusplus::tomlplusplus)
+rodflow_module(pipeline DEPS rodflow_io rodflow_analysis)
 
 add_library(rodflow_core INTERFACE)
 target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_physics rodflow_schema rodflow_scene rodflow_io rodflow_stats
-                      rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_bench rodflow_run rodflow_export)
+                      rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_pipeline rodflow_bench rodflow_run rodflow_export)
 
 # --- install (docs/install.md): every module library and its headers, rodflow_core as rodflow::core.
 add_library(rodflow::core ALIAS rodflow_core)

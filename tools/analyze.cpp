@@ -1,12 +1,11 @@
-// rodflow analyze TRAJ -o OUT.h5 (or DUMP... -o OUT.h5: LIGGGHTS dumps imported in memory by the
-// importer's pipeline, io/liggghts_import.h, no trajectory file unless --save-trajectory): the
-// per-case analysis (analysis/case_analysis.h) of one trajectory into the analysis file of docs/analysis-file.md (atomic), optional CSV tables, and a one-line
-// summary (or JSON) with the global S, theta_bar, k, the number of usable slices and the drift
-// test's summary (analysis/drift_test.h). Notices
-// (defaults taken because the trajectory lacks a scene key) go to stderr.
+// rodflow analyze TRAJ -o OUT.h5 (or DUMP... -o OUT.h5: LIGGGHTS dumps imported in memory, no
+// trajectory file unless --save-trajectory): the per-case analysis of one case's frames
+// (pipeline/case_input.h) into the analysis file of docs/analysis-file.md (atomic), optional CSV
+// tables, and a one-line summary (or JSON) with the global S, theta_bar, k, the number of usable
+// slices and the drift test's summary (analysis/drift_test.h). Notices (defaults taken because
+// the trajectory lacks a scene key) go to stderr.
 #include <cmath>
 #include <optional>
-#include <span>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -18,10 +17,8 @@
 #include "rodflow/common/clock.h"
 #include "rodflow/common/error.h"
 #include "rodflow/common/input_file.h"
-#include "rodflow/io/dump_tail.h"
 #include "rodflow/io/liggghts_import.h"
-#include "rodflow/io/memory_trajectory.h"
-#include "rodflow/io/scene_hints.h"
+#include "rodflow/pipeline/case_input.h"
 #include "rodflow/scene/scene.h"
 #include "rodflow/schema/h5md_file.h"
 #include "rodflow/version.h"
@@ -142,51 +139,17 @@ void register_analyze(CLI::App& root) {
     if (!opt->save_trajectory.empty()) prepare_output_directory(opt->save_trajectory, notice_line);
     const OutputLock lock(opt->output);  // one writer per output, from the start of the run
     if (!opt->scene.empty()) (void)scene::load_file(opt->scene);  // validated exactly as simulate validates it
-    // The frames: from the trajectory file, or imported from the dumps in memory.
-    std::optional<schema::TrajectoryReader> reader;
-    io::MemoryTrajectory memory;
-    schema::TrajectoryHeader header;
-    std::optional<analysis::CaseAnalysis> a;
+    pipeline::CaseInput in;
     if (dumps) {
       dump_options.warn = [](const std::string& m) { std::fprintf(stderr, "rodflow: %s\n", m.c_str()); };
-      // When the last frame's timestep can be read from the end of the files, the analysis knows
-      // its window before the first frame and takes the frames as the import makes them, on the
-      // threads that parse the next ones; else (or if a timestep goes back) it takes them from memory.
-      const std::optional<std::int64_t> last = io::last_timestep_hint(io::order_by_first_timestep(dump_options.inputs));
-      bool streamed = false;
-      if (last) {
-        io::CallbackSink sink;
-        sink.on_start = [&](const schema::TrajectoryHeader& h) {
-          header = h;
-          const double t_end = h.time_is_step ? static_cast<double>(*last) : static_cast<double>(*last) * h.scene.numbers.at("dt");
-          if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
-          const double times[1] = {t_end};  // infer_case_setup needs the last time only
-          a.emplace(header, std::span<const double>(times, 1), o);
-        };
-        sink.on_frame = [&](const schema::Frame& f) { a->accumulate(f); };
-        dump_options.sink = &sink;
-        (void)io::import_liggghts(dump_options);
-        streamed = !sink.rewound && sink.frames > 0 && sink.last_step == *last;
-        dump_options.output.clear();  // saved already
-        dump_options.warn = [](const std::string&) {};  // shown already
-      }
-      if (!streamed) {
-        a.reset();
-        dump_options.sink = &memory;
-        (void)io::import_liggghts(dump_options);
-        header = memory.header();
-        if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
-        a.emplace(header, memory.times(), o);
-        memory.for_each([&](const schema::Frame& f) { a->accumulate(f); });
-      }
+      in.dumps = dump_options;
     } else {
-      reader.emplace(input);
-      header = reader->header();
-      if (!opt->scene.empty()) io::apply_scene_file(opt->scene, header.scene);
-      a.emplace(header, reader->times(), o);
-      reader->for_each(0, reader->frames(), [&](const schema::Frame& f) { a->accumulate(f); });
+      in.trajectory = input;
     }
-    const analysis::CaseResult r = a->reduce();
+    in.scene = opt->scene;
+    const pipeline::CaseOutcome outcome = pipeline::analyze_case(in, o);
+    const analysis::CaseResult& r = outcome.result;
+    const schema::TrajectoryHeader& header = outcome.header;
     for (const auto& n : r.setup.notices) std::fprintf(stderr, "rodflow: notice: %s\n", n.c_str());
     analysis::write_analysis_file(opt->output, r, header,
                                   {input, command_line(), kVersion, utc_timestamp()});

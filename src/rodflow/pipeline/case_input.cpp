@@ -1,0 +1,74 @@
+// The per-case analysis of a trajectory file or of LIGGGHTS dumps (see case_input.h).
+#include "rodflow/pipeline/case_input.h"
+
+#include <cstdint>
+#include <span>
+
+#include "rodflow/io/dump_tail.h"
+#include "rodflow/io/frame_order.h"
+#include "rodflow/io/memory_trajectory.h"
+#include "rodflow/io/scene_hints.h"
+
+namespace rodflow::pipeline {
+namespace {
+
+void apply_scene(const std::filesystem::path& scene, schema::TrajectoryHeader& header) {
+  if (!scene.empty()) io::apply_scene_file(scene, header.scene);
+}
+
+// Streamed: each frame analysed as the import finishes it. Empty when the frames cannot be
+// streamed (the last timestep unknown, or a timestep going back during the read).
+std::optional<CaseOutcome> streamed(io::ImportOptions dumps, const std::filesystem::path& scene,
+                                    const analysis::AnalysisOptions& options) {
+  const std::optional<std::int64_t> last = io::last_timestep_hint(io::order_by_first_timestep(dumps.inputs));
+  if (!last) return std::nullopt;
+  CaseOutcome out;
+  std::optional<analysis::CaseAnalysis> a;
+  io::CallbackSink sink;
+  sink.on_start = [&](const schema::TrajectoryHeader& h) {
+    out.header = h;
+    const double t_end = h.time_is_step ? static_cast<double>(*last) : static_cast<double>(*last) * h.scene.numbers.at("dt");
+    apply_scene(scene, out.header);
+    const double times[1] = {t_end};  // infer_case_setup needs the last time only
+    a.emplace(out.header, std::span<const double>(times, 1), options);
+  };
+  sink.on_frame = [&](const schema::Frame& f) { a->accumulate(f); };
+  dumps.sink = &sink;
+  (void)io::import_liggghts(dumps);
+  if (sink.rewound || sink.frames == 0 || sink.last_step != *last) return std::nullopt;
+  out.result = a->reduce();
+  return out;
+}
+
+}  // namespace
+
+CaseOutcome analyze_case(const CaseInput& input, const analysis::AnalysisOptions& options) {
+  CaseOutcome out;
+  if (input.dumps) {
+    io::ImportOptions dumps = *input.dumps;
+    if (std::optional<CaseOutcome> s = streamed(dumps, input.scene, options)) return std::move(*s);
+    // From memory. The streamed attempt has written the trajectory and shown the warnings.
+    if (io::last_timestep_hint(io::order_by_first_timestep(dumps.inputs))) {
+      dumps.output.clear();
+      dumps.warn = [](const std::string&) {};
+    }
+    io::MemoryTrajectory memory;
+    dumps.sink = &memory;
+    (void)io::import_liggghts(dumps);
+    out.header = memory.header();
+    apply_scene(input.scene, out.header);
+    analysis::CaseAnalysis a(out.header, memory.times(), options);
+    memory.for_each([&](const schema::Frame& f) { a.accumulate(f); });
+    out.result = a.reduce();
+    return out;
+  }
+  schema::TrajectoryReader reader(input.trajectory.string());
+  out.header = reader.header();
+  apply_scene(input.scene, out.header);
+  analysis::CaseAnalysis a(out.header, reader.times(), options);
+  reader.for_each(0, reader.frames(), [&](const schema::Frame& f) { a.accumulate(f); });
+  out.result = a.reduce();
+  return out;
+}
+
+}  // namespace rodflow::pipeline
