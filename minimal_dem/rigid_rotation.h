@@ -20,8 +20,13 @@ inline double cos_series(double h2) {
   return 1 - h2 * 0.5 * (1 - h2 * (1.0 / 12) * (1 - h2 * (1.0 / 30) * (1 - h2 * (1.0 / 56))));
 }
 
-// q times the rotation by angle about the body x axis, (cos h, sin h, 0, 0) with h = angle/2:
-// the quaternion product with the zero terms left out.
+// q times the rotation (c, s, 0, 0) about the body x axis, c = cos h, s = sin h: the quaternion
+// product with the zero terms left out.
+inline Quat times_x_rotation(Quat q, double s, double c) {
+  return {q.w * c - q.x * s, q.w * s + q.x * c, q.y * c + q.z * s, q.z * c - q.y * s};
+}
+
+// q times the rotation by angle about the body x axis, h = angle/2.
 inline Quat times_x_rotation(Quat q, double angle) {
   const double h = 0.5 * angle, h2 = h * h;
   double s, c;
@@ -32,7 +37,7 @@ inline Quat times_x_rotation(Quat q, double angle) {
     s = std::sin(h);
     c = std::cos(h);
   }
-  return {q.w * c - q.x * s, q.w * s + q.x * c, q.y * c + q.z * s, q.z * c - q.y * s};
+  return times_x_rotation(q, s, c);
 }
 
 // Unit quaternion q(1 + eps), renormalised: one Newton step for 1/sqrt(|q|^2) while |eps| is
@@ -96,9 +101,7 @@ inline void free_rotor_block(Quat* q, const Vec3* L, const double* inv_ia, const
     const Vec3 a = body_x(qk);
     const double angle = (ia[k] - ip[k]) * dot(Lk, a) * dt, ha = 0.5 * angle, ha2 = ha * ha;
     const double sa = ha * sinc_series(ha2), ca = cos_series(ha2);
-    const Quat p = space * qk;
-    const Quat r{p.w * ca - p.x * sa, p.w * sa + p.x * ca, p.y * ca + p.z * sa, p.z * ca - p.y * sa};
-    const Quat o = renormalised(r);
+    const Quat o = renormalised(times_x_rotation(space * qk, sa, ca));
     ow[k] = o.w, ox[k] = o.x, oy[k] = o.y, oz[k] = o.z;
     other[k] = l2 == 0 || !(h2 < kSeriesMaxH2) || !(ha2 < kSeriesMaxH2);
   }

@@ -16,18 +16,16 @@ void apply_scene(const std::filesystem::path& scene, schema::TrajectoryHeader& h
   if (!scene.empty()) io::apply_scene_file(scene, header.scene);
 }
 
-// Streamed: each frame analysed as the import finishes it. Empty when the frames cannot be
-// streamed (the last timestep unknown, or a timestep going back during the read).
-std::optional<CaseOutcome> streamed(io::ImportOptions dumps, const std::filesystem::path& scene,
+// Streamed: each frame analysed as the import finishes it, up to the last timestep `last`. Empty
+// when a timestep goes back during the read (or the frames do not end at `last`).
+std::optional<CaseOutcome> streamed(io::ImportOptions dumps, std::int64_t last, const std::filesystem::path& scene,
                                     const analysis::AnalysisOptions& options) {
-  const std::optional<std::int64_t> last = io::last_timestep_hint(io::order_by_first_timestep(dumps.inputs));
-  if (!last) return std::nullopt;
   CaseOutcome out;
   std::optional<analysis::CaseAnalysis> a;
   io::CallbackSink sink;
   sink.on_start = [&](const schema::TrajectoryHeader& h) {
     out.header = h;
-    const double t_end = h.time_is_step ? static_cast<double>(*last) : static_cast<double>(*last) * h.scene.numbers.at("dt");
+    const double t_end = h.time_is_step ? static_cast<double>(last) : static_cast<double>(last) * h.scene.numbers.at("dt");
     apply_scene(scene, out.header);
     const double times[1] = {t_end};  // infer_case_setup needs the last time only
     a.emplace(out.header, std::span<const double>(times, 1), options);
@@ -35,7 +33,7 @@ std::optional<CaseOutcome> streamed(io::ImportOptions dumps, const std::filesyst
   sink.on_frame = [&](const schema::Frame& f) { a->accumulate(f); };
   dumps.sink = &sink;
   (void)io::import_liggghts(dumps);
-  if (sink.rewound || sink.frames == 0 || sink.last_step != *last) return std::nullopt;
+  if (sink.rewound || sink.frames == 0 || sink.last_step != last) return std::nullopt;
   out.result = a->reduce();
   return out;
 }
@@ -46,9 +44,9 @@ CaseOutcome analyze_case(const CaseInput& input, const analysis::AnalysisOptions
   CaseOutcome out;
   if (input.dumps) {
     io::ImportOptions dumps = *input.dumps;
-    if (std::optional<CaseOutcome> s = streamed(dumps, input.scene, options)) return std::move(*s);
-    // From memory. The streamed attempt has written the trajectory and shown the warnings.
-    if (io::last_timestep_hint(io::order_by_first_timestep(dumps.inputs))) {
+    if (const std::optional<std::int64_t> last = io::last_timestep_hint(io::order_by_first_timestep(dumps.inputs))) {
+      if (std::optional<CaseOutcome> s = streamed(dumps, *last, input.scene, options)) return std::move(*s);
+      // From memory. The streamed attempt has written the trajectory and shown the warnings.
       dumps.output.clear();
       dumps.warn = [](const std::string&) {};
     }
