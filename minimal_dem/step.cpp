@@ -5,10 +5,12 @@
 // grain sphere (contact_forces.cpp); per body the sums, gravity and the second half-kick.
 //
 // Synchronisation: two barriers per step, after the positions and after the pair forces (plus
-// the rebuild's, when there is one). Everything else needs none: a thread kicks, moves and sums
-// the same bodies every step (the same static split), and the walls are moved and summed by the
-// primary thread alone. The largest displacement and overlap are reduced through one slot per
-// thread, read by every thread after the barrier, so that every thread takes the same decisions.
+// the rebuild's, when there is one); a team of one thread skips them (libgomp's barrier makes a
+// futex call even then: about 1 us, 4% of a 1500-sphere step). Everything else needs none: a
+// thread kicks, moves and sums the same bodies every step (the same static split), and the
+// walls are moved and summed by the primary thread alone. The largest displacement and overlap
+// are reduced through one slot per thread, read by every thread after the barrier, so that
+// every thread takes the same decisions.
 // The team size (one thread or all) is chosen per run of steps by timing them (thread_team.h).
 #include "minimal_dem/system.h"
 
@@ -138,7 +140,9 @@ std::int64_t System::run_team(std::int64_t count, int threads) {
         for (int b = b0; b < b1; ++b) moved2 = std::max(moved2, finite_or_huge(place_body(b)));
       }
       slot[me].moved2 = moved2;
+      if (threads > 1) {
 #pragma omp barrier
+      }
       // Every thread takes the same decisions from the same values.
       double moved = wall_moved2;
       for (const ThreadMax& t : slot) moved = std::max(moved, t.moved2);
@@ -170,7 +174,9 @@ std::int64_t System::run_team(std::int64_t count, int threads) {
       double overlap = 0;
       for (int i = row_split_[me]; i < row_split_[me + 1]; ++i) overlap = std::max(overlap, pair_row(i, fresh));
       slot[me].overlap = overlap;
+      if (threads > 1) {
 #pragma omp barrier
+      }
       overlap = 0;
       for (const ThreadMax& t : slot) overlap = std::max(overlap, t.overlap);
       // Per-body sums, gravity and the second half-kick.
