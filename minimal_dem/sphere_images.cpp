@@ -30,6 +30,7 @@ double System::place_body(int b) {
   Vec3* x = sx_.data();
   SphereKin* k = kin_.data();
   double d2max = 0;
+  bool nan = false;  // a NaN is reported, not missed (kept apart: the max stays branch-free)
   for (int s = first; s < last; ++s) {
     if (clumps_) {
       const Vec3 l = offset[s] * a;
@@ -43,10 +44,11 @@ double System::place_body(int b) {
     if (continued) {
       const Vec3 d = x[s] - ref[s];
       const double d2 = dot(d, d);
-      d2max = d2 > d2max || d2 != d2 ? d2 : d2max;  // a NaN wins (it is reported, not missed)
+      d2max = d2 > d2max ? d2 : d2max;
+      nan |= d2 != d2;
     }
   }
-  return d2max;
+  return nan ? std::nan("") : d2max;
 }
 
 void System::follow_wrap(int b, const std::array<int, 3>& image_before) {
