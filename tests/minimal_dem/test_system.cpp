@@ -1,7 +1,7 @@
 // The engine (minimal_dem/system.h) against analytic answers: torque-free precession of a
 // symmetric clump, a sphere rolling or sliding down a rough incline, an elastic frictionless
 // clump gas in a periodic box (energy and momentum), a settled column (wall load = weight),
-// and results that do not depend on the thread count.
+// results that do not depend on the thread count, and a non-finite position reported at its step.
 #include "minimal_dem/system.h"
 
 #include <omp.h>
@@ -295,6 +295,20 @@ TEST(System, SkinGuardFlagsAStaleVerletList) {
   EXPECT_NEAR(g.first_step_bound, step_move, kRoundOff);
   EXPECT_NEAR(g.worst_displacement, k * step_move, kPathRoundOff);
   EXPECT_THROW(sys.set_neighbor_check_every(0), rodflow::UsageError);
+}
+
+TEST(System, ANonFinitePositionStopsTheRunAtItsStep) {
+  // A NaN velocity (what a blown-up contact leaves) makes the body's position NaN at the first
+  // drift: the displacement check of that step reports it, instead of a maximum that skips NaN.
+  dem::Setup setup = custom_setup(custom(kFastSpheres));
+  setup.bodies[1].velocity.x = std::nan("");
+  System sys(setup);
+  try {
+    sys.run(3);
+    ADD_FAILURE() << "no error";
+  } catch (const DataError& e) {
+    EXPECT_STREQ(e.what(), "minimal_dem: non-finite sphere position at step 1");
+  }
 }
 
 TEST(System, GravityChangeIsBookedInTheLedger) {
