@@ -9,6 +9,15 @@
 
 #include "minimal_dem/vec3.h"
 
+// The next loop's iterations are independent (for the vectorizer).
+#if defined(__clang__)
+#define RODFLOW_INDEPENDENT_ITERATIONS _Pragma("clang loop vectorize(enable)")
+#elif defined(__GNUC__)
+#define RODFLOW_INDEPENDENT_ITERATIONS _Pragma("GCC ivdep")
+#else
+#define RODFLOW_INDEPENDENT_ITERATIONS
+#endif
+
 namespace rodflow::dem {
 
 // sin(h)/h and cos(h) from h^2, by their Taylor series, for h^2 < 1e-4 (every step of a run:
@@ -42,10 +51,12 @@ inline Quat times_x_rotation(Quat q, double angle) {
 
 // Unit quaternion q(1 + eps), renormalised: one Newton step for 1/sqrt(|q|^2) while |eps| is
 // at round-off level (error O(eps^2)), the exact division otherwise.
+inline constexpr double kNewtonMaxEps = 1e-8;
+inline double norm2(Quat q) { return q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z; }
+inline Quat scaled(Quat q, double f) { return {q.w * f, q.x * f, q.y * f, q.z * f}; }
 inline Quat renormalised(Quat q) {
-  const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-  const double f = std::abs(n2 - 1) < 1e-8 ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2);
-  return {q.w * f, q.x * f, q.y * f, q.z * f};
+  const double n2 = norm2(q);
+  return scaled(q, std::abs(n2 - 1) < kNewtonMaxEps ? 1.5 - 0.5 * n2 : 1.0 / std::sqrt(n2));
 }
 
 // Free rotation of an axisymmetric rigid body over dt, exact: with L fixed in space and axis a,
@@ -73,10 +84,13 @@ inline Quat free_rotor(Quat q, Vec3 L, double inv_ia, double inv_ip, double dt) 
 }
 
 // free_rotor for n <= kRotorBlock bodies at once, q[k] <- free_rotor(q[k], L[k], ...): the
-// series branch for all of them as one loop over lanes of plain arrays (which the compiler
-// turns into vector instructions), then the scalar free_rotor again for every body that needs
-// another branch (L = 0, or an angle beyond the series' range). Each lane does the scalar
-// code's operations in the same order: the same results, bit for bit.
+// series branch and the Newton renormalisation for all of them as one loop over lanes of plain
+// arrays, without a branch (so that the compiler turns it into vector instructions: a sqrt in
+// the loop kept it scalar), then the scalar free_rotor again for every body that needs another
+// branch (L = 0, an angle beyond the series' range, |q|^2 - 1 beyond round-off). Each lane does
+// the scalar code's operations in the same order; the vector code may fuse other multiply-adds
+// than the scalar one, so the two paths agree to round-off, and a body takes the same path
+// whatever the thread count.
 inline constexpr int kRotorBlock = 16;
 inline void free_rotor_block(Quat* q, const Vec3* L, const double* inv_ia, const double* inv_ip, int n, double dt) {
   alignas(64) double w[kRotorBlock], x[kRotorBlock], y[kRotorBlock], z[kRotorBlock];
@@ -91,7 +105,9 @@ inline void free_rotor_block(Quat* q, const Vec3* L, const double* inv_ia, const
   }
   // Always every lane: each body goes through the same vector instructions whatever n is (a
   // loop of n iterations would leave a remainder to other code, which may fuse differently).
-#pragma omp simd
+  // Marked as free of dependences rather than `omp simd`: GCC 12 leaves the loop scalar under
+  // `omp simd` ("no vectype") and vectorizes it, 8 lanes at a time, as a plain loop.
+  RODFLOW_INDEPENDENT_ITERATIONS
   for (int k = 0; k < kRotorBlock; ++k) {
     const Quat qk{w[k], x[k], y[k], z[k]};
     const Vec3 Lk{lx[k], ly[k], lz[k]};
@@ -101,9 +117,11 @@ inline void free_rotor_block(Quat* q, const Vec3* L, const double* inv_ia, const
     const Vec3 a = body_x(qk);
     const double angle = (ia[k] - ip[k]) * dot(Lk, a) * dt, ha = 0.5 * angle, ha2 = ha * ha;
     const double sa = ha * sinc_series(ha2), ca = cos_series(ha2);
-    const Quat o = renormalised(times_x_rotation(space * qk, sa, ca));
+    const Quat r = times_x_rotation(space * qk, sa, ca);
+    const double n2 = norm2(r);
+    const Quat o = scaled(r, 1.5 - 0.5 * n2);
     ow[k] = o.w, ox[k] = o.x, oy[k] = o.y, oz[k] = o.z;
-    other[k] = l2 == 0 || !(h2 < kSeriesMaxH2) || !(ha2 < kSeriesMaxH2);
+    other[k] = (l2 == 0) | !(h2 < kSeriesMaxH2) | !(ha2 < kSeriesMaxH2) | !(std::abs(n2 - 1) < kNewtonMaxEps);
   }
   for (int k = 0; k < n; ++k) q[k] = other[k] ? free_rotor(q[k], L[k], inv_ia[k], inv_ip[k], dt) : Quat{ow[k], ox[k], oy[k], oz[k]};
 }
