@@ -171,8 +171,7 @@ std::int64_t System::run_team(std::int64_t count, int threads) {
       // neighbours of higher index are wall spheres, which do not touch).
       // Each thread takes a contiguous range of rows with an equal share of the work
       // (split_rows): rows of low index hold more pairs (the half list keeps j > i).
-      double overlap = 0;
-      for (int i = row_split_[me]; i < row_split_[me + 1]; ++i) overlap = std::max(overlap, pair_row(i, fresh));
+      double overlap = pair_rows(row_split_[me], row_split_[me + 1], fresh);
       slot[me].overlap = overlap;
       if (threads > 1) {
 #pragma omp barrier

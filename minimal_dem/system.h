@@ -191,7 +191,8 @@ class System {
   }
   std::int64_t run_team(std::int64_t count, int threads);  // `count` steps on a team of `threads`
   void split_rows(int threads);  // row_split_: the grain rows in `threads` ranges of equal work
-  double pair_row(int i, bool fresh);  // forces of the pairs of row i and the planes; max overlap
+  // Forces of the pairs of rows [first, last) and of the planes on their spheres; max overlap.
+  double pair_rows(int first, int last, bool fresh);
   void sum_body(int b);
   void sum_walls();
   // z acceleration of a wall free in z: the grains' force plus its weight, or minus its
