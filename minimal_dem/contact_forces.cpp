@@ -116,23 +116,31 @@ double System::pair_rows(int first, int last, bool fresh) {
   return overlap;
 }
 
-void System::sum_body(int b) {
-  // Every term is a torque about the body's centre already (pair_row): the body's spheres and
+void System::sum_bodies(int first_body, int last_body, bool kick) {
+  // Every term is a torque about the body's centre already (pair_rows): the body's spheres and
   // their j sides are each one contiguous range.
   const int* trs = nlist_.tr_start().data();
   const JSide* js = jside_.data();
-  Vec3 F = mass_[b] * setup_.gravity, T;
-  const int first = first_sphere_[b], last = first + sphere_count_[b];
-  for (int s = first; s < last; ++s) {
-    F += sf_[s];
-    T += st_[s];
+  const Vec3 g = setup_.gravity;
+  const double h = 0.5 * dt_;
+  for (int b = first_body; b < last_body; ++b) {
+    Vec3 F = mass_[b] * g, T;
+    const int first = first_sphere_[b], last = first + sphere_count_[b];
+    for (int s = first; s < last; ++s) {
+      F += sf_[s];
+      T += st_[s];
+    }
+    for (int k = trs[first]; k < trs[last]; ++k) {
+      F += js[k].force;
+      T += js[k].torque;
+    }
+    f_[b] = F;
+    t_[b] = T;
+    if (kick) {
+      v_[b] += (h * inv_mass_[b]) * F;
+      L_[b] += h * T;
+    }
   }
-  for (int k = trs[first]; k < trs[last]; ++k) {
-    F += js[k].force;
-    T += js[k].torque;
-  }
-  f_[b] = F;
-  t_[b] = T;
 }
 
 void System::sum_walls() {
@@ -156,7 +164,7 @@ void System::compute_forces() {
 #pragma omp for schedule(static) reduction(max : maxd)
     for (int i = 0; i < ns; ++i) maxd = std::max(maxd, pair_rows(i, i + 1, true));
 #pragma omp for schedule(static) nowait
-    for (int b = 0; b < nb; ++b) sum_body(b);
+    for (int b = 0; b < nb; ++b) sum_bodies(b, b + 1, false);
 #pragma omp single nowait
     sum_walls();
   }

@@ -9,19 +9,9 @@
 
 namespace rodflow::dem {
 
-double System::place_body(int b) {
+double System::place_bodies(int first_body, int last_body) {
   const bool predicted = setup_.law.damping_velocity == scene::DampingVelocity::kPredicted;
-  const Vec3 a = body_x(q_[b]), L = L_[b], v = v_[b], xb = x_[b];
-  axis_[b] = a;
-  const double ia = inv_ia_[b], ip = inv_ip_[b], im = inv_mass_[b], h = 0.5 * dt_;
-  const Vec3 w = dem::angular_velocity(L, a, ia, ip);
-  Vec3 vp = v, wp = w;
-  if (predicted) {
-    vp = v + (h * im) * f_[b];
-    wp = dem::angular_velocity(L + h * t_[b], a, ia, ip);
-  }
-  const double mu = setup_.mu;
-  const int first = first_sphere_[b], last = first + sphere_count_[b];
+  const double mu = setup_.mu, h = 0.5 * dt_;
   const bool continued = !nlist_.x_at_build().empty();
   const Vec3* ref = nlist_.x_at_build().data();
   const Vec3* shift = sphere_shift_.data();
@@ -31,21 +21,33 @@ double System::place_body(int b) {
   SphereKin* k = kin_.data();
   double d2max = 0;
   bool nan = false;  // a NaN is reported, not missed (kept apart: the max stays branch-free)
-  for (int s = first; s < last; ++s) {
-    if (clumps_) {
-      const Vec3 l = offset[s] * a;
-      lever[s] = l;
-      x[s] = xb + l + shift[s];
-      k[s] = SphereKin{v + cross(w, l), w, vp + cross(wp, l), im, mu};
-    } else {  // sphere = body
-      x[s] = xb + shift[s];
-      k[s] = SphereKin{v, w, vp, im, mu};
+  for (int b = first_body; b < last_body; ++b) {
+    const Vec3 a = body_x(q_[b]), L = L_[b], v = v_[b], xb = x_[b];
+    axis_[b] = a;
+    const double ia = inv_ia_[b], ip = inv_ip_[b], im = inv_mass_[b];
+    const Vec3 w = dem::angular_velocity(L, a, ia, ip);
+    Vec3 vp = v, wp = w;
+    if (predicted) {
+      vp = v + (h * im) * f_[b];
+      wp = dem::angular_velocity(L + h * t_[b], a, ia, ip);
     }
-    if (continued) {
-      const Vec3 d = x[s] - ref[s];
-      const double d2 = dot(d, d);
-      d2max = d2 > d2max ? d2 : d2max;
-      nan |= d2 != d2;
+    const int first = first_sphere_[b], last = first + sphere_count_[b];
+    for (int s = first; s < last; ++s) {
+      if (clumps_) {
+        const Vec3 l = offset[s] * a;
+        lever[s] = l;
+        x[s] = xb + l + shift[s];
+        k[s] = SphereKin{v + cross(w, l), w, vp + cross(wp, l), im, mu};
+      } else {  // sphere = body
+        x[s] = xb + shift[s];
+        k[s] = SphereKin{v, w, vp, im, mu};
+      }
+      if (continued) {
+        const Vec3 d = x[s] - ref[s];
+        const double d2 = dot(d, d);
+        d2max = d2 > d2max ? d2 : d2max;
+        nan |= d2 != d2;
+      }
     }
   }
   return nan ? std::nan("") : d2max;
@@ -109,7 +111,7 @@ void System::expand_spheres() {
   const int nb = static_cast<int>(x_.size()), ns = static_cast<int>(sx_.size());
   // Every sphere continued from its build position (the pair shifts of the list stay valid).
   match_images();
-  for (int b = 0; b < nb; ++b) place_body(b);
+  place_bodies(0, nb);
   wall_spheres();
   if (nlist_.x_at_build().size() == sx_.size()) continue_spheres(static_cast<int>(n_grain_spheres_), ns);
 }

@@ -137,7 +137,7 @@ std::int64_t System::run_team(std::int64_t count, int threads) {
           if (image[0] != image_before[0] || image[1] != image_before[1] || image[2] != image_before[2]) follow_wrap(b, image_before);
         }
         free_rotor_block(&q_[b0], &L_[b0], &inv_ia_[b0], &inv_ip_[b0], b1 - b0, dt);
-        for (int b = b0; b < b1; ++b) moved2 = std::max(moved2, finite_or_huge(place_body(b)));
+        moved2 = std::max(moved2, finite_or_huge(place_bodies(b0, b1)));
       }
       slot[me].moved2 = moved2;
       if (threads > 1) {
@@ -179,11 +179,7 @@ std::int64_t System::run_team(std::int64_t count, int threads) {
       overlap = 0;
       for (const ThreadMax& t : slot) overlap = std::max(overlap, t.overlap);
       // Per-body sums, gravity and the second half-kick.
-      for (int b = bodies.first; b < bodies.second; ++b) {
-        sum_body(b);
-        v_[b] += (h * inv_mass_[b]) * f_[b];
-        L_[b] += h * t_[b];
-      }
+      sum_bodies(bodies.first, bodies.second, true);
 #pragma omp master
       {
         sum_walls();

@@ -148,7 +148,7 @@ void System::restart_contacts() {
   }
   std::fill(sphere_image_.begin(), sphere_image_.end(), std::array<int, 3>{0, 0, 0});
   std::fill(sphere_shift_.begin(), sphere_shift_.end(), Vec3{});
-  for (int b = 0; b < static_cast<int>(x_.size()); ++b) place_body(b);  // no build yet: not continued
+  place_bodies(0, static_cast<int>(x_.size()));  // no build yet: not continued
   wall_spheres();
   rebuild_list();
   guard_x_ = sx_;

@@ -167,12 +167,12 @@ class System {
     double inv_m, mu;
   };
 
-  // The pieces of a step, each for one body, sphere row or all walls (sphere_images.cpp,
-  // contact_forces.cpp; the step itself in step.cpp).
-  // Body b's axis, levers, sphere positions (x_b + lever + sphere_shift_: the continuation of
-  // the list-build positions) and kin_; returns the largest squared displacement of its spheres
-  // since the build (0 before the first build).
-  double place_body(int b);
+  // The pieces of a step, each for a range of bodies or sphere rows, or for all walls
+  // (sphere_images.cpp, contact_forces.cpp; the step itself in step.cpp).
+  // Bodies [first_body, last_body): axis, levers, sphere positions (x_b + lever + sphere_shift_:
+  // the continuation of the list-build positions) and kin_; returns the largest squared
+  // displacement of their spheres since the build (0 before the first build; NaN if any is).
+  double place_bodies(int first_body, int last_body);
   void follow_wrap(int b, const std::array<int, 3>& image_before);  // body b wrapped: shifts follow
   void match_images();  // sphere_image_ from the build positions (after a build or a restore)
   double continue_spheres(int first, int last);  // wall spheres: nearest image to the build position; max d^2
@@ -181,7 +181,7 @@ class System {
   void expand_spheres();
   void rebuild_list();
   // Per grain sphere, the planes it can reach before the next build (height at the build
-  // below radius + skin): the others are not visited by pair_row.
+  // below radius + skin): the others are not visited by pair_rows.
   void mark_plane_candidates();
   double plane_height(const Plane& pl, int s) const { return plane_height(pl, sx_[s]); }
   double plane_height(const Plane& pl, Vec3 x) const {
@@ -193,7 +193,9 @@ class System {
   void split_rows(int threads);  // row_split_: the grain rows in `threads` ranges of equal work
   // Forces of the pairs of rows [first, last) and of the planes on their spheres; max overlap.
   double pair_rows(int first, int last, bool fresh);
-  void sum_body(int b);
+  // Bodies [first_body, last_body): force and torque (gravity included), then, with kick, the
+  // second half-kick of v and L.
+  void sum_bodies(int first_body, int last_body, bool kick);
   void sum_walls();
   // z acceleration of a wall free in z: the grains' force plus its weight, or minus its
   // prescribed load instead of the weight.
