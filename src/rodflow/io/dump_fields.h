@@ -1,4 +1,4 @@
-// The numbers of a dump's ATOMS rows, field by field (dump_reader.cpp's parse_rows): a decimal
+// The numbers of a dump's ATOMS rows, field by field (parse_rows, dump_rows.cpp): a decimal
 // by Clinger's fast path when it has one (the correctly rounded value, as from_chars gives),
 // from_chars or strtod otherwise, and integers that cannot overflow. Header only: the row loop
 // calls them for every field of every frame.

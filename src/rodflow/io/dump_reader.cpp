@@ -7,29 +7,20 @@
 #include <cstring>
 
 #include "rodflow/common/error.h"
+#include "rodflow/io/dump_columns.h"
 #include "rodflow/io/dump_fields.h"
 
 namespace rodflow::io {
 namespace {
 
 using namespace dump_fields;
-
-// What one ATOMS column is stored as.
-enum class Slot : std::uint8_t {
-  kSkip, kId, kType, kMol,
-  kX, kY, kZ, kIx, kIy, kIz,
-  kVx, kVy, kVz, kOx, kOy, kOz, kFx, kFy, kFz,
-  kRadius, kMass,
-};
-
+using Slot = ColumnSlot;
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
   while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
   return s;
 }
-
-bool starts_with(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
 std::vector<std::string_view> split(std::string_view s) {
   std::vector<std::string_view> out;
@@ -42,20 +33,6 @@ std::vector<std::string_view> split(std::string_view s) {
   }
   return out;
 }
-
-
-}  // namespace
-
-// The column layout of an ATOMS header: where each label goes.
-struct DumpColumns {
-  std::string header;  // the labels as written, to reuse the layout across frames
-  std::vector<Slot> slots;
-  std::vector<std::string> labels;
-  std::array<bool, 3> scaled{false, false, false};
-  std::array<bool, 3> unwrapped{false, false, false};
-};
-
-namespace {
 
 struct Labels {
   std::vector<std::string_view> names;
@@ -192,7 +169,7 @@ bool DumpReader::read_header(DumpFrame& frame) {
       return false;
     }
     if (trim(line).empty()) continue;
-    if (!starts_with(line, "ITEM:")) {
+    if (!line.starts_with("ITEM:")) {
       if (!seen_timestep && frames_ > 0)
         fail("atom count disagrees with the rows: more rows than NUMBER OF ATOMS (" + std::to_string(last_atoms_) +
              ") in the frame of timestep " + std::to_string(last_step_) + " (line " + std::to_string(last_line_) + ")");
@@ -212,15 +189,15 @@ bool DumpReader::read_header(DumpFrame& frame) {
         fail("timestep '" + std::string(t.substr(0, 40)) + "' is not an integer");
       continue;
     }
-    const bool known = starts_with(item, "NUMBER OF ATOMS") || starts_with(item, "BOX BOUNDS") || starts_with(item, "ATOMS");
+    const bool known = item.starts_with("NUMBER OF ATOMS") || item.starts_with("BOX BOUNDS") || item.starts_with("ATOMS");
     if (!seen_timestep && known) fail("expected 'ITEM: TIMESTEP' before 'ITEM: " + std::string(item) + "'");
-    if (starts_with(item, "NUMBER OF ATOMS")) {
+    if (item.starts_with("NUMBER OF ATOMS")) {
       if (!need_line("ITEM: NUMBER OF ATOMS")) return false;
       const std::string_view t = trim(line);
       if (!parse_int(t.data(), t.data() + t.size(), natoms) || natoms < 0)
         fail("number of atoms '" + std::string(t.substr(0, 40)) + "' is not a non-negative integer");
       natoms_line = lines_.line_number();
-    } else if (starts_with(item, "BOX BOUNDS")) {
+    } else if (item.starts_with("BOX BOUNDS")) {
       const auto flags = split(item.substr(10));
       for (auto fl : flags)
         if (fl == "xy" || fl == "xz" || fl == "yz")
@@ -235,7 +212,7 @@ bool DumpReader::read_header(DumpFrame& frame) {
           fail("box bounds line '" + std::string(line.substr(0, 60)) + "' is not two finite numbers lo < hi");
       }
       seen_box = true;
-    } else if (starts_with(item, "ATOMS")) {
+    } else if (item.starts_with("ATOMS")) {
       if (natoms < 0) fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
       if (!seen_box) fail("ITEM: ATOMS before ITEM: BOX BOUNDS");
       frame.atoms_line = lines_.line_number();
@@ -248,6 +225,9 @@ bool DumpReader::read_header(DumpFrame& frame) {
           columns_ = std::make_shared<DumpColumns>();
           fail(why);
         }
+        fresh->body_slots = fresh->slots;
+        for (Slot& s : fresh->body_slots)
+          if ((s >= Slot::kFx && s <= Slot::kFz) || s == Slot::kRadius || s == Slot::kMass) s = Slot::kSkip;
         fresh->header = std::string(labels);
         fresh->labels.assign(l.names.begin(), l.names.end());
         columns_ = std::move(fresh);
@@ -267,7 +247,7 @@ bool DumpReader::read_header(DumpFrame& frame) {
     } else {
       // An ITEM block this reader does not know: skip its lines up to the next ITEM.
       while (read_line(line)) {
-        if (starts_with(line, "ITEM:")) {
+        if (line.starts_with("ITEM:")) {
           pending_ = true;
           pending_line_ = line;
           break;
@@ -293,148 +273,6 @@ bool DumpReader::rows_fit(const DumpFrame& frame, std::uint64_t natoms, std::int
     throw DataError(lines_.path() + ":" + std::to_string(natoms_line) + ": " + why + ": truncated or corrupt dump");
   truncated(&frame, why + ", line " + std::to_string(natoms_line));
   return false;
-}
-
-namespace {
-
-// A number into its column of the frame (scaled coordinates converted with the box).
-inline void store_double(DumpFrame& frame, Slot s, std::size_t row, double value, const std::array<double, 3>& scale,
-                         const std::array<double, 3>& offset) {
-  const int k = static_cast<int>(s);
-  if (s <= Slot::kZ) {
-    const int a = k - static_cast<int>(Slot::kX);
-    frame.x[3 * row + a] = offset[a] + scale[a] * value;
-  } else if (s <= Slot::kVz) {
-    frame.v[3 * row + (k - static_cast<int>(Slot::kVx))] = value;
-  } else if (s <= Slot::kOz) {
-    frame.omega[3 * row + (k - static_cast<int>(Slot::kOx))] = value;
-  } else if (s <= Slot::kFz) {
-    frame.f[3 * row + (k - static_cast<int>(Slot::kFx))] = value;
-  } else if (s == Slot::kRadius) {
-    frame.radius[row] = value;
-  } else {
-    frame.mass[row] = value;
-  }
-}
-
-// "FILE:LINE: warning: the last frame (...) is truncated (WHAT): dropped".
-std::string truncation_warning(const DumpFrame& frame, std::int64_t line, const std::string& what) {
-  return frame.file + ":" + std::to_string(line) + ": warning: the last frame (timestep " + std::to_string(frame.step) +
-         ", line " + std::to_string(frame.line) + ") is truncated (" + what + "): dropped";
-}
-
-}  // namespace
-
-std::string parse_rows(const FrameRows& rows, DumpFrame& frame, DumpFields fields) {
-  const DumpColumns& c = *rows.columns;
-  const std::size_t ncol = c.slots.size();
-  const Slot* slots = c.slots.data();
-  if (fields == DumpFields::kBodies) {
-    thread_local std::vector<Slot> bodies_only;
-    bodies_only = c.slots;
-    for (Slot& s : bodies_only)
-      if ((s >= Slot::kFx && s <= Slot::kFz) || s == Slot::kRadius || s == Slot::kMass) s = Slot::kSkip;
-    slots = bodies_only.data();
-    frame.has_force = frame.has_radius = frame.has_mass = false;
-  }
-  const std::size_t n = frame.id.size();
-  std::array<double, 3> scale{}, offset{};
-  for (int a = 0; a < 3; ++a) {
-    scale[a] = c.scaled[a] ? frame.hi[a] - frame.lo[a] : 1.0;
-    offset[a] = c.scaled[a] ? frame.lo[a] : 0.0;
-  }
-  const char* text = rows.text.data();
-  const char* text_end = text + rows.text.size();
-  std::int64_t line_number = frame.atoms_line;
-  auto fail = [&](const std::string& what) {
-    throw DataError(frame.file + ":" + std::to_string(line_number) + ": " + what);
-  };
-  for (std::size_t row = 0; row < rows.lines; ++row) {
-    ++line_number;
-    const char* p = text;
-    const char* nl = static_cast<const char*>(std::memchr(text, '\n', static_cast<std::size_t>(text_end - text)));
-    const char* e = nl ? nl : text_end;
-    text = nl ? nl + 1 : text_end;
-    if (nl && e > p && e[-1] == '\r') --e;  // as LineReader::next hands out lines
-    const bool cut = row + 1 == rows.lines && rows.last_without_newline;  // the file ends inside this row
-    if (starts_with(std::string_view(p, static_cast<std::size_t>(e - p)), "ITEM:"))
-      fail("atom count disagrees with the rows: NUMBER OF ATOMS is " + std::to_string(n) + " but the ATOMS block has " +
-           std::to_string(row) + " rows");
-    for (std::size_t col = 0; col < ncol; ++col) {
-      while (p < e && is_blank(*p)) ++p;
-      if (p == e) {
-        if (cut) return truncation_warning(frame, line_number, "the last row is cut short");
-        fail("row has " + std::to_string(col) + " fields, the ATOMS header names " + std::to_string(ncol));
-      }
-      const Slot s = slots[col];
-      double value = 0.0;
-      const char* fast = nullptr;
-      switch (s) {
-        case Slot::kSkip:
-          break;
-        case Slot::kId:
-          fast = scan_int(p, e, frame.id[row]);
-          break;
-        case Slot::kType:
-          fast = scan_int(p, e, frame.type[row]);
-          break;
-        case Slot::kMol:
-          fast = scan_int(p, e, frame.mol[row]);
-          break;
-        case Slot::kIx:
-        case Slot::kIy:
-        case Slot::kIz:
-          fast = scan_int(p, e, frame.image[3 * row + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
-          break;
-        default:
-          fast = scan_decimal(p, e, value);
-          if (fast) store_double(frame, s, row, value, scale, offset);
-      }
-      if (fast) {
-        p = fast;
-        continue;
-      }
-      const char* q = p;
-      while (q < e && !is_blank(*q)) ++q;
-      bool ok = true;
-      switch (s) {
-        case Slot::kSkip:
-          break;
-        case Slot::kId:
-          ok = parse_int(p, q, frame.id[row]);
-          break;
-        case Slot::kType:
-          ok = parse_int(p, q, frame.type[row]);
-          break;
-        case Slot::kMol:
-          ok = parse_int(p, q, frame.mol[row]);
-          break;
-        case Slot::kIx:
-        case Slot::kIy:
-        case Slot::kIz:
-          ok = parse_int(p, q, frame.image[3 * row + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
-          break;
-        default: {
-          ok = parse_double(p, q, value);
-          if (ok && !std::isfinite(value))
-            fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") is " + std::string(p, q) +
-                 ": not a finite number");
-          store_double(frame, s, row, value, scale, offset);
-        }
-      }
-      if (!ok) {
-        if (q == e && cut) return truncation_warning(frame, line_number, "the last row is cut short");
-        fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") '" + std::string(p, q).substr(0, 40) +
-             "' is not a number of the expected kind");
-      }
-      p = q;
-    }
-    while (p < e && is_blank(*p)) ++p;
-    if (p != e) fail("row has more fields than the " + std::to_string(ncol) + " the ATOMS header names");
-  }
-  if (rows.lines < n)
-    return truncation_warning(frame, rows.end_line, std::to_string(rows.lines) + " of " + std::to_string(n) + " rows");
-  return "";
 }
 
 bool DumpReader::next_rows(DumpFrame& frame, FrameRows& rows) {
@@ -474,7 +312,7 @@ bool is_dump_file(const std::filesystem::path& path) {
     LineReader lines(path, 4096);
     std::string_view line;
     while (lines.next(line) && lines.line_number() < 64)
-      if (!trim(line).empty()) return starts_with(trim(line), "ITEM:");
+      if (!trim(line).empty()) return trim(line).starts_with("ITEM:");
   } catch (const DataError&) {
   }
   return false;
@@ -485,7 +323,7 @@ std::int64_t read_first_timestep(const std::filesystem::path& path) {
   std::string_view line;
   while (lines.next(line)) {
     if (trim(line) != "ITEM: TIMESTEP") {
-      if (!starts_with(line, "ITEM:") && !trim(line).empty() && lines.line_number() == 1)
+      if (!line.starts_with("ITEM:") && !trim(line).empty() && lines.line_number() == 1)
         throw DataError(lines.path() + ":1: not a LAMMPS dump: expected 'ITEM: TIMESTEP', found '" +
                         std::string(line.substr(0, 60)) + "'");
       continue;
