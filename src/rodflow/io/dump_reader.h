@@ -83,10 +83,18 @@ struct FrameRows {
 // trajectory, after the first frame (which gives the template's diameter and mass).
 enum class DumpFields { kAll, kBodies };
 
+// How parse_rows reads the rows. kAuto: the vector row parser where the CPU has it (x86-64 with
+// AVX-512 VBMI2; dump_rows.cpp), the portable one for the rows it leaves and everywhere else.
+// kPortable: the portable parser only. Both give the same frame bit for bit and the same messages.
+enum class RowParser { kAuto, kPortable };
+// Whether kAuto takes the vector row parser on this CPU.
+bool vector_rows_available();
+
 // Parses the rows taken for frame (sized by next_rows) into it. Returns an empty string when every
 // row was read, else the warning that the frame is truncated (it is to be dropped). Throws
 // DataError "FILE:LINE: ..." for a bad row, as DumpReader::next does.
-std::string parse_rows(const FrameRows& rows, DumpFrame& frame, DumpFields fields = DumpFields::kAll);
+std::string parse_rows(const FrameRows& rows, DumpFrame& frame, DumpFields fields = DumpFields::kAll,
+                       RowParser parser = RowParser::kAuto);
 
 class DumpReader {
  public:
