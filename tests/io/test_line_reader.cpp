@@ -1,5 +1,5 @@
 // LineReader: the same lines from plain and gzip files, line numbers, CRLF, a last line with
-// no newline, lines longer than the read block, take_lines as next() line by line, and clear
+// no newline, lines longer than the read block, take_lines as next() line by line (also between header lines), and clear
 // errors for unreadable input.
 #include "rodflow/io/line_reader.h"
 
@@ -76,9 +76,10 @@ TEST(LineReader, TakeLinesAsNextLineByLine) {
       std::size_t lines = 0;
       bool last_cut = false;  // the call that took the last line said it had no newline
       for (;;) {
-        std::string chunk;
+        TextBuffer chunk;
         const std::size_t got = r.take_lines(n, chunk);
-        all += chunk;
+        EXPECT_EQ(chunk.data()[chunk.size()], '\0');  // parse_rows's sentinel
+        all += chunk.view();
         lines += got;
         if (got > 0) last_cut = !r.ended_with_newline();
         if (got < n) break;
@@ -87,6 +88,46 @@ TEST(LineReader, TakeLinesAsNextLineByLine) {
       EXPECT_EQ(lines, expected.size()) << n;
       EXPECT_EQ(r.line_number(), static_cast<std::int64_t>(expected.size())) << n;
       EXPECT_EQ(last_cut, !final_newline) << n;
+    }
+  }
+}
+
+// A dump's pattern: a few header lines by next(), then a frame's rows by take_lines, which reads
+// them straight into its buffer and gives back what it read past them. Lines of varying length,
+// plain and gzip, a 4 kB block and the default one: the same lines as next() line by line.
+TEST(LineReader, TakeLinesBetweenHeaderLinesAsNextLineByLine) {
+  test::TempDir dir;
+  std::string text;
+  const std::size_t frames = 40, header = 3;
+  std::vector<std::size_t> rows;
+  for (std::size_t f = 0; f < frames; ++f) {
+    rows.push_back(50 + (f * 131) % 900);
+    text += "ITEM: FRAME " + std::to_string(f) + "\nA\nB\n";
+    for (std::size_t i = 0; i < rows.back(); ++i) text += std::to_string(i) + std::string((i * 13 + f) % 90, 'y') + "\n";
+  }
+  test::write_file(dir / "t.txt", text);
+  test::write_gz(dir / "t.txt.gz", text);
+  for (const char* name : {"t.txt", "t.txt.gz"}) {
+    for (std::size_t block : {std::size_t{4096}, LineReader::kDefaultBlock}) {
+      const auto expected = all_lines(dir / name);
+      LineReader r(dir / name, block);
+      std::size_t line = 0;
+      for (std::size_t f = 0; f < frames; ++f) {
+        std::string_view l;
+        for (std::size_t h = 0; h < header; ++h) {
+          ASSERT_TRUE(r.next(l)) << name;
+          EXPECT_EQ(l, expected[line++]) << name;
+        }
+        TextBuffer chunk;
+        ASSERT_EQ(r.take_lines(rows[f], chunk), rows[f]) << name;
+        std::string joined;
+        for (std::size_t i = 0; i < rows[f]; ++i) joined += expected[line++] + "\n";
+        EXPECT_EQ(chunk.view(), joined) << name << " frame " << f;
+        EXPECT_EQ(r.line_number(), static_cast<std::int64_t>(line)) << name;
+      }
+      std::string_view l;
+      EXPECT_FALSE(r.next(l)) << name;
+      EXPECT_EQ(r.bytes(), text.size()) << name;
     }
   }
 }

@@ -70,7 +70,7 @@ struct DumpColumns;
 // The rows of one frame as text, taken from the file by DumpReader::next_rows, to be parsed by
 // parse_rows (on another thread: the layout is shared, never changed).
 struct FrameRows {
-  std::string text;                    // the rows, each with its '\n' (the last one may lack it)
+  TextBuffer text;                     // the rows, each with its '\n' (the last one may lack it)
   std::size_t lines = 0;               // rows taken: fewer than the frame's atoms when the file ended
   bool last_without_newline = false;   // the file ended inside the last row taken
   std::int64_t end_line = 0;           // line number of the last row taken

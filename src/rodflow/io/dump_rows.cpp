@@ -6,6 +6,7 @@
 #endif
 
 #include <array>
+#include <bit>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -177,10 +178,11 @@ RODFLOW_VECTOR_ROWS const char* vector_row(const char* row, const char* text_end
       default: {
         SimpleNumber n;
         ok = simple_number(p, text_end, n);
-        if (ok) {  // as scan_decimal: m / 10^k, or m * 10^0 without a fraction
-          const double m = static_cast<double>(n.mantissa);
-          const double value = n.fraction_digits ? m / kPow10[n.fraction_digits] : m * kPow10[0];
-          store_double(frame, s, r, n.negative ? -value : value, scale, offset);
+        if (ok) {  // as scan_decimal: m / 10^k (m / 1 = m * 1 = m without a fraction), the sign
+          // flipped; without a branch on either, which vary from field to field
+          const double value = static_cast<double>(n.mantissa) / kPow10[n.fraction_digits];
+          const std::uint64_t sign = static_cast<std::uint64_t>(n.negative) << 63;
+          store_double(frame, s, r, std::bit_cast<double>(std::bit_cast<std::uint64_t>(value) ^ sign), scale, offset);
         }
       }
     }
