@@ -44,7 +44,10 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 (common/sha256.cpp)
+# SHA-256 (common/sha256.cpp) from libcrypto.a: loading the shared libcrypto (5 MB, thousands of
+# relocations) for one hash function took ~2 ms of every rodflow process's start.
+set(OPENSSL_USE_STATIC_LIBS TRUE)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 

@@ -1,5 +1,6 @@
 // rodflow bench dem: the speed of minimal_dem on the downscaled CS scene of the shipped LIGGGHTS
-// timing runs, optionally against LIGGGHTS on the same scene (rodflow/bench/dem_speed.h).
+// timing runs, optionally against LIGGGHTS on the same scene and with a dump's dump-to-answer
+// time (rodflow/bench/dem_speed.h).
 #include <iostream>
 #include <memory>
 
@@ -31,6 +32,15 @@ void register_bench_dem(CLI::App& bench) {
   cmd->add_option("--ranks", opt->ranks, "LIGGGHTS MPI ranks, 1 or 2 (e.g. 1,2)");
   cmd->add_option("--repeat", o.repeat, "rounds of every row, the engines alternating; each row keeps its best round");
   cmd->add_flag("--keep", o.keep, "keep the LIGGGHTS run folder");
+  cmd->add_option("--dump", o.dump_to_answer.dump,
+                  "also time `rodflow analyze DUMP` in the same run (dumps to answers), against --baseline")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--baseline", o.dump_to_answer.baseline, "numpy baseline script timed on --dump beside it")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--analyze-args", o.dump_to_answer.analyze_args,
+                  "arguments added to `rodflow analyze DUMP` (e.g. --analyze-args=--dt,2e-5)")
+      ->delimiter(',')
+      ->allow_extra_args(false);
   cmd->add_flag("--json", opt->json, "print JSON");
   cmd->add_flag("--no-cache", opt->no_cache,
                 "do not cache the rate for `rodflow reproduce --dry-run` ($XDG_CACHE_HOME/rodflow/dem_speed.json)");

@@ -92,6 +92,10 @@ TEST(DemSpeed, OptionsNameTheField) {
   EXPECT_TRUE(o.IsValid(&why)) << why;
   o.scaling = {500};  // smaller than the bed it would be tiled from
   EXPECT_FALSE(o.IsValid(&why));
+  o = {};
+  o.dump_to_answer.baseline = "baseline.py";  // without the dump it parses
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(why, "dump_to_answer: a baseline needs the dump it parses");
 }
 
 TEST(DemSpeed, SceneGrowsInWholeBumpPeriods) {

@@ -57,6 +57,22 @@ TEST(DemSpeedReport, Json) {
   EXPECT_EQ(j["wall_seconds"], 100.0);
 }
 
+// With a dump: its dump-to-answer lines after the engine rows, in the table and the JSON; none without.
+TEST(DemSpeedReport, DumpToAnswerLinesWhenADumpWasTimed) {
+  DemSpeedResult r = result();
+  EXPECT_EQ(dem_speed_table(r).find("dumps to answers"), std::string::npos);
+  EXPECT_FALSE(nlohmann::json::parse(dem_speed_json(r)).contains("dump_to_answer"));
+  r.options.dump_to_answer.dump = "/data/x10.txt";
+  r.dump_to_answer = "dump to answer / baseline: 9.9x (...)\n";
+  const std::string text = dem_speed_table(r);
+  EXPECT_NE(text.find("\ndumps to answers, /data/x10.txt:\ndump to answer / baseline: 9.9x (...)\ntotal 100.0 s"),
+            std::string::npos)
+      << text;
+  const nlohmann::json j = nlohmann::json::parse(dem_speed_json(r));
+  EXPECT_EQ(j["dump_to_answer"]["dump"], "/data/x10.txt");
+  EXPECT_EQ(j["dump_to_answer"]["report"], r.dump_to_answer);
+}
+
 // Two rounds of LIGGGHTS and of minimal_dem on 1 and 2 threads, and two scaling rows.
 DemSpeedResult with_rounds() {
   DemSpeedResult r = result();

@@ -176,6 +176,8 @@ bool DemSpeedOptions::IsValid(std::string* why) const {
     if (c < clumps.front() || c % clumps.front() != 0 || clumps.front() % 500 != 0)
       return fail("scaling clump counts must be multiples of the first clump count, itself a multiple of 500 (Lx = 21 "
                   "per 500 clumps: whole copies of its bed)");
+  if (dump_to_answer.dump.empty() && !dump_to_answer.baseline.empty())
+    return fail("dump_to_answer: a baseline needs the dump it parses");
   return true;
 }
 
@@ -291,6 +293,12 @@ DemSpeedResult run_dem_speed(const DemSpeedOptions& o) {
     const std::size_t before = result.scaling.size();
     time_rounds(bed, c, scaling_steps(o.shear_steps, first, c), result.scaling, false);
     for (std::size_t k = before; k < result.scaling.size(); ++k) result.scaling[k].tiled = true;
+  }
+  if (!o.dump_to_answer.dump.empty()) {
+    AnalyzeSpeedOptions a = o.dump_to_answer;
+    a.trajectory.clear();
+    a.repeat = o.repeat;
+    result.dump_to_answer = run_analyze_speed(a);
   }
   result.load_after = load_average();
   result.wall_seconds = total.seconds();

@@ -11,7 +11,8 @@
 // by its own "Loop time" of the shear run. The engines run one after the other, never at once.
 // repeat N runs N rounds (each: the LIGGGHTS run, then every minimal_dem row from the same settled
 // state), so that both engines sample the same spells of a noisy host; each row keeps its best
-// round (noise only ever slows a run down) and every round's s/step.
+// round (noise only ever slows a run down) and every round's s/step. With a dump, the run ends
+// with the dump-to-answer time of `rodflow analyze DUMP` against the numpy baseline.
 //
 // Scaling rows: the settled bed of the first clump count repeated along x (minimal_dem/tiling.h)
 // to each of the scaling clump counts, run 200 steps (the contacts' springs build up again),
@@ -26,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "rodflow/bench/analyze_speed.h"
 #include "rodflow/common/speed_cache.h"
 #include "rodflow/scene/scene.h"
 
@@ -46,6 +48,9 @@ struct DemSpeedOptions {
   // Where the fastest minimal_dem rate at the most threads is cached for `rodflow reproduce
   // --dry-run` (common/speed_cache.h); empty: not cached.
   std::filesystem::path cache;
+  // Dumps to answers in the same run (dump_to_answer.dump set): `rodflow analyze DUMP` against the
+  // numpy baseline on that dump (analyze_speed.h), timed after the engine rows, `repeat` times.
+  AnalyzeSpeedOptions dump_to_answer;
   bool IsValid(std::string* why) const;  // the message names the field
 };
 
@@ -76,6 +81,7 @@ struct DemSpeedResult {
   int cores = 0;
   double wall_seconds = 0;
   std::filesystem::path cached_to;  // the speed cache written (empty: none)
+  std::string dump_to_answer;       // the dump-to-answer lines (analyze_speed.h; empty: not asked)
   // The best LIGGGHTS rate at a clump count (0: none).
   double liggghts_rate(int clumps) const;
   // The cost of the first row with the same engine and workers (the first clump count's).

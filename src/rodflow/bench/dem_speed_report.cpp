@@ -110,6 +110,10 @@ std::string dem_speed_json(const DemSpeedResult& r) {
     x["peak_memory_bytes_per_grain_sphere"] = row.peak_memory / row.grain_spheres;
     j["scaling"].push_back(x);
   }
+  if (!r.dump_to_answer.empty()) {
+    j["dump_to_answer"]["dump"] = r.options.dump_to_answer.dump;
+    j["dump_to_answer"]["report"] = r.dump_to_answer;
+  }
   j["wall_seconds"] = r.wall_seconds;
   return j.dump(2) + "\n";
 }
@@ -158,6 +162,7 @@ std::string dem_speed_table(const DemSpeedResult& r) {
                        row.peak_memory / row.grain_spheres);
   }
   out += memory_line(r);
+  if (!r.dump_to_answer.empty()) out += "dumps to answers, " + r.options.dump_to_answer.dump + ":\n" + r.dump_to_answer;
   out += strprintf("total %.1f s; ratio = grain-sphere-steps/s over the best LIGGGHTS row of the same size; "
                 "vs first N = cost per grain-sphere step over the first clump count's; cpu/wall below the "
                 "workers = a loaded machine (liggghts: share over its whole run)\n",
