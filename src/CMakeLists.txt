@@ -39,6 +39,10 @@ rodflow_module(schema DEPS rodflow_geometry Eigen3::Eigen)
 rodflow_module(physics DEPS rodflow_common)
 rodflow_module(scene DEPS rodflow_geometry rodflow_physics tomlplusplus::tomlplusplus)
 rodflow_module(io DEPS rodflow_schema rodflow_scene ZLIB::ZLIB tomlplusplus::tomlplusplus)
+# The dump row parser computes scaled coordinates as lo + (hi - lo) xs, rounded twice as written:
+# its vector path is compiled for CPUs with FMA (a target attribute), the portable one is not, and
+# a fused multiply-add there would make the two differ in the last bit.
+set_source_files_properties(rodflow/io/dump_rows.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # stats: numerics shared by analysis and fit (line through the origin, bootstrap).
 rodflow_module(stats)
 rodflow_module(analysis DEPS rodflow_schema rodflow_stats GSL::gsl Eigen3::Eigen)

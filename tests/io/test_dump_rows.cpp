@@ -60,10 +60,12 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
 }
 
 // Parses text both ways (every column, and bodies only) and expects the same outcome and arrays.
-void expect_same(const std::string& text, const std::string& what) {
+// Returns the outcome with every column ("" when the frame read fine).
+std::string expect_same(const std::string& text, const std::string& what) {
   test::TempDir dir;
   test::write_file(dir / "rows.txt", text);
-  for (DumpFields fields : {DumpFields::kAll, DumpFields::kBodies}) {
+  std::string outcome;
+  for (DumpFields fields : {DumpFields::kBodies, DumpFields::kAll}) {
     const Parsed vector = parse(dir / "rows.txt", RowParser::kAuto, fields);
     const Parsed portable = parse(dir / "rows.txt", RowParser::kPortable, fields);
     EXPECT_EQ(vector.outcome, portable.outcome) << what;
@@ -74,7 +76,9 @@ void expect_same(const std::string& text, const std::string& what) {
         << what;
     EXPECT_TRUE(same_bits(a.x, b.x) && same_bits(a.v, b.v) && same_bits(a.omega, b.omega)) << what;
     EXPECT_TRUE(same_bits(a.f, b.f) && same_bits(a.radius, b.radius) && same_bits(a.mass, b.mass)) << what;
+    outcome = vector.outcome;
   }
+  return outcome;
 }
 
 // One row of the 18-column layout with these fields.
@@ -109,7 +113,23 @@ TEST(DumpRows, RandomNumbersInEveryFormatParseTheSameBothWays) {
     }
     text += row(fields);
   }
-  expect_same(text, "random fields");
+  EXPECT_EQ(expect_same(text, "random fields"), "");
+}
+
+TEST(DumpRows, ScaledCoordinatesParseTheSameBothWays) {
+  // xs ys zs: x = lo + (hi - lo) xs, rounded twice (the vector parser must not fuse it into one
+  // multiply-add where the CPU has FMA).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::size_t atoms = 2000;
+  std::string text = "ITEM: TIMESTEP\n7\nITEM: NUMBER OF ATOMS\n" + std::to_string(atoms) +
+                     "\nITEM: BOX BOUNDS pp ff ff\n-0.37 20.63\n0.1 10.3\n-1.3 22.7\nITEM: ATOMS id type xs ys zs\n";
+  char buf[128];
+  for (std::size_t i = 0; i < atoms; ++i) {
+    std::snprintf(buf, sizeof buf, "%zu 1 %g %g %g\n", i + 1, unit(rng), unit(rng), unit(rng));
+    text += buf;
+  }
+  EXPECT_EQ(expect_same(text, "scaled coordinates"), "");
 }
 
 TEST(DumpRows, UnusualButValidRowsParseTheSameBothWays) {
@@ -142,11 +162,11 @@ TEST(DumpRows, UnusualButValidRowsParseTheSameBothWays) {
       {"crlf", "1 1 1 0.5 1.25 -3 0 0.1 -0.2 0.3 1 2 3 4 5 6 0.5 2.37624\r\n"},
       {"row of 300 characters", with(17, std::string(200, '0') + "2.5")},
   };
-  for (const auto& [what, r] : rows) expect_same(header(1) + r, what);
+  for (const auto& [what, r] : rows) EXPECT_EQ(expect_same(header(1) + r, what), "") << what;
   // All of them in one frame, the plain row between them.
   std::string all;
   for (const auto& [what, r] : rows) all += r + row(plain);
-  expect_same(header(2 * rows.size()) + all, "every kind in one frame");
+  EXPECT_EQ(expect_same(header(2 * rows.size()) + all, "every kind in one frame"), "");
 }
 
 TEST(DumpRows, BadRowsGiveTheSameMessagesBothWays) {
@@ -187,7 +207,7 @@ TEST(DumpRows, RowsAtTheEndOfTheTextParseTheSameBothWays) {
   // The vector parser reads the text's last bytes under a mask: rows ending exactly at the end,
   // a last row without its newline (the file cut there), a frame shorter than its atom count.
   const std::string good = "1 1 1 0.5 1.25 -3 0 0.1 -0.2 0.3 1 2 3 4 5 6 0.5 2.37624\n";
-  expect_same(header(1) + good, "one row ending at the end");
+  EXPECT_EQ(expect_same(header(1) + good, "one row ending at the end"), "");
   expect_same(header(2) + good + good.substr(0, good.size() - 1), "last row without its newline");
   expect_same(header(2) + good + good.substr(0, 20), "last row cut short");
   expect_same(header(3) + good + good, "frame shorter than its atom count");

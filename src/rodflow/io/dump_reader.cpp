@@ -46,7 +46,7 @@ struct Labels {
 }  // namespace
 
 DumpReader::DumpReader(const std::filesystem::path& path, WarningSink warn)
-    : lines_(path), warn_(std::move(warn)), columns_(std::make_shared<DumpColumns>()) {}
+    : lines_(path, kHeaderBlock), warn_(std::move(warn)), columns_(std::make_shared<DumpColumns>()) {}
 
 DumpReader::~DumpReader() = default;
 

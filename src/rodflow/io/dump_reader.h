@@ -117,6 +117,10 @@ class DumpReader {
   const std::string& path() const;
 
  private:
+  // The line reader's block: the header lines are read in blocks this small, a frame's rows
+  // straight into its text (LineReader::take_lines), so that the first frame comes without a
+  // 1 MB read and copy first.
+  static constexpr std::size_t kHeaderBlock = std::size_t{1} << 16;
   bool read_line(std::string_view& line);
   bool read_header(DumpFrame& frame);
   bool rows_fit(const DumpFrame& frame, std::uint64_t natoms, std::int64_t natoms_line);

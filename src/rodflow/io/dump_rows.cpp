@@ -6,7 +6,6 @@
 #endif
 
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -79,6 +78,16 @@ struct SimpleNumber {
   bool negative = false, has_point = false;
 };
 
+// kRightAlign[n]: the shuffle moving bytes 0..n-1 to 16-n..15, zeros before them.
+struct RightAlignTable {
+  alignas(16) signed char bytes[17][16];
+  constexpr RightAlignTable() : bytes() {
+    for (int n = 0; n <= 16; ++n)
+      for (int i = 0; i < 16; ++i) bytes[n][i] = static_cast<signed char>(i >= 16 - n ? i - (16 - n) : -128);
+  }
+};
+constexpr RightAlignTable kRightAlignTable;
+
 RODFLOW_VECTOR_ROWS inline bool simple_number(const char* p, const char* text_end, SimpleNumber& n) {
   const std::ptrdiff_t left = text_end - p;
   const __m128i v = left >= 16 ? _mm_loadu_si128(reinterpret_cast<const __m128i*>(p))
@@ -94,7 +103,8 @@ RODFLOW_VECTOR_ROWS inline bool simple_number(const char* p, const char* text_en
   if (length == 16 || (digit | point | minus) != field || (point & (point - 1u)) || n.digits == 0) return false;
   // The digits packed, then moved to the top of the register: the last one in byte 15.
   const __m128i packed = _mm_maskz_compress_epi8(static_cast<__mmask16>(digit), values);
-  const __m128i right = _mm_maskz_expand_epi8(static_cast<__mmask16>(0xFFFFu << (16u - n.digits)), packed);
+  const __m128i right =
+      _mm_shuffle_epi8(packed, _mm_load_si128(reinterpret_cast<const __m128i*>(kRightAlignTable.bytes[n.digits])));
   const __m128i pairs = _mm_maddubs_epi16(right, _mm_set_epi8(1, 10, 1, 10, 1, 10, 1, 10, 1, 10, 1, 10, 1, 10, 1, 10));
   const __m128i fours = _mm_madd_epi16(pairs, _mm_set_epi16(1, 100, 1, 100, 1, 100, 1, 100));
   const __m128i fours16 = _mm_packus_epi32(fours, fours);
@@ -180,9 +190,9 @@ RODFLOW_VECTOR_ROWS const char* vector_row(const char* row, const char* text_end
         ok = simple_number(p, text_end, n);
         if (ok) {  // as scan_decimal: m / 10^k (m / 1 = m * 1 = m without a fraction), the sign
           // flipped; without a branch on either, which vary from field to field
-          const double value = static_cast<double>(n.mantissa) / kPow10[n.fraction_digits];
-          const std::uint64_t sign = static_cast<std::uint64_t>(n.negative) << 63;
-          store_double(frame, s, r, std::bit_cast<double>(std::bit_cast<std::uint64_t>(value) ^ sign), scale, offset);
+          static constexpr double kSign[2] = {1.0, -1.0};  // x * -1 is -x exactly, -0 for 0
+          const double value = static_cast<double>(n.mantissa) / kPow10[n.fraction_digits] * kSign[n.negative];
+          store_double(frame, s, r, value, scale, offset);
         }
       }
     }
