@@ -56,7 +56,7 @@ Parsed parse(const std::filesystem::path& file, RowParser parser, DumpFields fie
 
 template <typename T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 // Parses text both ways (every column, and bodies only) and expects the same outcome and arrays.
