@@ -42,6 +42,30 @@ inline void store_double(DumpFrame& frame, Slot s, std::size_t row, double value
   }
 }
 
+// Calls f with the frame's integer that slot s of row `row` goes to (id, type, mol or an image
+// flag, of their own types). False for a slot that is not an integer's.
+template <typename F>
+[[gnu::always_inline]] inline bool with_int_slot(DumpFrame& frame, Slot s, std::size_t row, F&& f) {
+  switch (s) {
+    case Slot::kId:
+      f(frame.id[row]);
+      return true;
+    case Slot::kType:
+      f(frame.type[row]);
+      return true;
+    case Slot::kMol:
+      f(frame.mol[row]);
+      return true;
+    case Slot::kIx:
+    case Slot::kIy:
+    case Slot::kIz:
+      f(frame.image[3 * row + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
+      return true;
+    default:
+      return false;
+  }
+}
+
 // "FILE:LINE: warning: the last frame (...) is truncated (WHAT): dropped".
 std::string truncation_warning(const DumpFrame& frame, std::int64_t line, const std::string& what) {
   return frame.file + ":" + std::to_string(line) + ": warning: the last frame (timestep " + std::to_string(frame.step) +
@@ -168,32 +192,15 @@ RODFLOW_VECTOR_ROWS const char* vector_row(const char* row, const char* text_end
     left_in_block = _blsr_u64(left_in_block);
     const Slot s = slots[col];
     bool ok = true;
-    switch (s) {
-      case Slot::kSkip:
-        break;
-      case Slot::kId:
-        ok = simple_int(p, text_end, frame.id[r]);
-        break;
-      case Slot::kType:
-        ok = simple_int(p, text_end, frame.type[r]);
-        break;
-      case Slot::kMol:
-        ok = simple_int(p, text_end, frame.mol[r]);
-        break;
-      case Slot::kIx:
-      case Slot::kIy:
-      case Slot::kIz:
-        ok = simple_int(p, text_end, frame.image[3 * r + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
-        break;
-      default: {
-        SimpleNumber n;
-        ok = simple_number(p, text_end, n);
-        if (ok) {  // as scan_decimal: m / 10^k (m / 1 = m * 1 = m without a fraction), the sign
-          // flipped; without a branch on either, which vary from field to field
-          static constexpr double kSign[2] = {1.0, -1.0};  // x * -1 is -x exactly, -0 for 0
-          const double value = static_cast<double>(n.mantissa) / kPow10[n.fraction_digits] * kSign[n.negative];
-          store_double(frame, s, r, value, scale, offset);
-        }
+    if (s != Slot::kSkip &&
+        !with_int_slot(frame, s, r, [&](auto& v) RODFLOW_VECTOR_ROWS { ok = simple_int(p, text_end, v); })) {
+      SimpleNumber n;
+      ok = simple_number(p, text_end, n);
+      if (ok) {  // as scan_decimal: m / 10^k (m / 1 = m * 1 = m without a fraction), the sign
+        // flipped; without a branch on either, which vary from field to field
+        static constexpr double kSign[2] = {1.0, -1.0};  // x * -1 is -x exactly, -0 for 0
+        const double value = static_cast<double>(n.mantissa) / kPow10[n.fraction_digits] * kSign[n.negative];
+        store_double(frame, s, r, value, scale, offset);
       }
     }
     if (!ok) return nullptr;
@@ -230,26 +237,9 @@ std::string portable_row(const char* p, const char* e, bool cut, const DumpColum
     const Slot s = slots[col];
     double value = 0.0;
     const char* fast = nullptr;
-    switch (s) {
-      case Slot::kSkip:
-        break;
-      case Slot::kId:
-        fast = scan_int(p, e, frame.id[row]);
-        break;
-      case Slot::kType:
-        fast = scan_int(p, e, frame.type[row]);
-        break;
-      case Slot::kMol:
-        fast = scan_int(p, e, frame.mol[row]);
-        break;
-      case Slot::kIx:
-      case Slot::kIy:
-      case Slot::kIz:
-        fast = scan_int(p, e, frame.image[3 * row + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
-        break;
-      default:
-        fast = scan_decimal(p, e, value);
-        if (fast) store_double(frame, s, row, value, scale, offset);
+    if (s != Slot::kSkip && !with_int_slot(frame, s, row, [&](auto& v) { fast = scan_int(p, e, v); })) {
+      fast = scan_decimal(p, e, value);
+      if (fast) store_double(frame, s, row, value, scale, offset);
     }
     if (fast) {
       p = fast;
@@ -258,30 +248,12 @@ std::string portable_row(const char* p, const char* e, bool cut, const DumpColum
     const char* q = p;
     while (q < e && !is_blank(*q)) ++q;
     bool ok = true;
-    switch (s) {
-      case Slot::kSkip:
-        break;
-      case Slot::kId:
-        ok = parse_int(p, q, frame.id[row]);
-        break;
-      case Slot::kType:
-        ok = parse_int(p, q, frame.type[row]);
-        break;
-      case Slot::kMol:
-        ok = parse_int(p, q, frame.mol[row]);
-        break;
-      case Slot::kIx:
-      case Slot::kIy:
-      case Slot::kIz:
-        ok = parse_int(p, q, frame.image[3 * row + (static_cast<int>(s) - static_cast<int>(Slot::kIx))]);
-        break;
-      default: {
-        ok = parse_double(p, q, value);
-        if (ok && !std::isfinite(value))
-          fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") is " + std::string(p, q) +
-               ": not a finite number");
-        store_double(frame, s, row, value, scale, offset);
-      }
+    if (s != Slot::kSkip && !with_int_slot(frame, s, row, [&](auto& v) { ok = parse_int(p, q, v); })) {
+      ok = parse_double(p, q, value);
+      if (ok && !std::isfinite(value))
+        fail("field " + std::to_string(col + 1) + " (" + c.labels[col] + ") is " + std::string(p, q) +
+             ": not a finite number");
+      store_double(frame, s, row, value, scale, offset);
     }
     if (!ok) {
       if (q == e && cut) return truncation_warning(frame, line_number, "the last row is cut short");
