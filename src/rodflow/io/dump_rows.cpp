@@ -1,6 +1,7 @@
 // parse_rows (dump_reader.h): the rows of one frame, taken as text by DumpReader::next_rows,
-// parsed field by field (dump_fields.h) into the frame's arrays by the column layout
-// (dump_columns.h). Runs on the import's worker threads: it reads the shared layout only.
+// parsed into the frame's arrays by the column layout (dump_columns.h): a row at a time by the
+// vector row parser where the CPU has it, else (and for the rows it leaves) field by field by the
+// portable one (dump_fields.h). Runs on the import's worker threads: it reads the shared layout only.
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
@@ -75,7 +76,7 @@ std::string truncation_warning(const DumpFrame& frame, std::int64_t line, const 
 // The vector row parser (AVX-512 with VBMI2, chosen at run time): a whole row's field starts
 // from its 64-byte blocks at once, then each field [-]digits[.digits] of at most 15 characters
 // converted without a branch per character: its digits compressed together, right-aligned and
-// summed by multiply-add (up to 16 digits into one integer). The mantissa and the power of ten
+// summed by multiply-add (up to 15 digits into one integer). The mantissa and the power of ten
 // are those of scan_decimal / scan_int, and the value is formed by the same one operation, so
 // each number is bit for bit what the portable parser gives. It takes a row only when the row
 // is plain (every field of the layout present, ' ' between them, a '\n' at its end, no other
@@ -90,7 +91,7 @@ bool vector_rows_supported() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
          __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vbmi2") &&
-         __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
+         __builtin_cpu_supports("bmi") && __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("popcnt");
 }
 
 // One simple field at p, which ends before the text does: its digits as an integer, how many
@@ -102,7 +103,7 @@ struct SimpleNumber {
   bool negative = false, has_point = false;
 };
 
-// kRightAlign[n]: the shuffle moving bytes 0..n-1 to 16-n..15, zeros before them.
+// kRightAlignTable.bytes[n]: the shuffle moving bytes 0..n-1 to 16-n..15, zeros before them.
 struct RightAlignTable {
   alignas(16) signed char bytes[17][16];
   constexpr RightAlignTable() : bytes() {

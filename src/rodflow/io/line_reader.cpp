@@ -224,10 +224,9 @@ std::size_t LineReader::take_lines(std::size_t n, TextBuffer& out) {
       --want;
       last_had_newline_ = false;
     }
-    const std::size_t taken = n - want;
-    if (taken > 0) mean_line_ = out.size() / taken + 1;
   }
   const std::size_t taken = n - want;
+  if (taken > 0) mean_line_ = out.size() / taken + 1;
   line_number_ += static_cast<std::int64_t>(taken);
   return taken;
 }
