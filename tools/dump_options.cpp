@@ -35,8 +35,9 @@ void add_dump_options(CLI::App* cmd, DumpFlags& f) {
                       "max sphere-spacing deviation from the template, d"));
   add(cmd->add_option("--gzip", f.gzip, "HDF5 gzip level of the trajectory (0 = off)")->check(CLI::Range(0, 9)));
   add(cmd->add_option("--threads", f.threads,
-                      "worker threads parsing the dump frames and building their bodies (0: one per core; the "
-                      "output is the same whatever the count)")
+                      "worker threads parsing the dump frames and building their bodies (0: one per core, one "
+                      "fewer when no trajectory is written, as the thread taking the frames in order then parses "
+                      "too; the output is the same whatever the count)")
           ->check(CLI::NonNegativeNumber));
 }
 

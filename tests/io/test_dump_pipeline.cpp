@@ -1,5 +1,6 @@
 // DumpPipeline: the frames, warnings, dropped frames and first error of several files come out
-// as DumpReader::next gives them, whatever the thread count; the import built on it writes the
+// as DumpReader::next gives them, whatever the thread count and whether next() waits or parses
+// frames itself (and it does parse them when the workers lag); the import built on it writes the
 // same trajectory with 1 and 3 workers (also with centres followed between frames); stop()
 // returns once no job runs.
 #include "rodflow/io/dump_pipeline.h"
@@ -43,9 +44,9 @@ Collected serial(const std::vector<fs::path>& files) {
   return c;
 }
 
-Collected pipelined(const std::vector<fs::path>& files, int threads) {
+Collected pipelined(const std::vector<fs::path>& files, int threads, NextCaller caller) {
   Collected c;
-  DumpPipeline p(files, [&](const std::string& w) { c.warnings.push_back(w); }, threads);
+  DumpPipeline p(files, [&](const std::string& w) { c.warnings.push_back(w); }, threads, caller);
   try {
     if (DumpSlot* s = p.next()) c.frames.push_back(s->frame);  // the first before start(), as the import
     p.start([](DumpSlot& s) { s.built.step = s.frame.step; });
@@ -110,9 +111,42 @@ TEST(DumpPipeline, FramesWarningsAndDroppedFramesAsTheSerialReader) {
   ASSERT_EQ(reference.frames.size(), 12u);
   ASSERT_EQ(reference.warnings.size(), 1u);  // the truncated frame
   EXPECT_EQ(reference.dropped, 1u);
-  for (int threads : {1, 2, 3}) {
-    SCOPED_TRACE(threads);
-    expect_same(pipelined(files, threads), reference);
+  for (NextCaller caller : {NextCaller::kWaits, NextCaller::kParses})
+    for (int threads : {0, 1, 2, 3}) {
+      SCOPED_TRACE(threads);
+      expect_same(pipelined(files, threads, caller), reference);
+    }
+}
+
+// With kParses, next() parses the frames the one slow worker has not taken yet; with kWaits it
+// leaves them all to the worker.
+TEST(DumpPipeline, NextParsesWaitingFramesWhenAskedTo) {
+  test::TempDir dir;
+  const auto files = write_files(dir, false);
+  const Collected reference = serial(files);
+  const std::thread::id caller_thread = std::this_thread::get_id();
+  for (NextCaller caller : {NextCaller::kWaits, NextCaller::kParses}) {
+    Collected c;
+    std::atomic<int> by_caller{0};
+    DumpPipeline p(files, [&](const std::string& w) { c.warnings.push_back(w); }, 1, caller);
+    if (DumpSlot* s = p.next()) c.frames.push_back(s->frame);
+    p.start([&](DumpSlot& s) {
+      s.built.step = s.frame.step;
+      if (std::this_thread::get_id() == caller_thread)
+        ++by_caller;
+      else
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the worker lags
+    });
+    while (DumpSlot* s = p.next()) {
+      EXPECT_EQ(s->built.step, s->frame.step);
+      c.frames.push_back(s->frame);
+    }
+    c.dropped = p.dropped();
+    expect_same(c, reference);
+    if (caller == NextCaller::kParses)
+      EXPECT_GT(by_caller.load(), 0) << "next() never parsed a frame itself";
+    else
+      EXPECT_EQ(by_caller.load(), 0);
   }
 }
 
@@ -122,10 +156,11 @@ TEST(DumpPipeline, FirstErrorAsTheSerialReader) {
   const Collected reference = serial(files);
   ASSERT_FALSE(reference.error.empty());
   EXPECT_NE(reference.error.find("dump.2.txt:"), std::string::npos) << reference.error;
-  for (int threads : {1, 3}) {
-    SCOPED_TRACE(threads);
-    expect_same(pipelined(files, threads), reference);
-  }
+  for (NextCaller caller : {NextCaller::kWaits, NextCaller::kParses})
+    for (int threads : {1, 3}) {
+      SCOPED_TRACE(threads);
+      expect_same(pipelined(files, threads, caller), reference);
+    }
 }
 
 // Regression: the import's workers ran on into a ClumpBuilder that the error leaving the import

@@ -25,8 +25,12 @@ void process(DumpSlot& slot, const DumpPipeline::Job* job, DumpFields fields) {
 
 }  // namespace
 
-DumpPipeline::DumpPipeline(std::vector<std::filesystem::path> files, WarningSink warn, int threads)
-    : files_(std::move(files)), warn_(std::move(warn)), threads_(worker_threads(threads)) {
+DumpPipeline::DumpPipeline(std::vector<std::filesystem::path> files, WarningSink warn, int threads, NextCaller caller)
+    : files_(std::move(files)),
+      warn_(std::move(warn)),
+      threads_(threads > 0 || caller == NextCaller::kWaits ? worker_threads(threads)
+                                                           : std::max(1, worker_threads(0) - 1)),
+      caller_(caller) {
   // Enough frames in flight for every worker to have one while the reader fills the next ones.
   const std::size_t depth = 2 * static_cast<std::size_t>(threads_) + 3;
   for (std::size_t i = 0; i < depth; ++i) {
@@ -120,20 +124,17 @@ void DumpPipeline::read_files() {
   publish(slot);
 }
 
+DumpSlot* DumpPipeline::waiting_frame() const {
+  for (DumpSlot* s : order_)
+    if (s->state == DumpSlot::State::kRead) return s;
+  return nullptr;
+}
+
 void DumpPipeline::work() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     DumpSlot* slot = nullptr;
-    for_workers_.wait(lock, [&] {
-      if (stopping_) return true;
-      if (!started_) return false;
-      for (DumpSlot* s : order_)
-        if (s->state == DumpSlot::State::kRead) {
-          slot = s;
-          return true;
-        }
-      return false;
-    });
+    for_workers_.wait(lock, [&] { return stopping_ || (started_ && (slot = waiting_frame())); });
     if (stopping_) return;
     slot->state = DumpSlot::State::kWorking;
     lock.unlock();
@@ -152,12 +153,24 @@ DumpSlot* DumpPipeline::next() {
     for_reader_.notify_one();
   };
   if (held_) release(std::exchange(held_, nullptr));
+  auto front_ready = [&] {
+    if (order_.empty()) return false;
+    const DumpSlot::State s = order_.front()->state;
+    return s == DumpSlot::State::kDone || (!started_ && s == DumpSlot::State::kRead);
+  };
   for (;;) {
-    for_consumer_.wait(lock, [&] {
-      if (order_.empty()) return false;
-      const DumpSlot::State s = order_.front()->state;
-      return s == DumpSlot::State::kDone || (!started_ && s == DumpSlot::State::kRead);
-    });
+    while (!front_ready()) {
+      DumpSlot* own = caller_ == NextCaller::kParses && started_ ? waiting_frame() : nullptr;
+      if (!own) {
+        for_consumer_.wait(lock);
+        continue;
+      }
+      own->state = DumpSlot::State::kWorking;  // as a worker would (work())
+      lock.unlock();
+      process(*own, &job_, fields_);
+      lock.lock();
+      own->state = DumpSlot::State::kDone;
+    }
     DumpSlot* slot = order_.front();
     order_.pop_front();
     if (slot->state == DumpSlot::State::kRead) {  // before start(): parsed here

@@ -11,8 +11,12 @@
 //   The job's own failure is kept in the slot (job_error) for the caller to raise when it uses
 //   the frame (the import does not build frames that a repeated timestep replaces).
 // Frames before start() are parsed by next() itself, without the job (the import's first frame,
-// from which the clump layout is made). At most depth frames are in flight (their text and
-// numbers are the memory used). Whatever the thread count, next() returns the same frames.
+// from which the clump layout is made). With NextCaller::kParses, next() also parses (and runs
+// the job on) a frame the workers have not taken yet whenever the frame it needs is not done,
+// instead of waiting: for a caller whose own work per frame is less than a worker's (the
+// analysis of dumps), so that one worker fewer keeps the cores busy with fewer threads to switch
+// between. At most depth frames are in flight (their text and numbers are the memory used).
+// Whatever the thread count, next() returns the same frames.
 #pragma once
 #include <condition_variable>
 #include <cstdint>
@@ -50,12 +54,20 @@ struct DumpSlot {
   enum class State { kFree, kRead, kWorking, kDone } state = State::kFree;
 };
 
+// What next() does while the frame it hands out next is not parsed yet.
+enum class NextCaller {
+  kWaits,   // waits for the workers
+  kParses,  // parses a frame that no worker has taken yet, if there is one
+};
+
 class DumpPipeline {
  public:
   using Job = std::function<void(DumpSlot&)>;
 
-  // threads: workers (0: the machine's cores). Reading starts at once.
-  DumpPipeline(std::vector<std::filesystem::path> files, WarningSink warn, int threads = 0);
+  // threads: workers (0: the machine's cores, one fewer with NextCaller::kParses, at least one).
+  // Reading starts at once.
+  DumpPipeline(std::vector<std::filesystem::path> files, WarningSink warn, int threads = 0,
+               NextCaller caller = NextCaller::kWaits);
   ~DumpPipeline();  // stop()
   // Stops the threads and waits for them (a job running finishes first); frames in flight are
   // discarded. A caller whose job uses objects that die before the pipeline calls it before they
@@ -74,17 +86,19 @@ class DumpPipeline {
 
   std::uint64_t bytes() const { return bytes_; }     // dump text of the frames handed out so far
   std::size_t dropped() const { return dropped_; }   // truncated frames dropped so far
-  int threads() const { return threads_; }
+  int threads() const { return threads_; }  // workers
 
  private:
   void read_files();
   void work();
   DumpSlot* acquire();               // reader: a free slot (waits)
   void publish(DumpSlot* slot);      // reader: hands a slot to the workers
+  DumpSlot* waiting_frame() const;   // a published frame no worker has taken, or nullptr (locked)
 
   std::vector<std::filesystem::path> files_;
   WarningSink warn_;
   int threads_ = 1;
+  NextCaller caller_ = NextCaller::kWaits;
   std::vector<std::unique_ptr<DumpSlot>> slots_;
   std::mutex mutex_;
   std::condition_variable for_workers_;   // a frame to parse, start(), stopping

@@ -313,7 +313,9 @@ ImportSummary import_liggghts(const ImportOptions& options) {
   std::future<std::vector<schema::InputFile>> hashes;  // hashed alongside the parsing
   if (write) hashes = std::async(std::launch::async, hash_inputs, options.inputs);
 
-  DumpPipeline source(files, warn, options.threads);
+  // Without a trajectory to write, this thread's own work per frame is small (a sink's analysis,
+  // FrameOrder): it parses frames too while it waits, beside one worker fewer.
+  DumpPipeline source(files, warn, options.threads, write ? NextCaller::kWaits : NextCaller::kParses);
   DumpSlot* slot = source.next();
   if (!slot) throw DataError(files.front().string() + ": no complete frame in the dump file(s)");
   DumpFrame& frame = slot->frame;

@@ -51,7 +51,8 @@ struct ImportOptions {
   schema::WriteOptions write;
   std::string command_line;  // for the provenance
   WarningSink warn;          // warnings and notices, one line each; empty: standard error
-  int threads = 0;           // workers parsing frames and building their bodies (0: the machine's cores)
+  int threads = 0;           // workers parsing frames and building their bodies (0: the machine's
+                             // cores; without an output one fewer, as this thread parses too)
   // kBodies (only without an output: an analysis in memory): after the first frame, the walls'
   // forces and the spheres' radii and masses are not parsed (dump_reader.h), nor kept.
   DumpFields fields = DumpFields::kAll;

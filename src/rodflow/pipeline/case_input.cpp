@@ -43,13 +43,13 @@ class FrameBatch {
   std::size_t used_ = 0;
 };
 
-// Streamed: each frame analysed as the import finishes it, up to the last timestep `last`. Empty
+// Streamed: each frame analysed as the import finishes it, up to the last timestep `last`, on the
+// thread that takes the frames in order while the import's workers parse the next ones. Empty
 // when a timestep goes back during the read (or the frames do not end at `last`).
 std::optional<CaseOutcome> streamed(io::ImportOptions dumps, std::int64_t last, const std::filesystem::path& scene,
                                     const analysis::AnalysisOptions& options) {
   CaseOutcome out;
   std::optional<analysis::CaseAnalysis> a;
-  std::optional<FrameBatch> batch;
   io::CallbackSink sink;
   sink.on_start = [&](const schema::TrajectoryHeader& h) {
     out.header = h;
@@ -57,13 +57,11 @@ std::optional<CaseOutcome> streamed(io::ImportOptions dumps, std::int64_t last, 
     apply_scene(scene, out.header);
     const double times[1] = {t_end};  // infer_case_setup needs the last time only
     a.emplace(out.header, std::span<const double>(times, 1), options);
-    batch.emplace(*a, io::worker_threads(dumps.threads));
   };
-  sink.on_frame = [&](const schema::Frame& f) { batch->push(f); };
+  sink.on_frame = [&](const schema::Frame& f) { a->accumulate(f); };
   dumps.sink = &sink;
   (void)io::import_liggghts(dumps);
   if (sink.rewound || sink.frames == 0 || sink.last_step != last) return std::nullopt;
-  batch->flush();
   out.result = a->reduce();
   return out;
 }
