@@ -375,6 +375,13 @@ void ClumpBuilder::compute_bodies(const DumpFrame& f, schema::Frame& out, FrameW
     work.lo[a] = f.lo[a];
     work.length[a] = f.length(a);
   }
+  // The body arrays were last read by another thread (the one taking the frames in order, on
+  // another core): one fill claims their cache lines at a time, far more cheaply than the body
+  // loop's scattered stores do one by one (compute_bodies 29 -> 20 ms of CPU over the 500 frames
+  // of the 97 MB dump on 2 cores). Every value is then written by compute_body.
+  for (std::vector<double>* a : {&out.position, &out.velocity, &out.angular_velocity, &out.orientation})
+    std::fill(a->begin(), a->end(), 0.0);
+  std::fill(out.image.begin(), out.image.end(), 0);
   double ke = 0.0, re = 0.0;
   for (std::size_t b = 0; b < layout_.bodies(); ++b) compute_body(f, b, out, work, ke, re);
   if (f.has_mass) {  // every row was found by compute_body
