@@ -131,5 +131,42 @@ TEST(BlockSeries, RatioEstimatorError) {
   EXPECT_NEAR(e, 0.5 / std::sqrt(n_total), 0.15 * 0.5 / std::sqrt(n_total));
 }
 
+// A range of base blocks is estimated as a series holding only those blocks would be, bit for
+// bit (the drift test's halves, read in place); a range reaching the series' partial last block
+// leaves that block out as the whole series does.
+TEST(BlockSeries, RangeEstimatesAsASeriesOfItsBlocks) {
+  const std::vector<double> x = ar1(300, 0.8, 11);
+  BlockSeries whole(2), second_half(2);
+  for (std::size_t f = 0; f < x.size(); ++f) {
+    for (BlockSeries* s : {&whole, f >= 150 ? &second_half : nullptr})
+      if (s) {
+        auto rec = s->begin_frame();
+        rec[0] += x[f];
+        rec[1] += 1.0;
+      }
+  }
+  const Estimator mean = [](std::span<const double> r) { return std::vector<double>{r[0] / r[1]}; };
+  auto expect_same = [](const BlockResult& a, const BlockResult& b) {
+    EXPECT_EQ(a.value, b.value);
+    EXPECT_EQ(a.error, b.error);
+    EXPECT_EQ(a.tau_int, b.tau_int);
+    EXPECT_EQ(a.block_length, b.block_length);
+    EXPECT_EQ(a.blocks, b.blocks);
+  };
+  expect_same(block_estimate(whole, mean, 8, {150, 150})[0], block_estimate(second_half, mean)[0]);
+  expect_same(block_estimate(whole, mean, 8, {0, 1000})[0], block_estimate(whole, mean)[0]);  // clamped
+  EXPECT_EQ(whole.frames(150, 150), 150u);
+  EXPECT_EQ(whole.total(150, 150), second_half.total());
+  // 301 frames in blocks of 2 (200 base blocks at most, merged once): the last block holds one
+  // frame, and a range ending there leaves it out.
+  BlockSeries merged(1, 200);
+  for (std::size_t f = 0; f < 301; ++f) merged.begin_frame()[0] += 1.0;
+  ASSERT_EQ(merged.frames_per_block(), 2u);
+  ASSERT_EQ(merged.blocks(), 151u);
+  const Estimator sum = [](std::span<const double> r) { return std::vector<double>{r[0]}; };
+  EXPECT_EQ(block_estimate(merged, sum, 8, {100, 51})[0].value, 101.0);  // the total of the range
+  EXPECT_EQ(block_estimate(merged, sum, 8, {100, 51})[0].blocks, block_estimate(merged, sum, 8, {100, 50})[0].blocks);
+}
+
 }  // namespace
 }  // namespace rodflow::analysis

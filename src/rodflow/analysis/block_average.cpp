@@ -95,9 +95,11 @@ void BlockSeries::reset() {
   frames_.clear();
 }
 
-std::size_t BlockSeries::frames() const {
+std::size_t BlockSeries::frames(std::size_t first, std::size_t count) const {
+  first = std::min(first, frames_.size());
+  const std::size_t end = first + std::min(count, frames_.size() - first);
   std::size_t n = 0;
-  for (std::size_t f : frames_) n += f;
+  for (std::size_t b = first; b < end; ++b) n += frames_[b];
   return n;
 }
 
@@ -121,36 +123,29 @@ std::span<double> BlockSeries::begin_frame() {
   return {data_.data() + (frames_.size() - 1) * width_, width_};
 }
 
-std::vector<double> BlockSeries::total() const {
+std::vector<double> BlockSeries::total(std::size_t first, std::size_t count) const {
+  first = std::min(first, frames_.size());
+  const std::size_t end = first + std::min(count, frames_.size() - first);
   std::vector<double> t(width_, 0.0);
-  for (std::size_t b = 0; b < frames_.size(); ++b)
+  for (std::size_t b = first; b < end; ++b)
     for (std::size_t k = 0; k < width_; ++k) t[k] += data_[b * width_ + k];
   return t;
 }
 
-BlockSeries BlockSeries::sub_series(std::size_t first, std::size_t count) const {
-  BlockSeries out(width_, max_blocks_);
-  out.frames_per_block_ = frames_per_block_;
-  const std::size_t begin = std::min(first, frames_.size());
-  const std::size_t end = std::min(frames_.size(), begin + count);
-  out.frames_.assign(frames_.begin() + static_cast<std::ptrdiff_t>(begin), frames_.begin() + static_cast<std::ptrdiff_t>(end));
-  out.data_.assign(data_.begin() + static_cast<std::ptrdiff_t>(begin * width_),
-                   data_.begin() + static_cast<std::ptrdiff_t>(end * width_));
-  return out;
-}
-
-std::vector<BlockResult> block_estimate(const BlockSeries& series, const Estimator& f, std::size_t min_blocks) {
-  const std::vector<double> total = series.total();
+std::vector<BlockResult> block_estimate(const BlockSeries& series, const Estimator& f, std::size_t min_blocks,
+                                        BlockRange range) {
+  const std::size_t first = std::min(range.first, series.blocks());
+  const std::size_t nb = std::min(range.count, series.blocks() - first);
+  const std::vector<double> total = series.total(first, nb);
   const std::vector<double> value = f(total);
   const std::size_t m = value.size();
-  const std::size_t nb = series.blocks();
   // Component series over base blocks (a complete last block only: a partial one would weigh
   // differently).
   std::size_t usable = nb;
-  if (nb > 1 && series.frames() % series.frames_per_block() != 0) usable = nb - 1;
+  if (nb > 1 && series.frames(first, nb) % series.frames_per_block() != 0) usable = nb - 1;
   std::vector<std::vector<double>> base(m, std::vector<double>(usable, kNaN));
   for (std::size_t b = 0; b < usable; ++b) {
-    const std::vector<double> v = f(series.block(b));
+    const std::vector<double> v = f(series.block(first + b));
     if (v.size() != m) throw std::logic_error("block_estimate: estimator changed its size");
     for (std::size_t i = 0; i < m; ++i) base[i][b] = v[i];
   }
@@ -172,7 +167,7 @@ std::vector<BlockResult> block_estimate(const BlockSeries& series, const Estimat
     for (std::size_t b0 = 0; b0 + len <= usable; b0 += len) {
       std::fill(sums.begin(), sums.end(), 0.0);
       for (std::size_t b = b0; b < b0 + len; ++b) {
-        const auto rec = series.block(b);
+        const auto rec = series.block(first + b);
         for (std::size_t k = 0; k < sums.size(); ++k) sums[k] += rec[k];
       }
       const std::vector<double> v = len == 1 ? std::vector<double>() : f(sums);

@@ -56,14 +56,14 @@ class BlockSeries {
 
   std::size_t width() const { return width_; }
   std::size_t blocks() const { return frames_.size(); }
-  std::size_t frames() const;
+  std::size_t frames() const { return frames(0, blocks()); }
   std::size_t frames_per_block() const { return frames_per_block_; }
   std::span<const double> block(std::size_t b) const { return {data_.data() + b * width_, width_}; }
-  // Sums over every frame.
-  std::vector<double> total() const;
-  // The series of base blocks [first, first + count) (clamped to the blocks there are), with
-  // this series' base length (used for the halves of the drift test, drift_test.h).
-  BlockSeries sub_series(std::size_t first, std::size_t count) const;
+  // Sums over every frame, and over the base blocks [first, first + count) (clamped to the
+  // blocks there are); likewise the frame count.
+  std::vector<double> total() const { return total(0, blocks()); }
+  std::vector<double> total(std::size_t first, std::size_t count) const;
+  std::size_t frames(std::size_t first, std::size_t count) const;
 
  private:
   std::size_t width_ = 0;
@@ -76,7 +76,16 @@ class BlockSeries {
 // Vector-valued estimator over records of sums.
 using Estimator = std::function<std::vector<double>(std::span<const double> sums)>;
 
-// Applies steps 2-4 to every component of f: value from the total sums, error from blocks.
-std::vector<BlockResult> block_estimate(const BlockSeries& series, const Estimator& f, std::size_t min_blocks = 8);
+// The base blocks [first, first + count) of a series (clamped to the blocks there are): the
+// halves of the drift test (drift_test.h), read in place.
+struct BlockRange {
+  std::size_t first = 0;
+  std::size_t count = static_cast<std::size_t>(-1);
+};
+
+// Applies steps 2-4 to every component of f over the blocks of range: value from the total
+// sums, error from blocks.
+std::vector<BlockResult> block_estimate(const BlockSeries& series, const Estimator& f, std::size_t min_blocks = 8,
+                                        BlockRange range = {});
 
 }  // namespace rodflow::analysis

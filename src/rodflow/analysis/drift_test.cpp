@@ -33,10 +33,8 @@ double drift_z_score(const BlockResult& first, const BlockResult& second) {
 std::vector<HalfWindowComparison> compare_window_halves(const BlockSeries& series, const Estimator& f,
                                                         std::size_t min_blocks) {
   const std::size_t half = complete_blocks(series) / 2;
-  const BlockSeries first = series.sub_series(0, half);
-  const BlockSeries second = series.sub_series(half, half);
-  const std::vector<BlockResult> a = block_estimate(first, f, min_blocks);
-  const std::vector<BlockResult> b = block_estimate(second, f, min_blocks);
+  const std::vector<BlockResult> a = block_estimate(series, f, min_blocks, {0, half});
+  const std::vector<BlockResult> b = block_estimate(series, f, min_blocks, {half, half});
   const bool enough = half >= std::max<std::size_t>(min_blocks, 2);
   std::vector<HalfWindowComparison> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
