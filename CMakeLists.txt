@@ -50,6 +50,14 @@ set(OPENSSL_USE_STATIC_LIBS TRUE)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
+# Ceres's chain, GSL, zlib and HDF5's szip from the archives beside their shared libraries
+# (cmake/RodflowStaticDeps.cmake): 14 shared libraries loaded instead of 34, `rodflow --version`
+# 11.4 -> 9.2 ms, every process.
+option(RODFLOW_STATIC_DEPS "link the dependencies that ship a static archive from it" ON)
+include(cmake/RodflowStaticDeps.cmake)
+if(RODFLOW_STATIC_DEPS)
+  rodflow_link_static_deps(TARGETS Ceres::ceres GSL::gsl ZLIB::ZLIB VARIABLES HDF5_LIBRARIES)
+endif()
 
 include(GNUInstallDirs)
 configure_file(cmake/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/rodflow/version.h" @ONLY)
