@@ -73,6 +73,10 @@ endfunction()
 
 function(rodflow_link_static_deps)
   cmake_parse_arguments(ARG "" "" "TARGETS;VARIABLES" ${ARGN})
+  if(NOT CMAKE_OBJDUMP)
+    message(STATUS "rodflow: no objdump: the dependencies are linked shared")
+    return()
+  endif()
   # 1. Every target reachable, every shared library they and the variables name.
   set(queue ${ARG_TARGETS})
   set(seen "")
