@@ -130,17 +130,22 @@ DumpSlot* DumpPipeline::waiting_frame() const {
   return nullptr;
 }
 
+void DumpPipeline::parse_unlocked(DumpSlot& slot, std::unique_lock<std::mutex>& lock, const Job* job,
+                                  DumpFields fields) {
+  slot.state = DumpSlot::State::kWorking;
+  lock.unlock();
+  process(slot, job, fields);
+  lock.lock();
+  slot.state = DumpSlot::State::kDone;
+}
+
 void DumpPipeline::work() {
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     DumpSlot* slot = nullptr;
     for_workers_.wait(lock, [&] { return stopping_ || (started_ && (slot = waiting_frame())); });
     if (stopping_) return;
-    slot->state = DumpSlot::State::kWorking;
-    lock.unlock();
-    process(*slot, &job_, fields_);
-    lock.lock();
-    slot->state = DumpSlot::State::kDone;
+    parse_unlocked(*slot, lock, &job_, fields_);
     for_consumer_.notify_one();
   }
 }
@@ -161,24 +166,14 @@ DumpSlot* DumpPipeline::next() {
   for (;;) {
     while (!front_ready()) {
       DumpSlot* own = caller_ == NextCaller::kParses && started_ ? waiting_frame() : nullptr;
-      if (!own) {
+      if (own)
+        parse_unlocked(*own, lock, &job_, fields_);  // as a worker would
+      else
         for_consumer_.wait(lock);
-        continue;
-      }
-      own->state = DumpSlot::State::kWorking;  // as a worker would (work())
-      lock.unlock();
-      process(*own, &job_, fields_);
-      lock.lock();
-      own->state = DumpSlot::State::kDone;
     }
     DumpSlot* slot = order_.front();
     order_.pop_front();
-    if (slot->state == DumpSlot::State::kRead) {  // before start(): parsed here
-      slot->state = DumpSlot::State::kWorking;
-      lock.unlock();
-      process(*slot, nullptr, DumpFields::kAll);
-      lock.lock();
-    }
+    if (slot->state == DumpSlot::State::kRead) parse_unlocked(*slot, lock, nullptr, DumpFields::kAll);  // before start()
     lock.unlock();
     for (const auto& w : slot->warnings)
       if (warn_) warn_(w);

@@ -94,6 +94,8 @@ class DumpPipeline {
   DumpSlot* acquire();               // reader: a free slot (waits)
   void publish(DumpSlot* slot);      // reader: hands a slot to the workers
   DumpSlot* waiting_frame() const;   // a published frame no worker has taken, or nullptr (locked)
+  // Parses slot (and runs job on it) with the lock released, marked working meanwhile, then done.
+  void parse_unlocked(DumpSlot& slot, std::unique_lock<std::mutex>& lock, const Job* job, DumpFields fields);
 
   std::vector<std::filesystem::path> files_;
   WarningSink warn_;
