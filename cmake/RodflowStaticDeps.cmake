@@ -4,14 +4,17 @@
 # libX.so.N: the same build of the same code, so the same numbers), where there is one. Loading
 # the 30-odd shared libraries of Ceres's chain (glog, gflags, SuiteSparse, LAPACK/BLAS), GSL, zlib
 # and szip took about 3 ms of every rodflow process's start. The shared libraries that such an
-# archive needs and that are not themselves linked statically (libgfortran behind ATLAS,
-# libunwind behind glog) are added by soname, as read with objdump from the shared library.
-# The C and C++ runtimes, libgomp and libunwind stay shared.
+# archive needs (libgfortran and libquadmath behind ATLAS, libaec behind szip, libgomp behind
+# SuiteSparse), as read with objdump from its shared library, are linked from their own archive
+# in turn (beside them, or the compiler's own for its runtime libraries: gcc -print-file-name),
+# else by soname. The C and C++ runtimes stay shared, and libunwind (glog's): linked statically,
+# its _Unwind_* would replace libgcc_s's for every C++ exception, and no handler is found.
 
-set(_rodflow_keep_shared "^lib(c|m|dl|rt|pthread|gcc_s|stdc\\+\\+|gomp|unwind)\\.so")
+set(_rodflow_keep_shared "^lib(c|m|dl|rt|pthread|gcc_s|stdc\\+\\+|unwind)\\.so")
 set(_rodflow_runtime "^lib(c|m|dl|rt|pthread|gcc_s|stdc\\+\\+)\\.so|^ld-linux")  # always linked
 
-# The archive beside the real file of a shared library, or "" (out).
+# The archive of a shared library, or "" (out): beside its real file, else the compiler's own
+# (its runtime libraries: libgfortran.so.5 in the system directory, libgfortran.a in GCC's).
 function(_rodflow_static_sibling lib out)
   set(result "")
   if(lib MATCHES "\\.so(\\.[0-9]+)*$" AND EXISTS "${lib}")
@@ -19,11 +22,33 @@ function(_rodflow_static_sibling lib out)
     get_filename_component(dir "${real}" DIRECTORY)
     get_filename_component(name "${real}" NAME)
     string(REGEX REPLACE "\\.so(\\.[0-9]+)*$" ".a" archive "${name}")
-    if(EXISTS "${dir}/${archive}" AND NOT name MATCHES "${_rodflow_keep_shared}")
-      set(result "${dir}/${archive}")
+    if(NOT name MATCHES "${_rodflow_keep_shared}")
+      if(EXISTS "${dir}/${archive}")
+        set(result "${dir}/${archive}")
+      else()
+        execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=${archive} OUTPUT_VARIABLE found
+                        OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+        if(IS_ABSOLUTE "${found}" AND EXISTS "${found}")
+          set(result "${found}")
+        endif()
+      endif()
     endif()
   endif()
   set(${out} "${result}" PARENT_SCOPE)
+endfunction()
+
+# The shared library file of a soname (libaec.so.0), or "" (out).
+function(_rodflow_soname_file soname out)
+  find_library(found NAMES "${soname}" NO_CACHE)
+  if(NOT found)
+    execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=${soname} OUTPUT_VARIABLE found
+                    OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  endif()
+  if(IS_ABSOLUTE "${found}" AND EXISTS "${found}")
+    set(${out} "${found}" PARENT_SCOPE)
+  else()
+    set(${out} "" PARENT_SCOPE)
+  endif()
 endfunction()
 
 # objdump -p of a shared library: its SONAME (soname) and NEEDED entries (needed).
@@ -111,7 +136,8 @@ function(rodflow_link_static_deps)
       list(APPEND static_sonames "${soname}")
     endif()
   endforeach()
-  # 3. Each shared library replaced by its archive followed by what it needs that stays shared.
+  # 3. Each shared library replaced by its archive followed by what it needs that is not linked
+  # otherwise: each such library's archive in turn (and what that needs), else its soname.
   function(_rodflow_replacement lib out)
     _rodflow_static_sibling("${lib}" archive)
     if(NOT archive)
@@ -121,7 +147,19 @@ function(rodflow_link_static_deps)
     _rodflow_dynamic_entries("${lib}" soname needed)
     set(items "${archive}")
     foreach(n IN LISTS needed)
-      if(NOT n IN_LIST static_sonames AND NOT n MATCHES "${_rodflow_runtime}")
+      if(n IN_LIST static_sonames OR n MATCHES "${_rodflow_runtime}")
+        continue()
+      endif()
+      _rodflow_soname_file("${n}" file)
+      set(sub "")
+      if(file)
+        _rodflow_static_sibling("${file}" sub)
+      endif()
+      if(sub)
+        list(APPEND static_sonames "${n}")  # each archive once below this one
+        _rodflow_replacement("${file}" sub_items)
+        list(APPEND items ${sub_items})
+      else()
         list(APPEND items "-l:${n}")
       endif()
     endforeach()

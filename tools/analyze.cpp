@@ -147,12 +147,12 @@ void register_analyze(CLI::App& root) {
       in.trajectory = input;
     }
     in.scene = opt->scene;
+    analysis::AnalysisFileWriter output(opt->output);  // opened while the case is analysed
     const pipeline::CaseOutcome outcome = pipeline::analyze_case(in, o);
     const analysis::CaseResult& r = outcome.result;
     const schema::TrajectoryHeader& header = outcome.header;
     for (const auto& n : r.setup.notices) std::fprintf(stderr, "rodflow: notice: %s\n", n.c_str());
-    analysis::write_analysis_file(opt->output, r, header,
-                                  {input, command_line(), kVersion, utc_timestamp()});
+    output.write(r, header, {input, command_line(), kVersion, utc_timestamp()});
     if (!opt->csv.empty()) analysis::write_analysis_csv(opt->csv, r);
     const auto& g = r.global;
     const double seconds = clock.seconds();

@@ -2,10 +2,12 @@
 // back every dataset and attribute (a round trip with distinct values in every field), and bad
 // files are DataErrors naming the file (not HDF5, not an analysis file, a missing dataset); a file
 // written before the drift test (no drift columns or attributes) reads as untested, and the drift
-// columns are stored as double z and uint8 verdicts.
+// columns are stored as double z and uint8 verdicts. An AnalysisFileWriter (opened before the
+// result, on another thread) destroyed without writing leaves the old file and no temporary.
 #include <hdf5.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 
@@ -427,6 +429,30 @@ TEST(AnalysisFile, BadFilesNameTheFile) {
   const std::string e = read_error(dir / "a.h5");
   EXPECT_NE(e.find((dir / "a.h5").string()), std::string::npos) << e;
   EXPECT_NE(e.find("/profiles/omega_paper"), std::string::npos) << e;
+}
+
+
+TEST(AnalysisFile, WriterOpenedEarlyWritesOnceOrLeavesTheOldFile) {
+  test::TempDir dir;
+  const auto path = dir / "a.h5";
+  const auto entries = [&] {
+    std::size_t n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir.path())) n += e.path().filename() != "a.h5.lock";
+    return n;
+  };
+  { std::ofstream(path) << "the user's old file\n"; }
+  { AnalysisFileWriter unwritten(path); }  // e.g. the analysis threw: nothing written
+  std::ifstream old(path);
+  std::string line;
+  std::getline(old, line);
+  EXPECT_EQ(line, "the user's old file");
+  EXPECT_EQ(entries(), 1u);  // no temporary left
+  {
+    AnalysisFileWriter w(path);
+    w.write(make_result(), schema::TrajectoryHeader{}, {"traj.h5", "rodflow analyze", "0.1.0", "2026-01-01T00:00:00Z"});
+  }
+  EXPECT_EQ(read_analysis_file(path).provenance.command_line, "rodflow analyze");
+  EXPECT_EQ(entries(), 1u);
 }
 
 }  // namespace

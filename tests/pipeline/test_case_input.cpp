@@ -1,6 +1,7 @@
 // The per-case analysis of any input (pipeline/case_input.h): the shipped CS dump gives the same
 // results whether its frames come through a trajectory file written by the import, from memory
-// (gzip: the last timestep cannot be read ahead) or as the import finishes them (plain text).
+// (gzip: the last timestep cannot be read ahead) or as the import finishes them (plain text);
+// either way each warning of the import is shown once.
 #include "rodflow/pipeline/case_input.h"
 
 #include <gtest/gtest.h>
@@ -80,6 +81,22 @@ TEST(CaseInput, DumpsFromMemoryAsTheyComeAndThroughATrajectoryGiveTheSameResult)
 TEST(CaseInput, AMissingTrajectoryIsADataError) {
   test::TempDir dir;
   EXPECT_THROW(analyze_case(CaseInput{dir / "none.h5", std::nullopt, {}}, analysis::AnalysisOptions{}), Error);
+}
+
+
+TEST(CaseInput, EachWarningIsShownOnceWhetherTheFramesAreStreamedOrHeld) {
+  test::TempDir dir;
+  write_plain_copy(kDump, dir / "dump.txt");
+  for (const fs::path& dump : {kDump, dir / "dump.txt"}) {
+    io::ImportOptions o = dump_options(dump);
+    o.dt.reset();  // a notice: time = step
+    std::vector<std::string> warnings;
+    o.warn = [&](const std::string& m) { warnings.push_back(m); };
+    (void)analyze_case(CaseInput{{}, o, {}}, analysis::AnalysisOptions{});
+    std::size_t no_dt = 0;
+    for (const auto& w : warnings) no_dt += w.find("no --dt") != std::string::npos;
+    EXPECT_EQ(no_dt, 1u) << dump;
+  }
 }
 
 }  // namespace

@@ -1,9 +1,12 @@
 #include "rodflow/analysis/analysis_file.h"
 
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <future>
 #include <limits>
+#include <memory>
 #include <sstream>
 
 #include "rodflow/common/hdf5_file.h"
@@ -117,11 +120,36 @@ std::string key_value_csv(const std::vector<std::pair<std::string, double>>& kv)
 
 }  // namespace
 
+struct AnalysisFileWriter::Open {
+  AtomicOutput out;
+  // Destroyed first: waits for the open, then closes the file before out removes it.
+  std::future<std::unique_ptr<hdf5::Writer>> writer;
+  explicit Open(const std::filesystem::path& path) : out(path) {}
+};
+
+AnalysisFileWriter::AnalysisFileWriter(const std::filesystem::path& path) : open_(std::make_unique<Open>(path)) {
+  const std::filesystem::path temporary = open_->out.temporary_path();
+  auto open = [temporary] { return std::make_unique<hdf5::Writer>(temporary); };
+#ifdef H5_HAVE_THREADSAFE
+  open_->writer = std::async(std::launch::async, open);
+#else
+  open_->writer = std::async(std::launch::deferred, open);
+#endif
+}
+
+AnalysisFileWriter::~AnalysisFileWriter() = default;
+
 void write_analysis_file(const std::filesystem::path& path, const CaseResult& r, const schema::TrajectoryHeader& header,
                          const AnalysisProvenance& prov) {
-  AtomicOutput out(path);
+  AnalysisFileWriter(path).write(r, header, prov);
+}
+
+void AnalysisFileWriter::write(const CaseResult& r, const schema::TrajectoryHeader& header, const AnalysisProvenance& prov) {
+  assert(open_->writer.valid() && "AnalysisFileWriter::write called twice");
+  AtomicOutput& out = open_->out;
   {
-    hdf5::Writer w(out.temporary_path());
+    const std::unique_ptr<hdf5::Writer> opened = open_->writer.get();
+    hdf5::Writer& w = *opened;
     const ProfileColumns pc = profile_columns(r.profiles);
     for (const auto& [name, v] : pc.doubles) w.dataset(std::string(names::kProfiles) + "/" + name, *v);
     for (const auto& [name, v] : pc.ints) w.dataset(std::string(names::kProfiles) + "/" + name, *v);

@@ -41,6 +41,7 @@
 // the order_parameter attribute of /profiles or /global.
 #pragma once
 #include <filesystem>
+#include <memory>
 #include <map>
 #include <optional>
 #include <string>
@@ -77,8 +78,29 @@ struct AnalysisProvenance {
   std::string created;          // ISO 8601 UTC
 };
 
+// The analysis file at path, written atomically (AnalysisFileWriter(path).write(...)).
 void write_analysis_file(const std::filesystem::path& path, const CaseResult& result,
                          const schema::TrajectoryHeader& header, const AnalysisProvenance& provenance);
+
+// An analysis file opened before its result exists: the temporary is created at once (its
+// failure, or another writer's lock, thrown here) and opened in HDF5 on another thread while the
+// caller computes the result. The open is HDF5's own start in a process (library, free lists, the
+// file's metadata cache): 2-3 ms that `rodflow analyze` would otherwise pay after the analysis,
+// on one core. With an HDF5 built without thread safety the open runs here instead.
+// Destroyed without write(), it removes the temporary (AtomicOutput).
+class AnalysisFileWriter {
+ public:
+  explicit AnalysisFileWriter(const std::filesystem::path& path);
+  ~AnalysisFileWriter();
+  AnalysisFileWriter(const AnalysisFileWriter&) = delete;
+  AnalysisFileWriter& operator=(const AnalysisFileWriter&) = delete;
+  // Writes the file (once) and renames it over path; throws what the open threw.
+  void write(const CaseResult& result, const schema::TrajectoryHeader& header, const AnalysisProvenance& provenance);
+
+ private:
+  struct Open;
+  std::unique_ptr<Open> open_;
+};
 
 // An analysis file as read back.
 struct AnalysisFile {

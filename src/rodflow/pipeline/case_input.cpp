@@ -2,7 +2,10 @@
 #include "rodflow/pipeline/case_input.h"
 
 #include <cstdint>
+#include <cstdio>
+#include <future>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "rodflow/io/dump_pipeline.h"
@@ -43,17 +46,34 @@ class FrameBatch {
   std::size_t used_ = 0;
 };
 
-// Streamed: each frame analysed as the import finishes it, up to the last timestep `last`, on the
-// thread that takes the frames in order while the import's workers parse the next ones. Empty
-// when a timestep goes back during the read (or the frames do not end at `last`).
-std::optional<CaseOutcome> streamed(io::ImportOptions dumps, std::int64_t last, const std::filesystem::path& scene,
-                                    const analysis::AnalysisOptions& options) {
+// The streamed attempt stops at the first frame when the end of the files gave no last timestep.
+struct NoLastTimestep {};
+
+// Streamed: each frame analysed as the import finishes it, up to the last timestep, on the
+// thread that takes the frames in order while the import's workers parse the next ones. The last
+// timestep (`last`, read from the end of the files on another thread while the import reads the
+// first frame) is needed once the first frame is in; without one the attempt stops there, before
+// any warning is shown (held until then: the import from memory shows them). Empty when a
+// timestep goes back during the read (or the frames do not end at the last timestep).
+std::optional<CaseOutcome> streamed(io::ImportOptions dumps, std::future<std::optional<std::int64_t>>& last,
+                                    const std::filesystem::path& scene, const analysis::AnalysisOptions& options) {
   CaseOutcome out;
   std::optional<analysis::CaseAnalysis> a;
+  std::optional<std::int64_t> last_step;
+  const io::WarningSink show = dumps.warn ? dumps.warn : io::WarningSink([](const std::string& m) {
+    std::fprintf(stderr, "%s\n", m.c_str());
+  });
+  std::vector<std::string> held;
+  dumps.warn = [&](const std::string& m) {
+    if (last_step) show(m); else held.push_back(m);
+  };
   io::CallbackSink sink;
   sink.on_start = [&](const schema::TrajectoryHeader& h) {
+    last_step = last.get();
+    if (!last_step) throw NoLastTimestep{};
+    for (const std::string& m : held) show(m);
     out.header = h;
-    const double t_end = h.time_is_step ? static_cast<double>(last) : static_cast<double>(last) * h.scene.numbers.at("dt");
+    const double t_end = h.time_is_step ? static_cast<double>(*last_step) : static_cast<double>(*last_step) * h.scene.numbers.at("dt");
     apply_scene(scene, out.header);
     const double times[1] = {t_end};  // infer_case_setup needs the last time only
     a.emplace(out.header, std::span<const double>(times, 1), options);
@@ -61,7 +81,7 @@ std::optional<CaseOutcome> streamed(io::ImportOptions dumps, std::int64_t last, 
   sink.on_frame = [&](const schema::Frame& f) { a->accumulate(f); };
   dumps.sink = &sink;
   (void)io::import_liggghts(dumps);
-  if (sink.rewound || sink.frames == 0 || sink.last_step != last) return std::nullopt;
+  if (sink.rewound || sink.frames == 0 || sink.last_step != *last_step) return std::nullopt;
   out.result = a->reduce();
   return out;
 }
@@ -74,12 +94,15 @@ CaseOutcome analyze_case(const CaseInput& input, const analysis::AnalysisOptions
     io::ImportOptions dumps = *input.dumps;
     // Without a trajectory to write, what the analysis reads: the bodies and the walls' motion.
     if (dumps.output.empty()) dumps.fields = io::DumpFields::kBodies;
-    if (const std::optional<std::int64_t> last = io::last_timestep_hint(io::order_by_first_timestep(dumps.inputs))) {
-      if (std::optional<CaseOutcome> s = streamed(dumps, *last, input.scene, options)) return std::move(*s);
+    std::future<std::optional<std::int64_t>> last =
+        std::async(std::launch::async, [files = io::order_by_first_timestep(dumps.inputs)] { return io::last_timestep_hint(files); });
+    try {
+      if (std::optional<CaseOutcome> s = streamed(dumps, last, input.scene, options)) return std::move(*s);
       // From memory. The streamed attempt has written the trajectory and shown the warnings.
       dumps.output.clear();
       dumps.fields = io::DumpFields::kBodies;
       dumps.warn = [](const std::string&) {};
+    } catch (const NoLastTimestep&) {  // from memory, as given
     }
     io::MemoryTrajectory memory;
     dumps.sink = &memory;

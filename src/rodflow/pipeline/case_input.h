@@ -4,10 +4,11 @@
 // output). `rodflow analyze` calls it for either.
 //
 // Dumps: when the last frame's timestep can be read from the end of the files
-// (io/dump_tail.h), the analysis knows its window before the first frame and takes each frame as
-// the import finishes it, while the workers parse the next ones; otherwise (gzip, a truncated last
-// frame), or when a timestep goes back during the read, the frames are imported into memory
-// (io/memory_trajectory.h) and analysed from there. Both give the same result.
+// (io/dump_tail.h, on another thread while the import reads the first frame), the analysis knows
+// its window before the first frame and takes each frame as the import finishes it, while the
+// workers parse the next ones; otherwise (gzip, a truncated last frame), or when a timestep goes
+// back during the read, the frames are imported into memory (io/memory_trajectory.h) and analysed
+// from there. Both give the same result.
 #pragma once
 #include <filesystem>
 #include <optional>
