@@ -22,14 +22,21 @@ class ThreadTeam {
  public:
   // The choice for the next run of steps: 0 one thread, 1 all threads (a trial of the other
   // choice runs now and then).
-  int choice() const { return trial_ ? 1 - best_ : best_; }
+  int choice() const { return trial_runs_ > 0 ? 1 - best_ : best_; }
   // After a run of steps ending at `step` took `seconds_per_step` with team `choice`.
   void record(int choice, double seconds_per_step, std::int64_t step);
+
+  // A trial is this many runs of the other choice. Its first run is not counted: it pays for
+  // moving the bodies' and spheres' cache lines to the cores of the new team (a whole step's
+  // data at ~0.2 us per line on the development machine), which a single-run trial measured as
+  // the team's pace, so that whichever choice came first tended to keep winning.
+  static constexpr int kTrialRuns = 3;
 
  private:
   int best_ = 1;             // 0: one thread, 1: all threads
   double pace_[2] = {0, 0};  // seconds per step measured with each (0: not yet)
-  bool trial_ = false;       // the next run tries the other choice
+  int trial_runs_ = 0;       // runs of the other choice still to go in the current trial
+  double trial_sum_ = 0;     // seconds per step of the trial's counted runs, summed
   std::int64_t next_trial_ = 0, gap_ = 0;
 };
 

@@ -139,7 +139,7 @@ std::string dem_speed_table(const DemSpeedResult& r) {
       for (double x : row.round_s_per_step) out += strprintf(" %.3e", x);
       out += ")\n";
     }
-    if (row.parallel_fraction >= 0 && row.workers > 1 && row.parallel_fraction < 0.999)
+    if (row.parallel_fraction >= 0 && row.workers > 1 && 100 * row.parallel_fraction < 99.5)  // as printed, below 100%
       out += strprintf("            (%d threads used on %.0f%% of the steps: one thread timed faster on the others)\n",
                     row.workers, 100 * row.parallel_fraction);
   }
