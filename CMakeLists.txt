@@ -62,6 +62,12 @@ if(RODFLOW_STATIC_DEPS)
   include(CheckPIESupported)
   check_pie_supported()
   set(CMAKE_POSITION_INDEPENDENT_CODE OFF)
+  # And the C++ runtime (toml++ compiled in, src/CMakeLists.txt: no C++ shared library left to
+  # share it with): 7 shared libraries, 7.4 -> 7.0 ms. Not under the sanitizers, which replace
+  # operator new and delete from their own shared runtime.
+  if(NOT RODFLOW_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_link_options(-static-libstdc++ -static-libgcc)
+  endif()
 endif()
 
 include(GNUInstallDirs)

@@ -4,7 +4,7 @@ if(dem_sources)
   add_library(minimal_dem STATIC ${dem_sources})
   target_include_directories(minimal_dem PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/..>"
                              "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
-  target_link_libraries(minimal_dem PUBLIC rodflow_geometry rodflow_scene rodflow_schema OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus)
+  target_link_libraries(minimal_dem PUBLIC rodflow_geometry rodflow_scene rodflow_schema OpenMP::OpenMP_CXX rodflow_toml)
   if(RODFLOW_NATIVE)
     include(CheckCXXCompilerFlag)
     check_cxx_compiler_flag("-march=native" RODFLOW_HAS_MARCH_NATIVE)

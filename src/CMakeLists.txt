@@ -36,12 +36,20 @@ if(LIBDEFLATE_INCLUDE_DIR AND LIBDEFLATE_LIBRARY)
 else()
   message(STATUS "rodflow: libdeflate not found: trajectory compression with zlib")
 endif()
+# toml: toml++'s implementation compiled once (rodflow/toml/toml_implementation.cpp) from the
+# distribution's headers, instead of its shared library.
+rodflow_module(toml)
+target_compile_definitions(rodflow_toml PUBLIC TOML_HEADER_ONLY=0)
+get_target_property(RODFLOW_TOML_INCLUDE tomlplusplus::tomlplusplus INTERFACE_INCLUDE_DIRECTORIES)
+if(RODFLOW_TOML_INCLUDE)
+  target_include_directories(rodflow_toml SYSTEM PUBLIC ${RODFLOW_TOML_INCLUDE})
+endif()
 rodflow_module(geometry DEPS rodflow_common)
 rodflow_module(schema DEPS rodflow_geometry Eigen3::Eigen)
 # physics: the contact law's damping and contact time (used by scene validation and minimal_dem).
 rodflow_module(physics DEPS rodflow_common)
-rodflow_module(scene DEPS rodflow_geometry rodflow_physics tomlplusplus::tomlplusplus)
-rodflow_module(io DEPS rodflow_schema rodflow_scene ZLIB::ZLIB tomlplusplus::tomlplusplus)
+rodflow_module(scene DEPS rodflow_geometry rodflow_physics rodflow_toml)
+rodflow_module(io DEPS rodflow_schema rodflow_scene ZLIB::ZLIB rodflow_toml)
 # The dump row parser computes scaled coordinates as lo + (hi - lo) xs, rounded twice as written:
 # its vector path is compiled for CPUs with FMA (a target attribute), the portable one is not, and
 # a fused multiply-add there would make the two differ in the last bit.
@@ -50,7 +58,7 @@ set_source_files_properties(rodflow/io/dump_rows.cpp PROPERTIES COMPILE_OPTIONS 
 rodflow_module(stats)
 rodflow_module(analysis DEPS rodflow_schema rodflow_stats GSL::gsl Eigen3::Eigen)
 rodflow_module(fit DEPS rodflow_common rodflow_schema rodflow_analysis rodflow_stats GSL::gsl Ceres::ceres Eigen3::Eigen
-               tomlplusplus::tomlplusplus)
+               rodflow_toml)
 rodflow_module(report DEPS rodflow_common rodflow_analysis rodflow_fit nlohmann_json::nlohmann_json)
 # bench: the benchmarks behind `rodflow bench` (speed, accuracy, stability, the LIGGGHTS cross-check).
 rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report rodflow_io rodflow_scene rodflow_schema minimal_dem
@@ -59,11 +67,11 @@ rodflow_module(bench DEPS rodflow_analysis rodflow_fit rodflow_report rodflow_io
 rodflow_module(run DEPS rodflow_common rodflow_schema rodflow_scene minimal_dem)
 # export: trajectories for viewers and other codes (XDMF for ParaView, GSD, LAMMPS dump; docs/export.md).
 rodflow_module(export DEPS rodflow_common rodflow_schema rodflow_analysis nlohmann_json::nlohmann_json)
-rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io rodflow_report tomlplusplus::tomlplusplus)
+rodflow_module(campaign DEPS rodflow_common rodflow_geometry rodflow_schema rodflow_scene rodflow_io rodflow_report rodflow_toml)
 rodflow_module(pipeline DEPS rodflow_io rodflow_analysis)
 
 add_library(rodflow_core INTERFACE)
-target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_geometry rodflow_physics rodflow_schema rodflow_scene rodflow_io rodflow_stats
+target_link_libraries(rodflow_core INTERFACE rodflow_common rodflow_toml rodflow_geometry rodflow_physics rodflow_schema rodflow_scene rodflow_io rodflow_stats
                       rodflow_analysis rodflow_fit rodflow_report rodflow_campaign rodflow_pipeline rodflow_bench rodflow_run rodflow_export)
 
 # --- install (docs/install.md): every module library and its headers, rodflow_core as rodflow::core.
