@@ -50,11 +50,12 @@ set(OPENSSL_USE_STATIC_LIBS TRUE)
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
-# Ceres's chain, GSL, zlib, HDF5's szip and libgomp from the archives beside their shared
-# libraries or the compiler's (cmake/RodflowStaticDeps.cmake): 14 shared libraries loaded instead
-# of 34, `rodflow --version` 11.4 -> 9.2 ms; then also the runtimes behind them (libgfortran,
-# libgomp, libaec) and executables without PIE (no relative relocations to apply, page by page,
-# at every start): 10 shared libraries, 9.2 -> 7.4 ms. Every process, every test.
+# Ceres's chain, GSL, zlib and HDF5's szip from the archives beside their shared libraries
+# (cmake/RodflowStaticDeps.cmake): 14 shared libraries loaded instead of 34, `rodflow --version`
+# 11.4 -> 9.2 ms; then also libgomp and the runtimes behind those archives (libgfortran,
+# libquadmath, libaec), from the compiler's archives where the system has none, and executables
+# without PIE (no relative relocations to apply, page by page, at every start): 10 shared
+# libraries, 9.2 -> 7.4 ms. Every process, every test.
 option(RODFLOW_STATIC_DEPS "link the dependencies that ship a static archive from it" ON)
 include(cmake/RodflowStaticDeps.cmake)
 if(RODFLOW_STATIC_DEPS)
