@@ -285,13 +285,15 @@ std::string ImportSummary::one_line() const {
   return s.str();
 }
 
+WarningSink warnings_or_stderr(const WarningSink& warn) {
+  return warn ? warn : WarningSink([](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });
+}
+
 ImportSummary import_liggghts(const ImportOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw UsageError(why);
   const Stopwatch clock;
-  WarningSink warn = options.warn ? options.warn : WarningSink([](const std::string& m) {
-    std::fprintf(stderr, "%s\n", m.c_str());
-  });
+  const WarningSink warn = warnings_or_stderr(options.warn);
   const SceneHints hints = options.scene ? read_scene_hints(*options.scene) : SceneHints{};
   const bool si = options.units == DumpUnits::kSi;
   SiScale scale;

@@ -62,6 +62,9 @@ struct ImportOptions {
   bool IsValid(std::string* why) const;
 };
 
+// What ImportOptions::warn stands for: warn itself, or each line to standard error when empty.
+WarningSink warnings_or_stderr(const WarningSink& warn);
+
 struct ImportSummary {
   std::size_t frames = 0;         // in the trajectory
   std::size_t frames_parsed = 0;  // read from the dumps (repeated timesteps included)

@@ -2,7 +2,6 @@
 #include "rodflow/pipeline/case_input.h"
 
 #include <cstdint>
-#include <cstdio>
 #include <future>
 #include <span>
 #include <string>
@@ -60,9 +59,7 @@ std::optional<CaseOutcome> streamed(io::ImportOptions dumps, std::future<std::op
   CaseOutcome out;
   std::optional<analysis::CaseAnalysis> a;
   std::optional<std::int64_t> last_step;
-  const io::WarningSink show = dumps.warn ? dumps.warn : io::WarningSink([](const std::string& m) {
-    std::fprintf(stderr, "%s\n", m.c_str());
-  });
+  const io::WarningSink show = io::warnings_or_stderr(dumps.warn);
   std::vector<std::string> held;
   dumps.warn = [&](const std::string& m) {
     if (last_step) show(m); else held.push_back(m);
