@@ -22,18 +22,14 @@ double System::pair_rows(int first, int last, bool fresh) {
   const bool point_mass = law.effective_mass == scene::EffectiveMass::kContactPoint;
   const double dt = dt_;
   // Raw pointers: the stores below cannot alias the members, so nothing is reloaded per row or pair.
-  const int* __restrict col = nlist_.col().data();
-  const std::uint8_t* __restrict code = nlist_.shift_code().data();
-  const int* __restrict slot = nlist_.tr_slot().data();
+  ListedPair* __restrict pairs = nlist_.pairs().data();
   const Vec3* __restrict shifts = nlist_.shifts().data();
   const Vec3* __restrict x = sx_.data();
   const Vec3* __restrict lever = lever_.data();
   const bool clumps = clumps_;
   const double* __restrict radius = radius_.data();
   const SphereKin* __restrict kin = kin_.data();
-  Vec3* __restrict hist = nlist_.history().data();
   JSide* __restrict js = jside_.data();
-  double* __restrict pdelta = pdelta_.data();
   // Rotational part of the contact-point inverse mass of sphere s's body at lever r.
   auto rot = [&](int s, Vec3 r, Vec3 n) {
     const int g = group_[s];
@@ -48,9 +44,10 @@ double System::pair_rows(int first, int last, bool fresh) {
     Vec3 F, T;
     double maxd = 0;
     for (int p = nlist_.row_start()[i]; p < p_end; ++p) {
-      const int j = col[p];
+      ListedPair& pair = pairs[p];
+      const int j = pair.j;
       Vec3 d = xi - x[j];
-      if (code[p] != NeighborList::kNoShift) d += shifts[code[p]];
+      if (pair.shift_code != NeighborList::kNoShift) d += shifts[pair.shift_code];
       const double rj = radius[j], cut = ri + rj, d2 = dot(d, d);
       if (d2 < cut * cut) {
         const double dist = std::sqrt(d2), delta = cut - dist;
@@ -65,23 +62,23 @@ double System::pair_rows(int first, int last, bool fresh) {
           // Relative velocity of the contact points: v_i + w_i x (-a_i n) - v_j - w_j x (a_j n).
           const Vec3 vh = (ki.vh - kj.vh) - cross(ai * ki.wh + aj * kj.wh, n);
           const Vec3 vt = vh - dot(vh, n) * n;
-          const Vec3 ft = law.tangential.update(hist[p], n, vt, dt, std::min(ki.mu, kj.mu), std::abs(fn));
+          const Vec3 ft = law.tangential.update(pair.history, n, vt, dt, std::min(ki.mu, kj.mu), std::abs(fn));
           const Vec3 Fp = fn * n + ft;
           const Vec3 c = cross(n, ft);  // n x F: torques about the sphere centres are -a_i c, -a_j c
           F += Fp;
           T -= ai * c;
           // j's side, its torque about its body's centre: (lever_j + a_j n) x (-F).
-          js[slot[p]] = {-Fp, clumps ? -(cross(lever[j], Fp) + aj * c) : (-aj) * c};
-          pdelta[p] = delta;
+          js[pair.tr_slot] = {-Fp, clumps ? -(cross(lever[j], Fp) + aj * c) : (-aj) * c};
+          pair.overlap = delta;
           maxd = std::max(maxd, delta);
           continue;
         }
       }
       // Open: zero force, history reset (a pair that was open already holds zeros).
-      if (fresh || pdelta[p] != 0) {
-        js[slot[p]] = JSide{};
-        hist[p] = Vec3{};
-        pdelta[p] = 0;
+      if (fresh || pair.overlap != 0) {
+        js[pair.tr_slot] = JSide{};
+        pair.history = Vec3{};
+        pair.overlap = 0;
       }
     }
     if (!planes_.empty() && i < static_cast<int>(n_grain_spheres_)) {
@@ -155,9 +152,7 @@ void System::sum_walls() {
 
 void System::compute_forces() {
   const int ns = static_cast<int>(radius_.size()), nb = static_cast<int>(x_.size());
-  const std::size_t np = nlist_.col().size();
-  jside_.resize(np);
-  pdelta_.resize(np);
+  jside_.resize(nlist_.pair_count());
   double maxd = 0;
 #pragma omp parallel if (ns > kParallelMin)
   {

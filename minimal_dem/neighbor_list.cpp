@@ -66,8 +66,7 @@ void NeighborList::build(const Domain& domain, const std::vector<Vec3>& x_in, co
 
   // Two passes over rows: count, then fill. Each row only writes its own range.
   old_row_start_.swap(row_start_);
-  old_col_.swap(col_);
-  old_history_.swap(history_);
+  old_pairs_.swap(pairs_);
   row_start_.assign(n + 1, 0);
   auto visit = [&](int i, auto&& emit) {
     const int cx = coord(x[i], 0), cy = coord(x[i], 1), cz = coord(x[i], 2);
@@ -103,21 +102,21 @@ void NeighborList::build(const Domain& domain, const std::vector<Vec3>& x_in, co
     row_start_[i + 1] = c;
   }
   std::partial_sum(row_start_.begin(), row_start_.end(), row_start_.begin());
-  col_.resize(row_start_[n]);
-  history_.assign(row_start_[n], Vec3{});
+  pairs_.assign(row_start_[n], ListedPair{});
   const bool carry = static_cast<int>(old_row_start_.size()) == n + 1;
 #pragma omp parallel for schedule(dynamic, 256) if (n > 512)
   for (int i = 0; i < n; ++i) {
     int k = row_start_[i];
-    visit(i, [&](int j) { col_[k++] = j; });
-    std::sort(col_.begin() + row_start_[i], col_.begin() + row_start_[i + 1]);
+    visit(i, [&](int j) { pairs_[k++].j = j; });
+    std::sort(pairs_.begin() + row_start_[i], pairs_.begin() + row_start_[i + 1],
+              [](const ListedPair& a, const ListedPair& b) { return a.j < b.j; });
     if (!carry) continue;
     // Carry history: both rows sorted by j, merge.
     int o = old_row_start_[i];
     const int oe = old_row_start_[i + 1];
     for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) {
-      while (o < oe && old_col_[o] < col_[p]) ++o;
-      if (o < oe && old_col_[o] == col_[p]) history_[p] = old_history_[o];
+      while (o < oe && old_pairs_[o].j < pairs_[p].j) ++o;
+      if (o < oe && old_pairs_[o].j == pairs_[p].j) pairs_[p].history = old_pairs_[o].history;
     }
   }
   transpose();
@@ -131,31 +130,29 @@ void NeighborList::compute_shifts() {
     for (int a = 0; a < 3; ++a) shifts_[code][a] = -k[a] * domain_.length(a);
   }
   const int n = static_cast<int>(row_start_.size()) - 1;
-  shift_code_.resize(col_.size());
   for (int i = 0; i < n; ++i)
     for (int p = row_start_[i]; p < row_start_[i + 1]; ++p) {
-      const Vec3 d = x_build_[i] - x_build_[col_[p]];
+      const Vec3 d = x_build_[i] - x_build_[pairs_[p].j];
       int code = 0;
       for (int a = 2; a >= 0; --a) {
         const int k = domain_.periodic[a] ? static_cast<int>(std::nearbyint(d[a] / domain_.length(a))) : 0;
         code = 3 * code + (std::clamp(k, -1, 1) + 1);
       }
-      shift_code_[p] = static_cast<std::uint8_t>(code);
+      pairs_[p].shift_code = static_cast<std::uint8_t>(code);
     }
 }
 
 void NeighborList::transpose() {
   const int n = static_cast<int>(row_start_.size()) - 1;
   tr_start_.assign(n + 1, 0);
-  for (int j : col_) ++tr_start_[j + 1];
+  for (const ListedPair& p : pairs_) ++tr_start_[p.j + 1];
   std::partial_sum(tr_start_.begin(), tr_start_.end(), tr_start_.begin());
-  tr_pair_.resize(col_.size());
-  tr_slot_.resize(col_.size());
+  tr_pair_.resize(pairs_.size());
   counts_.assign(n, 0);
-  for (std::size_t p = 0; p < col_.size(); ++p) {
-    const int j = col_[p], k = tr_start_[j] + counts_[j]++;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const int j = pairs_[p].j, k = tr_start_[j] + counts_[j]++;
     tr_pair_[k] = static_cast<int>(p);
-    tr_slot_[p] = k;
+    pairs_[p].tr_slot = k;
   }
 }
 
@@ -172,10 +169,24 @@ bool NeighborList::needs_rebuild(const Domain& domain, const std::vector<Vec3>& 
   return moved != 0;
 }
 
+NeighborList::State NeighborList::state() const {
+  State s{row_start_, {}, {}, x_build_, skin_, static_cast<std::int64_t>(builds_)};
+  s.col.reserve(pairs_.size());
+  s.history.reserve(pairs_.size());
+  for (const ListedPair& p : pairs_) {
+    s.col.push_back(p.j);
+    s.history.push_back(p.history);
+  }
+  return s;
+}
+
 void NeighborList::restore(const State& s) {
   row_start_ = s.row_start;
-  col_ = s.col;
-  history_ = s.history;
+  pairs_.assign(s.col.size(), ListedPair{});
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    pairs_[p].j = s.col[p];
+    pairs_[p].history = s.history[p];
+  }
   x_build_ = s.x_at_build;
   skin_ = s.skin;
   builds_ = static_cast<std::size_t>(s.builds);

@@ -1,6 +1,7 @@
 // Cell lists + Verlet lists of sphere pairs with a skin (Allen & Tildesley, Computer Simulation
-// of Liquids, 2nd ed., Sec. 5.3), and the tangential contact history stored per pair in a flat
-// array that is carried over when the list is rebuilt (keyed by the pair of sphere indices).
+// of Liquids, 2nd ed., Sec. 5.3), and the contact state of each pair (tangential history,
+// overlap) stored in the pair's record; the history is carried over when the list is rebuilt
+// (keyed by the pair of sphere indices).
 //
 // The list is a half list (i < j) in CSR form, each row sorted by j, plus its transpose (for
 // every sphere, the pairs in which it is the j), so that forces can be computed per pair and
@@ -58,33 +59,41 @@ struct Domain {
   }
 };
 
+// One pair of the list: everything the force loop reads and writes per pair, in one record
+// (one stream of memory instead of five: past the cache, this core's prefetchers follow about
+// seven streams at once; README, engine speed).
+struct ListedPair {
+  Vec3 history;                 // tangential spring (contact_law.h), carried over at rebuilds
+  double overlap = 0;           // overlap at the last force computation (0: open)
+  int j = 0;                    // the other sphere (j > i of the row)
+  int tr_slot = 0;              // the pair's position in the transposed order (tr_pair()[tr_slot] is the pair)
+  std::uint8_t shift_code = 0;  // NeighborList::shifts()[shift_code]: image shift to add to x_i - x_j
+};
+
 class NeighborList {
  public:
   // Builds the list for spheres at x (wrapped here on periodic axes; x_at_build() keeps the
-  // wrapped positions) with radii and groups; carries the history of pairs present before.
+  // wrapped positions) with radii and groups; carries the history of pairs present before
+  // (overlaps start at 0).
   // Throws DataError when a periodic axis is shorter than 3 cells.
   void build(const Domain& domain, const std::vector<Vec3>& x, const std::vector<double>& radius,
              const std::vector<int>& group, double skin);
   // True when some sphere moved more than skin/2 since the last build (minimum image).
   bool needs_rebuild(const Domain& domain, const std::vector<Vec3>& x) const;
 
-  std::size_t pairs() const { return col_.size(); }
+  std::size_t pair_count() const { return pairs_.size(); }
   std::size_t builds() const { return builds_; }
   const std::vector<int>& row_start() const { return row_start_; }  // n + 1
-  const std::vector<int>& col() const { return col_; }              // j of each pair
+  // The pairs, row by row (row i: [row_start()[i], row_start()[i + 1]), sorted by j). The force
+  // loop writes their history and overlap; j, tr_slot and shift_code belong to the build.
+  std::vector<ListedPair>& pairs() { return pairs_; }
+  const std::vector<ListedPair>& pairs() const { return pairs_; }
   const std::vector<int>& tr_start() const { return tr_start_; }    // n + 1
   const std::vector<int>& tr_pair() const { return tr_pair_; }      // pairs where the sphere is j
-  // Per pair p, its position in the transposed order (tr_pair()[tr_slot()[p]] == p): the j side
-  // of a pair is written there, so that each sphere's j sides are read contiguously.
-  const std::vector<int>& tr_slot() const { return tr_slot_; }
-  // Per pair, the image shift to add to x_i - x_j: shifts()[shift_code()[p]]; kNoShift (the
-  // zero shift) for pairs that do not cross a periodic boundary.
+  // kNoShift: the zero shift, for pairs that do not cross a periodic boundary.
   static constexpr std::uint8_t kNoShift = 13;
-  const std::vector<std::uint8_t>& shift_code() const { return shift_code_; }
   const std::array<Vec3, 27>& shifts() const { return shifts_; }
   const std::vector<Vec3>& x_at_build() const { return x_build_; }
-  std::vector<Vec3>& history() { return history_; }
-  const std::vector<Vec3>& history() const { return history_; }
 
   // Raw state for checkpoints: the pairs and their history (positions at build are restored
   // by a rebuild-free restore of the same arrays; the transpose and the pair shifts are derived
@@ -95,7 +104,8 @@ class NeighborList {
     double skin = 0;
     std::int64_t builds = 0;  // builds since the start of the run
   };
-  State state() const { return {row_start_, col_, history_, x_build_, skin_, static_cast<std::int64_t>(builds_)}; }
+  State state() const;
+  // Overlaps start at 0 (the caller restores them with its own state).
   void restore(const State& s);
 
  private:
@@ -104,15 +114,14 @@ class NeighborList {
   Domain domain_;  // of the last build (fixed by the setup)
   double skin_ = 0.3;
   std::size_t builds_ = 0;
-  std::vector<int> row_start_, col_, tr_start_, tr_pair_, tr_slot_;
-  std::vector<Vec3> history_;
+  std::vector<int> row_start_, tr_start_, tr_pair_;
+  std::vector<ListedPair> pairs_;
   std::vector<Vec3> x_build_;
-  std::vector<std::uint8_t> shift_code_;
   std::array<Vec3, 27> shifts_{};
   // scratch (kept to avoid allocation)
   std::vector<int> cell_of_, cell_start_, cell_items_, counts_;
-  std::vector<int> old_row_start_, old_col_;
-  std::vector<Vec3> old_history_;
+  std::vector<int> old_row_start_;
+  std::vector<ListedPair> old_pairs_;
 };
 
 }  // namespace rodflow::dem

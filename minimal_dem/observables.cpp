@@ -26,9 +26,8 @@ double System::potential_energy() const {
 double System::elastic_energy() const {
   const double kn = setup_.law.normal.kn, kt = setup_.law.tangential.kt;
   double e = 0;
-  const auto& hist = nlist_.history();
-  for (std::size_t p = 0; p < pdelta_.size(); ++p)
-    if (pdelta_[p] > 0) e += 0.5 * kn * pdelta_[p] * pdelta_[p] + 0.5 * kt * dot(hist[p], hist[p]);
+  for (const ListedPair& p : nlist_.pairs())
+    if (p.overlap > 0) e += 0.5 * kn * p.overlap * p.overlap + 0.5 * kt * dot(p.history, p.history);
   for (const Plane& pl : planes_)
     for (std::size_t s = 0; s < n_grain_spheres_; ++s) {
       const double delta = radius_[s] - plane_height(pl, static_cast<int>(s));
@@ -41,7 +40,7 @@ double System::max_overlap() const { return max_overlap_; }
 
 std::int64_t System::contacts() const {
   std::int64_t c = 0;
-  for (double d : pdelta_) c += d > 0;
+  for (const ListedPair& p : nlist_.pairs()) c += p.overlap > 0;
   for (const Plane& pl : planes_)
     for (std::size_t s = 0; s < n_grain_spheres_; ++s) c += radius_[s] > plane_height(pl, static_cast<int>(s));
   return c;

@@ -158,8 +158,7 @@ std::int64_t System::run_team(std::int64_t count, int threads) {
             guard_rebuild_check();  // skin guard (checkpoint block)
             rebuild_list();
             guard_x_ = sx_;
-            jside_.resize(nlist_.col().size());
-            pdelta_.resize(nlist_.col().size());
+            jside_.resize(nlist_.pair_count());
             split_rows(threads);
           } catch (...) {
             rebuild_error = std::current_exception();

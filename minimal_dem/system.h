@@ -236,13 +236,12 @@ class System {
   std::vector<int> row_split_;  // thread t computes rows [row_split_[t], row_split_[t + 1]) (not state)
   std::vector<SphereKin> kin_;  // per sphere
   // Per pair, its j side (force on j, torque on j about its centre; i's side is summed at once),
-  // stored in the transposed order of the list (NeighborList::tr_slot) so that each sphere reads
+  // stored in the transposed order of the list (ListedPair::tr_slot) so that each sphere reads
   // its j sides contiguously: a scattered write in the pair loop instead of a scattered read.
   struct JSide {
     Vec3 force, torque;
   };
   std::vector<JSide> jside_;
-  std::vector<double> pdelta_;
   double max_overlap_ = 0;
   std::vector<Plane> planes_;
   std::vector<std::uint32_t> plane_near_;  // per grain sphere: bit k for plane k (mark_plane_candidates)
@@ -272,7 +271,7 @@ class System {
     std::vector<Vec3> x, v, L, f, t;
     std::vector<Quat> q;
     std::vector<std::array<int, 3>> image;
-    std::vector<double> pair_delta;                  // pdelta_: contacts and elastic energy read it
+    std::vector<double> pair_delta;                  // the pairs' overlaps: contacts and elastic energy read them
     std::vector<Vec3> plane_history, plane_force;   // planes x grain spheres, plane-major
     std::vector<int> wall_motion;                    // per bumpy wall: WallMotion
     std::vector<Vec3> wall_shift, wall_velocity, wall_velocity_pred, wall_force;

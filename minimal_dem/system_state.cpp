@@ -66,7 +66,7 @@ System::State System::state() const {
   s.x = x_, s.v = v_, s.L = L_, s.f = f_, s.t = t_;
   s.q = q_;
   s.image = image_;
-  s.pair_delta = pdelta_;
+  for (const ListedPair& p : nlist_.pairs()) s.pair_delta.push_back(p.overlap);
   for (const Plane& p : planes_) {
     s.plane_history.insert(s.plane_history.end(), p.history.begin(), p.history.end());
     s.plane_force.insert(s.plane_force.end(), p.force.begin(), p.force.end());
@@ -130,8 +130,8 @@ void System::restore(const State& s) {
   guard_x_ = s.guard_x;
   guard_ = s.guard;
   expand_spheres();  // sx_, lever_, axis_, the sphere images from x_, q_, the wall shifts and the list
-  pdelta_ = s.pair_delta;
-  jside_.assign(pdelta_.size(), JSide{});
+  for (std::size_t p = 0; p < s.pair_delta.size(); ++p) nlist_.pairs()[p].overlap = s.pair_delta[p];
+  jside_.assign(nlist_.pair_count(), JSide{});
 }
 
 }  // namespace rodflow::dem

@@ -41,35 +41,36 @@ TEST(NeighborList, MatchesBruteForceWithPeriodicImagesAndExclusions) {
       if (norm(d) < r[i] + r[j] + skin) want.insert({i, j});
     }
   for (int i = 0; i < n; ++i)
-    for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) got.insert({i, list.col()[p]});
+    for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) got.insert({i, list.pairs()[p].j});
   EXPECT_EQ(got, want);
-  EXPECT_EQ(list.pairs(), want.size());
+  EXPECT_EQ(list.pair_count(), want.size());
   // Transpose: every pair appears once under its j.
   std::size_t tr = 0;
   for (int j = 0; j < n; ++j)
     for (int k = list.tr_start()[j]; k < list.tr_start()[j + 1]; ++k) {
-      EXPECT_EQ(list.col()[list.tr_pair()[k]], j);
+      EXPECT_EQ(list.pairs()[list.tr_pair()[k]].j, j);
+      EXPECT_EQ(list.pairs()[list.tr_pair()[k]].tr_slot, k);
       ++tr;
     }
-  EXPECT_EQ(tr, list.pairs());
+  EXPECT_EQ(tr, list.pair_count());
 
   // History survives a rebuild for pairs still listed, keyed by (i, j).
-  for (std::size_t p = 0; p < list.pairs(); ++p) list.history()[p] = {double(p), 0, 0};
+  for (std::size_t p = 0; p < list.pair_count(); ++p) list.pairs()[p].history = {double(p), 0, 0};
   std::map<std::pair<int, int>, double> before;
   for (int i = 0; i < n; ++i)
-    for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) before[{i, list.col()[p]}] = list.history()[p].x;
+    for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) before[{i, list.pairs()[p].j}] = list.pairs()[p].history.x;
   for (int i = 0; i < n; i += 7) x[i] = dom.wrap(x[i] + Vec3{0.2, -0.1, 0});  // some move
   EXPECT_TRUE(list.needs_rebuild(dom, x));  // moved 0.224 > skin/2 = 0.15
   list.build(dom, x, r, group, skin);
   int carried = 0;
   for (int i = 0; i < n; ++i)
     for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) {
-      auto it = before.find({i, list.col()[p]});
+      auto it = before.find({i, list.pairs()[p].j});
       if (it != before.end()) {
-        EXPECT_EQ(list.history()[p].x, it->second);
+        EXPECT_EQ(list.pairs()[p].history.x, it->second);
         ++carried;
       } else {
-        EXPECT_EQ(list.history()[p].x, 0.0);
+        EXPECT_EQ(list.pairs()[p].history.x, 0.0);
       }
     }
   EXPECT_GT(carried, 100);
@@ -135,11 +136,12 @@ TEST(NeighborList, PairShiftsGiveTheMinimumImageOfContinuedPositions) {
   int crossing = 0;
   for (int i = 0; i < n; ++i)
     for (int p = list.row_start()[i]; p < list.row_start()[i + 1]; ++p) {
-      const int j = list.col()[p];
+      const int j = list.pairs()[p].j;
       const Vec3 want = dom.min_image(moved[i] - moved[j]);
       Vec3 got = moved[i] - moved[j];
-      if (list.shift_code()[p] != NeighborList::kNoShift) {
-        got += list.shifts()[list.shift_code()[p]];
+      const std::uint8_t code = list.pairs()[p].shift_code;
+      if (code != NeighborList::kNoShift) {
+        got += list.shifts()[code];
         ++crossing;
         EXPECT_NEAR(got.x, want.x, kRoundOff);
         EXPECT_NEAR(got.y, want.y, kRoundOff);
@@ -153,7 +155,13 @@ TEST(NeighborList, PairShiftsGiveTheMinimumImageOfContinuedPositions) {
   NeighborList restored;
   restored.build(dom, x, r, group, skin);  // same domain; then a restore of the state
   restored.restore(list.state());
-  EXPECT_EQ(restored.shift_code(), list.shift_code());
+  ASSERT_EQ(restored.pair_count(), list.pair_count());
+  for (std::size_t p = 0; p < list.pair_count(); ++p) {
+    EXPECT_EQ(restored.pairs()[p].j, list.pairs()[p].j);
+    EXPECT_EQ(restored.pairs()[p].shift_code, list.pairs()[p].shift_code);
+    EXPECT_EQ(restored.pairs()[p].tr_slot, list.pairs()[p].tr_slot);
+    EXPECT_EQ(restored.pairs()[p].history.x, list.pairs()[p].history.x);
+  }
   EXPECT_EQ(restored.tr_pair(), list.tr_pair());
 }
 
