@@ -61,7 +61,7 @@ struct Domain {
 
 // One pair of the list: everything the force loop reads and writes per pair, in one record
 // (one stream of memory instead of five: past the cache, this core's prefetchers follow about
-// seven streams at once; README, engine speed).
+// seven streams at once; README, minimal_dem performance).
 struct ListedPair {
   Vec3 history;                 // tangential spring (contact_law.h), carried over at rebuilds
   double overlap = 0;           // overlap at the last force computation (0: open)
