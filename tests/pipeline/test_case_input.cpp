@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <vector>
 
 #include "rodflow/common/error.h"
@@ -97,6 +99,24 @@ TEST(CaseInput, EachWarningIsShownOnceWhetherTheFramesAreStreamedOrHeld) {
     for (const auto& w : warnings) no_dt += w.find("no --dt") != std::string::npos;
     EXPECT_EQ(no_dt, 1u) << dump;
   }
+}
+
+TEST(CaseInput, AnImportThatFailsBeforeItsFirstFrameStillShowsItsWarnings) {
+  test::TempDir dir;
+  write_plain_copy(kDump, dir / "dump.txt");
+  // The first frame alone, its last row cut short: dropped with a warning, then no complete frame.
+  std::ifstream in(dir / "dump.txt", std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t second = text.find("ITEM: TIMESTEP", 1);
+  ASSERT_NE(second, std::string::npos);
+  std::ofstream(dir / "cut.txt", std::ios::binary) << text.substr(0, second - 40);
+  io::ImportOptions o = dump_options(dir / "cut.txt");
+  std::vector<std::string> warnings;
+  o.warn = [&](const std::string& m) { warnings.push_back(m); };
+  EXPECT_THROW((void)analyze_case(CaseInput{{}, o, {}}, analysis::AnalysisOptions{}), DataError);
+  std::size_t truncated = 0;
+  for (const auto& w : warnings) truncated += w.find("is truncated") != std::string::npos;
+  EXPECT_EQ(truncated, 1u);
 }
 
 }  // namespace

@@ -77,7 +77,14 @@ std::optional<CaseOutcome> streamed(io::ImportOptions dumps, std::future<std::op
   };
   sink.on_frame = [&](const schema::Frame& f) { a->accumulate(f); };
   dumps.sink = &sink;
-  (void)io::import_liggghts(dumps);
+  try {
+    (void)io::import_liggghts(dumps);
+  } catch (const NoLastTimestep&) {
+    throw;  // the import from memory shows the warnings
+  } catch (...) {
+    if (!last_step) for (const std::string& m : held) show(m);  // the import failed before its first frame
+    throw;
+  }
   if (sink.rewound || sink.frames == 0 || sink.last_step != *last_step) return std::nullopt;
   out.result = a->reduce();
   return out;
